@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(aimloop VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(AIMLOOP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AIMLOOP_BUILD_SIM "Build the simulator harness (needs MuJoCo and EGL)" ON)
+option(AIMLOOP_BUILD_TESTS "Build tests and benchmarks" ON)
+if(AIMLOOP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra)
+
+# Tracker dependencies: the production side needs only these.
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc calib3d videoio imgcodecs dnn)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+
+set(AIMLOOP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Read-only shared folder (design, seed, real camera frames)")
+
+add_subdirectory(tracker)
+
+if(AIMLOOP_BUILD_SIM)
+  find_package(mujoco 2.2.2 REQUIRED)
+  find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
+  find_package(nlohmann_json 3.11 REQUIRED)
+  add_subdirectory(sim)
+endif()
+
+if(AIMLOOP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,37 @@
+# Every tests/<area>/<name>_test.cpp becomes one GoogleTest binary whose tests carry the label <area>.
+# Every tests/bench/<name>_bench.cpp becomes a Google Benchmark binary in build/bin.
+include(GoogleTest)
+
+function(aimloop_add_tests area link_lib)
+  file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
+  foreach(_src IN LISTS _tests)
+    get_filename_component(_name ${_src} NAME_WE)
+    add_executable(${_name} ${_src})
+    target_link_libraries(${_name} PRIVATE ${link_lib} GTest::gtest GTest::gtest_main GTest::gmock)
+    target_compile_definitions(${_name} PRIVATE
+      AIMLOOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      AIMLOOP_SHARED_DIR="${AIMLOOP_SHARED_DIR}"
+      AIMLOOP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+    gtest_discover_tests(${_name} PROPERTIES LABELS ${area} DISCOVERY_TIMEOUT 120
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  endforeach()
+endfunction()
+
+aimloop_add_tests(tracker tracker)
+if(AIMLOOP_BUILD_SIM)
+  aimloop_add_tests(sim aimloop_sim)
+  aimloop_add_tests(scenario aimloop_sim)
+endif()
+
+file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
+foreach(_src IN LISTS _benches)
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(${_name} ${_src})
+  if(_name MATCHES "^tracker")
+    target_link_libraries(${_name} PRIVATE tracker benchmark::benchmark)
+  else()
+    target_link_libraries(${_name} PRIVATE aimloop_sim benchmark::benchmark)
+  endif()
+  target_compile_definitions(${_name} PRIVATE AIMLOOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    AIMLOOP_SHARED_DIR="${AIMLOOP_SHARED_DIR}")
+endforeach()
