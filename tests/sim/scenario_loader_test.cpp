@@ -1,0 +1,320 @@
+// Scenario loading: a table of malformed inputs with the message each must give, and
+// the positive paths (defaults, extends merging, --set overrides, the shipped scenarios).
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "sim/scenario_loader.hpp"
+
+namespace sim {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+// A fresh temp folder per test, removed afterwards.
+class ScenarioFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("scenario_loader_test_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+std::string loadError(const std::string& path, const std::vector<std::string>& overrides = {}) {
+  try {
+    loadScenario(path, overrides);
+  } catch (const tracker::ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+struct MalformedCase {
+  std::string label;
+  std::map<std::string, std::string> files;  // name -> content; "x.yaml" is loaded
+  std::vector<std::string> overrides;
+  std::vector<std::string> fragments;        // each must appear in the message
+};
+
+const std::vector<MalformedCase> kMalformed = {
+    {"unknown key", {{"x.yaml", "enemy:\n  spinn: {rate: 5}\n"}}, {},
+     {"x.yaml: enemy: unknown key \"spinn\" (allowed: type, color,", "did you mean \"spin\"?"}},
+    {"unknown top-level key", {{"x.yaml", "durration: 3\n"}}, {},
+     {"x.yaml: unknown key \"durration\"", "did you mean \"duration\"?"}},
+    {"wrong type: scalar for mapping", {{"x.yaml", "enemy:\n  spin: 5\n"}}, {},
+     {"x.yaml: enemy.spin: expected a mapping, got \"5\""}},
+    {"wrong type: mapping for number", {{"x.yaml", "camera: {fps: {a: 1}}\n"}}, {},
+     {"x.yaml: camera.fps: expected a number in (0, 1000] Hz, got a mapping"}},
+    {"negative duration", {{"x.yaml", "duration: -1\n"}}, {},
+     {"x.yaml: duration: expected a number in (0, 600] s, got \"-1\""}},
+    {"too long duration", {{"x.yaml", "duration: 601\n"}}, {}, {"x.yaml: duration:", "got \"601\""}},
+    {"out of range fovy", {{"x.yaml", "camera:\n  fovy_deg: 200\n"}}, {},
+     {"x.yaml: camera.fovy_deg: expected a number in (1, 179) deg, got \"200\""}},
+    {"out of range radius", {{"x.yaml", "enemy: {r1: 0.05}\n"}}, {},
+     {"x.yaml: enemy.r1: expected a number in [0.1, 0.6] m, got \"0.05\""}},
+    {"probability above 1", {{"x.yaml", "camera: {drop_rate: 1.5}\n"}}, {},
+     {"x.yaml: camera.drop_rate: expected a number in [0, 1], got \"1.5\""}},
+    {"integer out of range", {{"x.yaml", "camera: {width: 8}\n"}}, {},
+     {"x.yaml: camera.width: expected an integer in [16, 8192], got \"8\""}},
+    {"non-integer", {{"x.yaml", "enemy: {number: 2.5}\n"}}, {},
+     {"x.yaml: enemy.number: expected an integer in [0, 8], got \"2.5\""}},
+    {"negative seed", {{"x.yaml", "seed: -3\n"}}, {}, {"x.yaml: seed: expected an integer in [0, "}},
+    {"bad enum", {{"x.yaml", "enemy: {type: tank}\n"}}, {},
+     {"x.yaml: enemy.type: expected one of infantry, hero, balance, outpost, got \"tank\""}},
+    {"bad spin kind", {{"x.yaml", "enemy: {spin: {kind: wobbly}}\n"}}, {},
+     {"x.yaml: enemy.spin.kind: expected one of constant, sinusoidal, reversing, random"}},
+    {"bad bool", {{"x.yaml", "enemy: {translation: {loop: maybe}}\n"}}, {},
+     {"x.yaml: enemy.translation.loop: expected true or false, got \"maybe\""}},
+    {"wrong vector size", {{"x.yaml", "enemy: {position: [1, 2, 3]}\n"}}, {},
+     {"x.yaml: enemy.position: expected a sequence of 2 elements, got 3"}},
+    {"bad vector element", {{"x.yaml", "camera: {distortion: [0, 0, x, 0, 0]}\n"}}, {},
+     {"x.yaml: camera.distortion[2]: expected a number in [-10, 10], got \"x\""}},
+    {"bad waypoint", {{"x.yaml", "enemy: {translation: {waypoints: [[1, 2], [3]]}}\n"}}, {},
+     {"x.yaml: enemy.translation.waypoints[1]: expected a sequence of 2 elements, got 1"}},
+    {"empty name", {{"x.yaml", "name: ''\n"}}, {}, {"x.yaml: name: expected a non-empty string"}},
+    {"tracker not a mapping", {{"x.yaml", "tracker: 5\n"}}, {},
+     {"x.yaml: tracker: expected a mapping of tracker config keys, got \"5\""}},
+    {"top level not a mapping", {{"x.yaml", "- a\n- b\n"}}, {},
+     {"x.yaml: expected a mapping at the top level, got a sequence"}},
+    {"duplicate key", {{"x.yaml", "seed: 1\nseed: 2\n"}}, {}, {"x.yaml: seed: duplicate key"}},
+    {"YAML syntax error", {{"x.yaml", "name: a\nenemy: [1, 2\n"}}, {},
+     {"x.yaml: YAML syntax error at line", "column"}},
+    {"missing file", {}, {}, {"x.yaml: cannot open file"}},
+    {"bad extends target", {{"x.yaml", "extends: missing.yaml\n"}}, {},
+     {"x.yaml: extends: cannot open \"missing.yaml\""}},
+    {"extends not a string", {{"x.yaml", "extends: [a.yaml]\n"}}, {},
+     {"x.yaml: extends: expected a non-empty string, got a sequence"}},
+    {"extends cycle", {{"x.yaml", "extends: y.yaml\n"}, {"y.yaml", "extends: x.yaml\n"}}, {},
+     {"x.yaml: extends: extends cycle:", "y.yaml ->"}},
+    {"self extends", {{"x.yaml", "extends: x.yaml\n"}}, {}, {"x.yaml: extends: extends cycle:"}},
+    {"error in the extended file names that file",
+     {{"x.yaml", "extends: sub/base.yaml\n"}, {"sub/base.yaml", "camera: {fps: -5}\n"}}, {},
+     {"sub/base.yaml: camera.fps: expected a number in (0, 1000] Hz, got \"-5\""}},
+    {"malformed --set (no =)", {{"x.yaml", ""}}, {"enemy.spin.rate"},
+     {"x.yaml (--set enemy.spin.rate): malformed override: expected key.path=value"}},
+    {"malformed --set (empty path part)", {{"x.yaml", ""}}, {"enemy..rate=5"},
+     {"(--set enemy..rate=5): malformed key path \"enemy..rate\""}},
+    {"malformed --set (bad YAML value)", {{"x.yaml", ""}}, {"camera.distortion=[0.1, 0"},
+     {"(--set camera.distortion=[0.1, 0): YAML syntax error"}},
+    {"unknown --set path", {{"x.yaml", ""}}, {"enemy.spinn.rate=5"},
+     {"x.yaml (--set enemy.spinn.rate=5): enemy: unknown key \"spinn\""}},
+    {"bad --set value", {{"x.yaml", ""}}, {"enemy.spin.rate=fast"},
+     {"x.yaml (--set enemy.spin.rate=fast): enemy.spin.rate: expected a number in [-50, 50] rad/s, "
+      "got \"fast\""}},
+    {"--set through a scalar", {{"x.yaml", "enemy: {type: hero}\n"}}, {"enemy.type.size=1"},
+     {"(--set enemy.type.size=1): enemy.type: cannot set a key inside \"hero\""}},
+    {"bad expect operator", {{"x.yaml", "expect:\n  hit_rate: \"=> 0.8\"\n"}}, {},
+     {"x.yaml: expect.hit_rate: expected a comparison like \">= 0.8\"", "got \"=> 0.8\""}},
+    {"bad expect number", {{"x.yaml", "expect: {hit_rate: \">= 0.8x\"}\n"}}, {},
+     {"x.yaml: expect.hit_rate: expected a comparison", "got \">= 0.8x\""}},
+    {"expect without operator", {{"x.yaml", "expect: {hit_rate: 0.8}\n"}}, {},
+     {"x.yaml: expect.hit_rate: expected a comparison"}},
+    {"pitch_min not below pitch_max", {{"x.yaml", "gimbal: {pitch_min: 0.5, pitch_max: 0.2}\n"}}, {},
+     {"x.yaml: gimbal.pitch_min: must be < pitch_max (0.2), got 0.5"}},
+    {"random spin min_rate above max_rate",
+     {{"x.yaml", "enemy: {spin: {kind: random, min_rate: 9, max_rate: 3}}\n"}}, {},
+     {"x.yaml: enemy.spin.min_rate: must be <= max_rate (3), got 9"}},
+    {"strafe with zero axis", {{"x.yaml", "chassis: {translation: {kind: strafe, axis: [0, 0]}}\n"}}, {},
+     {"x.yaml: chassis.translation.axis: must be non-zero for kind strafe"}},
+    {"waypoints kind without waypoints", {{"x.yaml", "enemy: {translation: {kind: waypoints}}\n"}}, {},
+     {"x.yaml: enemy.translation.waypoints: kind waypoints needs at least one waypoint"}},
+    {"exposure longer than the frame period", {{"x.yaml", "camera: {fps: 200, exposure_ms: 6}\n"}}, {},
+     {"x.yaml: camera.exposure_ms: must be <= the frame period 1000/fps = 5 ms, got 6"}},
+    {"cross-key rule broken by an override", {{"x.yaml", ""}}, {"camera.fps=1000"},
+     {"x.yaml (with --set overrides): camera.exposure_ms: must be <= the frame period"}},
+};
+
+TEST_F(ScenarioFiles, MalformedScenariosGivePreciseMessages) {
+  ASSERT_GE(kMalformed.size(), 15u);
+  for (const MalformedCase& c : kMalformed) {
+    SetUp();  // clean folder per case
+    for (const auto& [name, text] : c.files) write(name, text);
+    const std::string msg = loadError(path("x.yaml"), c.overrides);
+    for (const std::string& fragment : c.fragments)
+      EXPECT_THAT(msg, HasSubstr(fragment)) << "case: " << c.label;
+  }
+}
+
+TEST_F(ScenarioFiles, EmptyFileGivesTheStructDefaults) {
+  const Scenario sc = loadScenario(write("empty.yaml", ""));
+  const Scenario def;
+  EXPECT_EQ(sc.file, path("empty.yaml"));
+  EXPECT_EQ(sc.name, def.name);
+  EXPECT_EQ(sc.seed, def.seed);
+  EXPECT_EQ(sc.duration, def.duration);
+  EXPECT_EQ(sc.enemy.r1, def.enemy.r1);
+  EXPECT_EQ(sc.enemy.spin.rate, def.enemy.spin.rate);
+  EXPECT_EQ(sc.enemy.position, def.enemy.position);
+  EXPECT_EQ(sc.camera.width, def.camera.width);
+  EXPECT_EQ(sc.camera.distortion, def.camera.distortion);
+  EXPECT_EQ(sc.imu.gyro_noise_density, def.imu.gyro_noise_density);
+  EXPECT_EQ(sc.shooter.drag_k, def.shooter.drag_k);
+  EXPECT_TRUE(sc.expect.empty());
+  EXPECT_FALSE(sc.tracker.IsDefined() && !sc.tracker.IsNull());
+}
+
+TEST_F(ScenarioFiles, ReadsEveryKindOfValue) {
+  const Scenario sc = loadScenario(write("full.yaml", R"(
+name: full
+seed: 18446744073709551615
+enemy:
+  type: outpost
+  color: blue
+  spin: {kind: random, min_rate: 2, max_rate: 8, hold: 0.25}
+  translation:
+    kind: waypoints
+    waypoints: [[5, 1], [5, -1]]
+    speed: 1.5
+    loop: true
+chassis:
+  translation: {kind: strafe, axis: [3, 4], amplitude: 0.3}
+camera: {distortion: [0.1, -0.05, 0.001, 0, 0.02], offset: [0.1, 0, 0.04]}
+tracker: {detector: {binary_threshold: 90}}
+expect:
+  hit_rate: ">= 0.8"
+  yaw_error_rms_mrad: "<=12.5"
+  kills: "== 1"
+  bias: " < -1e-3 "
+)"));
+  EXPECT_EQ(sc.name, "full");
+  EXPECT_EQ(sc.seed, 18446744073709551615ull);
+  EXPECT_EQ(sc.enemy.type, RobotType::Outpost);
+  EXPECT_EQ(sc.enemy.color, tracker::Color::Blue);
+  EXPECT_EQ(sc.enemy.spin.kind, SpinProfile::Kind::Random);
+  EXPECT_EQ(sc.enemy.spin.hold, 0.25);
+  ASSERT_EQ(sc.enemy.translation.waypoints.size(), 2u);
+  EXPECT_EQ(sc.enemy.translation.waypoints[1], Eigen::Vector2d(5, -1));
+  EXPECT_TRUE(sc.enemy.translation.loop);
+  EXPECT_NEAR((sc.chassis.translation.axis - Eigen::Vector2d(0.6, 0.8)).norm(), 0.0, 1e-15);
+  EXPECT_EQ(sc.camera.distortion[4], 0.02);
+  EXPECT_EQ(sc.camera.offset, Eigen::Vector3d(0.1, 0, 0.04));
+  EXPECT_EQ(sc.tracker["detector"]["binary_threshold"].as<int>(), 90);
+  ASSERT_EQ(sc.expect.size(), 4u);  // in file order
+  EXPECT_EQ(sc.expect[0].metric, "hit_rate");
+  EXPECT_EQ(sc.expect[0].op, ">=");
+  EXPECT_EQ(sc.expect[0].value, 0.8);
+  EXPECT_EQ(sc.expect[1].op, "<=");
+  EXPECT_EQ(sc.expect[1].value, 12.5);
+  EXPECT_EQ(sc.expect[2].op, "==");
+  EXPECT_EQ(sc.expect[3].metric, "bias");
+  EXPECT_EQ(sc.expect[3].op, "<");
+  EXPECT_EQ(sc.expect[3].value, -1e-3);
+}
+
+TEST_F(ScenarioFiles, ExtendsChainMergesDeeplyAndTheExtendingFileWins) {
+  write("common/grand.yaml",
+        "name: grand\nseed: 5\nenemy: {r1: 0.3, r2: 0.3, spin: {rate: 2, period: 4}}\n"
+        "camera: {distortion: [0.1, 0.1, 0.1, 0.1, 0.1]}\nexpect: {hit_rate: \">= 0.5\"}\n");
+  write("common/parent.yaml",
+        "extends: grand.yaml\nname: parent\nenemy: {r2: 0.22, spin: {rate: 3}}\n"
+        "camera: {distortion: [0, 0, 0, 0, 0.3]}\n");
+  const std::string child = write("suite/child.yaml",
+        "extends: ../common/parent.yaml\nenemy: {spin: {kind: sinusoidal}}\n"
+        "expect: {kills: \">= 1\", hit_rate: \">= 0.7\"}\n");
+  const Scenario sc = loadScenario(child);
+  EXPECT_EQ(sc.name, "parent");                 // parent over grand, child silent
+  EXPECT_EQ(sc.seed, 5u);                       // only grand sets it
+  EXPECT_EQ(sc.enemy.r1, 0.3);                  // sibling keys survive the merge
+  EXPECT_EQ(sc.enemy.r2, 0.22);
+  EXPECT_EQ(sc.enemy.spin.rate, 3.0);
+  EXPECT_EQ(sc.enemy.spin.period, 4.0);
+  EXPECT_EQ(sc.enemy.spin.kind, SpinProfile::Kind::Sinusoidal);
+  EXPECT_EQ(sc.camera.distortion, (std::array<double, 5>{0, 0, 0, 0, 0.3}));  // sequences replace
+  ASSERT_EQ(sc.expect.size(), 2u);
+  EXPECT_EQ(sc.expect[0].metric, "hit_rate");   // base order, child's value
+  EXPECT_EQ(sc.expect[0].value, 0.7);
+  EXPECT_EQ(sc.expect[1].metric, "kills");
+  EXPECT_EQ(sc.file, child);
+}
+
+TEST_F(ScenarioFiles, SetOverridesApplyInOrderAfterMerging) {
+  write("base.yaml", "enemy: {spin: {rate: 5, period: 3}}\n");
+  const std::string x = write("x.yaml", "extends: base.yaml\nenemy: {spin: {rate: 6}}\n");
+  const Scenario sc = loadScenario(x, {"enemy.spin.rate=7", "camera.distortion=[0.1,0,0,0,0]",
+                                       "duration = 2.5", "enemy.spin.rate=8", "chassis.spin.rate=1.5",
+                                       "tracker.aim.lead_s=0.01", "enemy.translation={kind: strafe, axis: [0, 2]}",
+                                       "expect.hit_rate='>= 0.9'"});
+  EXPECT_EQ(sc.enemy.spin.rate, 8.0);            // the last --set wins
+  EXPECT_EQ(sc.enemy.spin.period, 3.0);          // untouched keys stay
+  EXPECT_EQ(sc.camera.distortion[0], 0.1);
+  EXPECT_EQ(sc.duration, 2.5);
+  EXPECT_EQ(sc.chassis.spin.rate, 1.5);          // creates the section
+  EXPECT_EQ(sc.tracker["aim"]["lead_s"].as<double>(), 0.01);
+  EXPECT_EQ(sc.enemy.translation.kind, TranslationProfile::Kind::Strafe);
+  EXPECT_EQ(sc.enemy.translation.axis, Eigen::Vector2d(0, 1));
+  ASSERT_EQ(sc.expect.size(), 1u);
+  EXPECT_EQ(sc.expect[0].value, 0.9);
+}
+
+TEST_F(ScenarioFiles, CrossKeyRulesDoNotDependOnOverrideOrder) {
+  const std::string x = write("x.yaml", "camera: {fps: 100, exposure_ms: 2}\n");
+  EXPECT_EQ(loadScenario(x, {"camera.fps=1000", "camera.exposure_ms=0.5"}).camera.fps, 1000.0);
+  EXPECT_EQ(loadScenario(x, {"camera.exposure_ms=0.5", "camera.fps=1000"}).camera.fps, 1000.0);
+}
+
+TEST_F(ScenarioFiles, ExtendedFileMayBreakCrossRulesTheExtendingFileFixes) {
+  // Cross-key rules apply to the merged result, not to each file alone.
+  write("base.yaml", "enemy: {spin: {kind: random, min_rate: 4, max_rate: 6}}\n");
+  const std::string x = write("x.yaml", "extends: base.yaml\nenemy: {spin: {min_rate: 5}}\n");
+  const Scenario sc = loadScenario(x);
+  EXPECT_EQ(sc.enemy.spin.min_rate, 5.0);
+  EXPECT_EQ(sc.enemy.spin.max_rate, 6.0);
+}
+
+TEST_F(ScenarioFiles, LoadingIsDeterministic) {
+  const std::string x = write("x.yaml", "seed: 9\nenemy: {spin: {rate: 3.3}}\n");
+  const Scenario a = loadScenario(x), b = loadScenario(x);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.enemy.spin.rate, b.enemy.spin.rate);
+}
+
+TEST(ShippedScenarios, SmokeLoadsWithTheIntendedMotion) {
+  const std::string smoke = std::string(AIMLOOP_SOURCE_DIR) + "/scenarios/smoke.yaml";
+  const Scenario sc = loadScenario(smoke);
+  EXPECT_EQ(sc.name, "smoke");
+  EXPECT_EQ(sc.file, smoke);
+  EXPECT_EQ(sc.enemy.type, RobotType::Infantry);
+  EXPECT_EQ(sc.enemy.spin.kind, SpinProfile::Kind::Constant);
+  EXPECT_NEAR(sc.enemy.spin.rate, 5.0, 0.5);
+  EXPECT_EQ(sc.enemy.translation.kind, TranslationProfile::Kind::Strafe);
+  EXPECT_NEAR(sc.enemy.translation.axis.norm(), 1.0, 1e-12);
+  // Strafing keeps the enemy 3-4 m away.
+  const Eigen::Vector2d p = sc.enemy.position, a = sc.enemy.translation.axis;
+  const double amp = sc.enemy.translation.amplitude;
+  for (double s : {-1.0, 0.0, 1.0}) {
+    const double d = (p + a * amp * s).norm();
+    EXPECT_GE(d, 3.0);
+    EXPECT_LE(d, 4.0);
+  }
+  EXPECT_NEAR(sc.duration, 3.0, 0.5);
+  EXPECT_EQ(sc.camera.fps, 100.0);  // inherited from base.yaml
+}
+
+TEST(ShippedScenarios, BaseLoads) {
+  const Scenario sc = loadScenario(std::string(AIMLOOP_SOURCE_DIR) + "/scenarios/base.yaml");
+  EXPECT_EQ(sc.name, "base");
+}
+
+}  // namespace
+}  // namespace sim
