@@ -1,0 +1,297 @@
+#include "tracker/spinning_robot_filter.hpp"
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using tracker::ArmorMeasurement;
+using tracker::SpinningRobotFilter;
+using tracker::SpinningRobotFilterParams;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kFramePeriod = 0.01;  // s, 100 Hz camera
+constexpr double kDeg = kPi / 180.0;
+
+double wrap(double a) { return std::remainder(a, 2.0 * kPi); }
+
+// Ground truth: a robot translating at constant velocity with a scripted spin.
+struct TruthRobot {
+  int armor_count = 4;
+  Eigen::Vector3d start_center{4.0, -1.0, 0.10};  // m, z of armors 0 and 2
+  Eigen::Vector3d velocity{0.0, 1.0, 0.0};        // m/s
+  double r1 = 0.25, r2 = 0.20, dz = 0.05;         // m
+  double swing_speed = 0.0;  // m/s: extra dodging velocity swing_speed * cos(pi t) along y
+  std::function<double(double)> yaw;              // rad, armor 0's heading at t
+  std::function<double(double)> yaw_rate;         // rad/s
+
+  Eigen::Vector3d center(double t) const {
+    return start_center + velocity * t + Eigen::Vector3d(0, swing_speed * std::sin(kPi * t) / kPi, 0);
+  }
+  Eigen::Vector3d meanCenter(double t) const {
+    return center(t) + Eigen::Vector3d(0, 0, armor_count == 4 ? 0.5 * dz : 0.0);
+  }
+  bool oddPair(int i) const { return armor_count == 4 && i % 2 == 1; }
+  double armorYaw(int i, double t) const { return yaw(t) + 2.0 * kPi * i / armor_count; }
+  Eigen::Vector3d armorPosition(int i, double t) const {
+    const double a = armorYaw(i, t), r = oddPair(i) ? r2 : r1;
+    return center(t) + Eigen::Vector3d(r * std::cos(a), r * std::sin(a), oddPair(i) ? dz : 0.0);
+  }
+};
+
+TruthRobot constantSpin(double rate) {
+  TruthRobot robot;
+  robot.yaw = [rate](double t) { return 0.3 + rate * t; };
+  robot.yaw_rate = [rate](double) { return rate; };
+  return robot;
+}
+
+// PnP-like noise: a few mm across the line of sight, centimetres along it; noisy plate yaw.
+struct PnpNoise {
+  double lateral_std = 0.003;  // m
+  double depth_std = 0.02;     // m
+  double yaw_std = 8.0 * kDeg;
+  double max_facing = 60.0 * kDeg;  // plates turned further away are not detected
+};
+
+std::vector<ArmorMeasurement> observe(const TruthRobot& robot, double t, const PnpNoise& noise,
+                                      std::mt19937_64& rng) {
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<ArmorMeasurement> out;
+  for (int i = 0; i < robot.armor_count; ++i) {
+    const Eigen::Vector3d p = robot.armorPosition(i, t);
+    const double yaw = robot.armorYaw(i, t);
+    if (std::abs(wrap(yaw - std::atan2(-p.y(), -p.x()))) > noise.max_facing) continue;
+    const Eigen::Vector3d los = p.normalized();
+    const Eigen::Vector3d e1 = los.cross(Eigen::Vector3d::UnitZ()).normalized();
+    const Eigen::Vector3d e2 = los.cross(e1);
+    ArmorMeasurement m;
+    m.t = t;
+    m.position = p + noise.depth_std * gauss(rng) * los +
+                 noise.lateral_std * (gauss(rng) * e1 + gauss(rng) * e2);
+    m.covariance = noise.depth_std * noise.depth_std * los * los.transpose() +
+                   noise.lateral_std * noise.lateral_std *
+                       (Eigen::Matrix3d::Identity() - los * los.transpose());
+    m.yaw = wrap(yaw + noise.yaw_std * gauss(rng));
+    out.push_back(m);
+  }
+  return out;
+}
+
+struct RunStats {
+  double center_rms = 0.0;          // m, over the evaluation window
+  double yaw_rate_rel_rms = 0.0;    // relative
+  double armor_rms = 0.0;           // m, predicted plate positions vs truth
+  double radius_error_max = 0.0;    // m, |r_est - r_true| for both pairs at the end
+  double dz_error = 0.0;            // m, at the end
+  int resets = 0;                   // re-initialisations after the first
+  bool finite = true;
+};
+
+// Runs the filter over [0, duration] and evaluates on [duration - window, duration].
+RunStats run(const TruthRobot& robot, double duration, double window, uint64_t seed,
+             const SpinningRobotFilterParams& params = {}, const PnpNoise& noise = {}) {
+  SpinningRobotFilter filter(params);
+  std::mt19937_64 rng(seed);
+  RunStats stats;
+  double center_sq = 0, rate_sq = 0, armor_sq = 0;
+  int samples = 0, armor_samples = 0;
+  const int frames = static_cast<int>(std::lround(duration / kFramePeriod));
+  for (int k = 0; k <= frames; ++k) {
+    const double t = k * kFramePeriod;
+    filter.update(t, observe(robot, t, noise, rng));
+    stats.resets += filter.lastUpdateReset() ? 1 : 0;
+    const auto s = filter.state();
+    stats.finite = stats.finite && s.center.allFinite() && std::isfinite(s.yaw_rate);
+    if (t < duration - window - 1e-9 || !filter.initialized()) continue;
+    center_sq += (filter.centerAt(t) - robot.meanCenter(t)).squaredNorm();
+    const double rate = robot.yaw_rate(t);
+    rate_sq += std::pow((s.yaw_rate - rate) / rate, 2);
+    ++samples;
+    // The filter's armor 0 is whichever plate it first saw: match by nearest plate.
+    for (const auto& a : filter.armorsAt(t)) {
+      double best = 1e9;
+      for (int i = 0; i < robot.armor_count; ++i)
+        best = std::min(best, (a.position - robot.armorPosition(i, t)).norm());
+      armor_sq += best * best;
+      ++armor_samples;
+    }
+  }
+  stats.center_rms = std::sqrt(center_sq / samples);
+  stats.yaw_rate_rel_rms = std::sqrt(rate_sq / samples);
+  stats.armor_rms = std::sqrt(armor_sq / armor_samples);
+  // Radii and dz at the end, with the filter's labelling mapped onto the truth's.
+  const auto armors = filter.armorsAt(duration);
+  int truth_of_zero = 0;
+  for (int i = 1; i < robot.armor_count; ++i)
+    if ((armors[0].position - robot.armorPosition(i, duration)).norm() <
+        (armors[0].position - robot.armorPosition(truth_of_zero, duration)).norm())
+      truth_of_zero = i;
+  const auto s = filter.state();
+  const bool swapped = robot.oddPair(truth_of_zero);
+  const double r1_true = swapped ? robot.r2 : robot.r1, r2_true = swapped ? robot.r1 : robot.r2;
+  stats.radius_error_max = robot.armor_count == 4
+                               ? std::max(std::abs(s.r1 - r1_true), std::abs(s.r2 - r2_true))
+                               : std::abs(s.r1 - robot.r1);  // r2 is unused with 2 or 3 armors
+  stats.dz_error = std::abs(s.dz - (swapped ? -robot.dz : robot.dz));
+  return stats;
+}
+
+void print(const char* what, const RunStats& s) {
+  std::cout << what << ": centre RMS " << s.center_rms * 100 << " cm, yaw-rate RMS "
+            << s.yaw_rate_rel_rms * 100 << " %, plate RMS " << s.armor_rms * 100
+            << " cm, radius err " << s.radius_error_max * 100 << " cm, dz err "
+            << s.dz_error * 100 << " cm, resets " << s.resets << "\n";
+}
+
+class SpinRate : public ::testing::TestWithParam<double> {};
+
+TEST_P(SpinRate, RecoversYawRateAndCentreThroughArmorSwitches) {
+  const double rate = GetParam();
+  const RunStats s = run(constantSpin(rate), 3.0, 1.0, 42);
+  print(("spin " + std::to_string(rate) + " rad/s").c_str(), s);
+  EXPECT_TRUE(s.finite);
+  EXPECT_EQ(s.resets, 0);
+  EXPECT_LT(s.yaw_rate_rel_rms, 0.05);
+  EXPECT_LT(s.center_rms, 0.02);
+  EXPECT_LT(s.armor_rms, 0.03);
+  EXPECT_LT(s.radius_error_max, 0.03);
+  EXPECT_LT(s.dz_error, 0.03);
+}
+
+INSTANTIATE_TEST_SUITE_P(SpinningRobotFilter, SpinRate, ::testing::Values(2.0, 5.0, 10.0, -7.0));
+
+TEST(SpinningRobotFilter, SpinDirectionReversalDoesNotBlowUp) {
+  // +6 rad/s, then a 0.2 s linear ramp (60 rad/s^2) to -6 rad/s.
+  TruthRobot robot;
+  const double w = 6.0, t0 = 1.5, ramp = 0.2;
+  robot.yaw_rate = [=](double t) {
+    return t < t0 ? w : t < t0 + ramp ? w - 2.0 * w * (t - t0) / ramp : -w;
+  };
+  robot.yaw = [=](double t) {
+    if (t < t0) return w * t;
+    const double tau = std::min(t - t0, ramp);
+    const double during = w * tau - w * tau * tau / ramp;
+    return w * t0 + during - w * std::max(0.0, t - t0 - ramp);
+  };
+  const RunStats s = run(robot, 4.0, 1.0, 7);
+  print("reversal +6 -> -6 rad/s", s);
+  EXPECT_TRUE(s.finite);
+  EXPECT_LT(s.yaw_rate_rel_rms, 0.05);
+  EXPECT_LT(s.center_rms, 0.02);
+  EXPECT_LT(s.armor_rms, 0.03);
+}
+
+TEST(SpinningRobotFilter, FollowsADodgingSpinningRobot) {
+  TruthRobot robot = constantSpin(5.0);
+  robot.velocity.setZero();
+  robot.swing_speed = 1.0;  // +-1 m/s sideways, up to pi m/s^2
+  const RunStats s = run(robot, 4.0, 2.0, 8);
+  print("dodging +-1 m/s, spin 5 rad/s", s);
+  EXPECT_EQ(s.resets, 0);
+  EXPECT_LT(s.yaw_rate_rel_rms, 0.05);
+  EXPECT_LT(s.center_rms, 0.02);
+}
+
+TEST(SpinningRobotFilter, OutpostWithThreeArmors) {
+  TruthRobot outpost = constantSpin(0.8 * kPi);
+  outpost.armor_count = 3;
+  outpost.r1 = outpost.r2 = 0.2765;
+  outpost.dz = 0.0;
+  outpost.velocity.setZero();
+  outpost.start_center = Eigen::Vector3d(5.0, 0.5, 1.0);
+  SpinningRobotFilterParams p;
+  p.armor_count = 3;
+  const RunStats s = run(outpost, 4.0, 1.0, 3, p);
+  print("outpost 0.8 pi rad/s", s);
+  EXPECT_EQ(s.resets, 0);
+  EXPECT_LT(s.yaw_rate_rel_rms, 0.05);
+  EXPECT_LT(s.center_rms, 0.02);
+  EXPECT_LT(s.radius_error_max, 0.03);
+}
+
+TEST(SpinningRobotFilter, ArmorPredictionCarriesVelocityAndFacing) {
+  const TruthRobot robot = constantSpin(5.0);
+  SpinningRobotFilter filter;
+  std::mt19937_64 rng(11);
+  for (int k = 0; k <= 300; ++k) filter.update(k * kFramePeriod, observe(robot, k * kFramePeriod, {}, rng));
+  const double t = 3.0 + 0.05;  // 50 ms ahead, as the aim stage asks
+  for (const auto& a : filter.armorsAt(t)) {
+    EXPECT_TRUE(a.yaw_known);
+    int nearest = 0;
+    for (int i = 1; i < 4; ++i)
+      if ((a.position - robot.armorPosition(i, t)).norm() <
+          (a.position - robot.armorPosition(nearest, t)).norm())
+        nearest = i;
+    EXPECT_LT((a.position - robot.armorPosition(nearest, t)).norm(), 0.03);
+    EXPECT_LT(std::abs(wrap(a.yaw - robot.armorYaw(nearest, t))), 5.0 * kDeg);
+    // Plate velocity = centre velocity + spin x lever arm (~1.25 m/s at 5 rad/s, 0.25 m).
+    const double h = 1e-4;
+    const Eigen::Vector3d v_true =
+        (robot.armorPosition(nearest, t + h) - robot.armorPosition(nearest, t - h)) / (2 * h);
+    EXPECT_LT((a.velocity - v_true).norm(), 0.15);
+  }
+}
+
+TEST(SpinningRobotFilter, IsDeterministic) {
+  const RunStats a = run(constantSpin(5.0), 2.0, 1.0, 99);
+  const RunStats b = run(constantSpin(5.0), 2.0, 1.0, 99);
+  EXPECT_EQ(a.center_rms, b.center_rms);
+  EXPECT_EQ(a.yaw_rate_rel_rms, b.yaw_rate_rel_rms);
+}
+
+TEST(SpinningRobotFilter, ReinitialisesWhenTheTargetJumps) {
+  TruthRobot robot = constantSpin(5.0);
+  SpinningRobotFilter filter;
+  std::mt19937_64 rng(5);
+  int resets = 0;
+  double t = 0.0;
+  for (int k = 0; k < 150; ++k, t += kFramePeriod) filter.update(t, observe(robot, t, {}, rng));
+  robot.start_center += Eigen::Vector3d(1.5, 1.0, 0.0);  // another robot from now on
+  for (int k = 0; k < 150; ++k, t += kFramePeriod) {
+    filter.update(t, observe(robot, t, {}, rng));
+    resets += filter.lastUpdateReset() ? 1 : 0;
+  }
+  EXPECT_EQ(resets, 1);
+  EXPECT_LT((filter.centerAt(t) - robot.meanCenter(t)).norm(), 0.05);
+}
+
+TEST(SpinningRobotFilter, DropsTheEstimateAfterALongGapAndWhenTimeRunsBackwards) {
+  const TruthRobot robot = constantSpin(5.0);
+  SpinningRobotFilter filter;
+  std::mt19937_64 rng(6);
+  EXPECT_FALSE(filter.initialized());
+  EXPECT_TRUE(filter.armorsAt(0.0).empty());
+  filter.update(0.0, observe(robot, 0.0, {}, rng));
+  EXPECT_TRUE(filter.initialized());
+  EXPECT_FALSE(filter.lastUpdateReset());  // the first initialisation is not a reset
+  EXPECT_EQ(filter.armorsAt(0.0).size(), 4u);
+  filter.update(0.2, {});
+  EXPECT_TRUE(filter.initialized());   // within max_gap (0.5 s)
+  filter.update(0.6, {});
+  EXPECT_FALSE(filter.initialized());  // 0.6 s without a plate
+  filter.update(1.0, observe(robot, 1.0, {}, rng));
+  filter.update(0.9, observe(robot, 0.9, {}, rng));
+  EXPECT_TRUE(filter.lastUpdateReset());
+  EXPECT_TRUE(filter.initialized());
+}
+
+TEST(SpinningRobotFilter, RejectsBadParams) {
+  SpinningRobotFilterParams p;
+  p.armor_count = 5;
+  EXPECT_THROW(SpinningRobotFilter{p}, std::invalid_argument);
+  p = {};
+  p.min_radius = 0.5;
+  EXPECT_THROW(SpinningRobotFilter{p}, std::invalid_argument);
+  p = {};
+  p.yaw_measurement_std = 0.0;
+  EXPECT_THROW(SpinningRobotFilter{p}, std::invalid_argument);
+}
+
+}  // namespace
