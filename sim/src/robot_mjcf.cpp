@@ -115,6 +115,8 @@ std::string assets(const Scenario& s) {
 }
 
 std::string header(const Scenario& s) {
+  // Plane grid spacing 5 m and one quad per box face: all lights are directional, so finer
+  // tessellation changes nothing in the image but costs render time.
   // extent 2 m: znear = 0.005 * extent = 1 cm, zfar = 30 * extent = 60 m.
   return fmt::format(R"(<mujoco model="aimloop_{}">
   <compiler angle="radian" autolimits="true"/>
@@ -124,7 +126,7 @@ std::string header(const Scenario& s) {
   <statistic extent="2" center="0 0 0.5"/>
   <visual>
     <global offwidth="{}" offheight="{}"/>
-    <quality shadowsize="0" offsamples="0"/>
+    <quality shadowsize="0" offsamples="0" numquads="1"/>
     <headlight ambient="0.12 0.12 0.12" diffuse="0.3 0.3 0.3" specular="0 0 0"/>
     <map znear="0.005" zfar="30"/>
   </visual>
@@ -135,7 +137,7 @@ std::string header(const Scenario& s) {
 std::string arena() {
   return fmt::format(R"(    <light name="sun" directional="true" castshadow="false" pos="0 0 6" dir="0.3 0.2 -1"
            diffuse="0.35 0.35 0.35" specular="0 0 0"/>
-    <geom name="floor" type="plane" size="15 15 0.1" material="floor" group="{}" {}/>
+    <geom name="floor" type="plane" size="15 15 5" material="floor" group="{}" {}/>
 )",
                      mjcf::kArenaGroup, kNoContact);
 }
@@ -192,7 +194,7 @@ std::string enemy(const EnemySpec& e) {
   // Body box stays inside the plates (their backs and pitched tops lean inwards ~3 cm).
   const double half = std::max(0.03, inner - 0.05);
   const double body_bottom = std::max(0.03, e.armor_height - 0.09);
-  const double body_top = top + 0.02;
+  const double body_top = std::max(top + 0.02, body_bottom + 0.05);
   std::string out = fmt::format(R"(    <body name="{}" mocap="true" pos="{}">
       <geom name="enemy_chassis" type="box" size="{}" pos="{}" material="enemy_body" group="{}" {}/>
       <geom name="enemy_turret" type="box" size="0.08 0.06 0.05" pos="{}" material="enemy_body" group="{}" {}/>
