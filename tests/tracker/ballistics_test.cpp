@@ -1,13 +1,13 @@
 #include "tracker/ballistics.hpp"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <stdexcept>
-
-#include <Eigen/Geometry>
-#include <gtest/gtest.h>
 
 namespace {
 
@@ -17,16 +17,16 @@ using tracker::BallisticStatus;
 
 struct Approach {
   double distance = std::numeric_limits<double>::infinity();  // m, closest approach
-  double time = 0.0;                                           // s, when it happens
+  double time = 0.0;                                          // s, when it happens
 };
 
 // Independent check: a 3D explicit RK4 of a = g - k|v|v with a 50x finer step than the
 // solver's, written here from scratch, and the closest approach of its polyline to the target.
 Approach flyIndependently(const BallisticsParams& p, double yaw, double pitch,
                           const Eigen::Vector3d& target) {
-  const Eigen::Matrix3d c_bn =
-      (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitY())).toRotationMatrix();
+  const Eigen::Matrix3d c_bn = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitY()))
+                                   .toRotationMatrix();
   Eigen::Vector3d pos = c_bn * p.muzzle_offset_b;
   Eigen::Vector3d vel = p.muzzle_speed * (c_bn * Eigen::Vector3d::UnitX());
   auto acc = [&](const Eigen::Vector3d& v) -> Eigen::Vector3d {
@@ -120,10 +120,10 @@ TEST(Ballistics, PropagateMatchesTheSolution) {
 
 TEST(Ballistics, UnreachableTargetsAreReported) {
   const Ballistics b;
-  EXPECT_EQ(b.solve({30.0, 0.0, 0.0}).status, BallisticStatus::OutOfRange);   // > max_range
-  EXPECT_EQ(b.solve({2.0, 0.0, 10.0}).status, BallisticStatus::TooSteep);     // above max pitch
-  EXPECT_EQ(b.solve({1.0, 0.0, -5.0}).status, BallisticStatus::TooSteep);     // below min pitch
-  EXPECT_EQ(b.solve({0.15, 0.0, 3.0}).status, BallisticStatus::TooSteep);     // straight up
+  EXPECT_EQ(b.solve({30.0, 0.0, 0.0}).status, BallisticStatus::OutOfRange);  // > max_range
+  EXPECT_EQ(b.solve({2.0, 0.0, 10.0}).status, BallisticStatus::TooSteep);    // above max pitch
+  EXPECT_EQ(b.solve({1.0, 0.0, -5.0}).status, BallisticStatus::TooSteep);    // below min pitch
+  EXPECT_EQ(b.solve({0.15, 0.0, 3.0}).status, BallisticStatus::TooSteep);    // straight up
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(b.solve({nan, 0.0, 0.0}).status, BallisticStatus::InvalidTarget);
 

@@ -1,13 +1,13 @@
 #include "tracker/spinning_robot_filter.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <functional>
 #include <iostream>
 #include <random>
 #include <stdexcept>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace {
 
@@ -27,12 +27,13 @@ struct TruthRobot {
   Eigen::Vector3d start_center{4.0, -1.0, 0.10};  // m, z of armors 0 and 2
   Eigen::Vector3d velocity{0.0, 1.0, 0.0};        // m/s
   double r1 = 0.25, r2 = 0.20, dz = 0.05;         // m
-  double swing_speed = 0.0;  // m/s: extra dodging velocity swing_speed * cos(pi t) along y
-  std::function<double(double)> yaw;              // rad, armor 0's heading at t
-  std::function<double(double)> yaw_rate;         // rad/s
+  double swing_speed = 0.0;           // m/s: extra dodging velocity swing_speed * cos(pi t) along y
+  std::function<double(double)> yaw;  // rad, armor 0's heading at t
+  std::function<double(double)> yaw_rate;  // rad/s
 
   Eigen::Vector3d center(double t) const {
-    return start_center + velocity * t + Eigen::Vector3d(0, swing_speed * std::sin(kPi * t) / kPi, 0);
+    return start_center + velocity * t +
+           Eigen::Vector3d(0, swing_speed * std::sin(kPi * t) / kPi, 0);
   }
   Eigen::Vector3d meanCenter(double t) const {
     return center(t) + Eigen::Vector3d(0, 0, armor_count == 4 ? 0.5 * dz : 0.0);
@@ -85,12 +86,12 @@ std::vector<ArmorMeasurement> observe(const TruthRobot& robot, double t, const P
 }
 
 struct RunStats {
-  double center_rms = 0.0;          // m, over the evaluation window
-  double yaw_rate_rel_rms = 0.0;    // relative
-  double armor_rms = 0.0;           // m, predicted plate positions vs truth
-  double radius_error_max = 0.0;    // m, |r_est - r_true| for both pairs at the end
-  double dz_error = 0.0;            // m, at the end
-  int resets = 0;                   // re-initialisations after the first
+  double center_rms = 0.0;        // m, over the evaluation window
+  double yaw_rate_rel_rms = 0.0;  // relative
+  double armor_rms = 0.0;         // m, predicted plate positions vs truth
+  double radius_error_max = 0.0;  // m, |r_est - r_true| for both pairs at the end
+  double dz_error = 0.0;          // m, at the end
+  int resets = 0;                 // re-initialisations after the first
   bool finite = true;
 };
 
@@ -146,8 +147,8 @@ RunStats run(const TruthRobot& robot, double duration, double window, uint64_t s
 void print(const char* what, const RunStats& s) {
   std::cout << what << ": centre RMS " << s.center_rms * 100 << " cm, yaw-rate RMS "
             << s.yaw_rate_rel_rms * 100 << " %, plate RMS " << s.armor_rms * 100
-            << " cm, radius err " << s.radius_error_max * 100 << " cm, dz err "
-            << s.dz_error * 100 << " cm, resets " << s.resets << "\n";
+            << " cm, radius err " << s.radius_error_max * 100 << " cm, dz err " << s.dz_error * 100
+            << " cm, resets " << s.resets << "\n";
 }
 
 class SpinRate : public ::testing::TestWithParam<double> {};
@@ -220,7 +221,8 @@ TEST(SpinningRobotFilter, ArmorPredictionCarriesVelocityAndFacing) {
   const TruthRobot robot = constantSpin(5.0);
   SpinningRobotFilter filter;
   std::mt19937_64 rng(11);
-  for (int k = 0; k <= 300; ++k) filter.update(k * kFramePeriod, observe(robot, k * kFramePeriod, {}, rng));
+  for (int k = 0; k <= 300; ++k)
+    filter.update(k * kFramePeriod, observe(robot, k * kFramePeriod, {}, rng));
   const double t = 3.0 + 0.05;  // 50 ms ahead, as the aim stage asks
   for (const auto& a : filter.armorsAt(t)) {
     EXPECT_TRUE(a.yaw_known);
@@ -273,7 +275,7 @@ TEST(SpinningRobotFilter, DropsTheEstimateAfterALongGapAndWhenTimeRunsBackwards)
   EXPECT_FALSE(filter.lastUpdateReset());  // the first initialisation is not a reset
   EXPECT_EQ(filter.armorsAt(0.0).size(), 4u);
   filter.update(0.2, {});
-  EXPECT_TRUE(filter.initialized());   // within max_gap (0.5 s)
+  EXPECT_TRUE(filter.initialized());  // within max_gap (0.5 s)
   filter.update(0.6, {});
   EXPECT_FALSE(filter.initialized());  // 0.6 s without a plate
   filter.update(1.0, observe(robot, 1.0, {}, rng));

@@ -1,10 +1,10 @@
 #include "tracker/track_state_machine.hpp"
 
+#include <gtest/gtest.h>
+
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace {
 
@@ -16,13 +16,20 @@ constexpr double kFramePeriod = 0.01;  // s, 100 Hz
 
 // Feeds a script of '1' (seen) / '0' (missed) frames at 100 Hz and returns the states
 // as a string of letters: L lost, D detecting, T tracking, t temporarily lost.
+// Spaces only group frames for reading; they are copied to the output.
 std::string run(TrackStateMachine& sm, const std::string& script, double t0 = 0.0) {
   std::string out;
   double t = t0;
   for (char c : script) {
+    if (c == ' ') {
+      out += ' ';
+      continue;
+    }
     const TrackState s = sm.update(c == '1', t);
-    out += s == TrackState::Lost ? 'L' : s == TrackState::Detecting ? 'D'
-         : s == TrackState::Tracking ? 'T' : 't';
+    out += s == TrackState::Lost        ? 'L'
+           : s == TrackState::Detecting ? 'D'
+           : s == TrackState::Tracking  ? 'T'
+                                        : 't';
     t += kFramePeriod;
   }
   return out;
@@ -46,7 +53,7 @@ TEST(TrackStateMachine, AMissWhileDetectingDropsTheCandidate) {
 
 TEST(TrackStateMachine, TrackingSurvivesShortGapsAndRecovers) {
   TrackStateMachine sm;
-  EXPECT_EQ(run(sm, "111" "00000" "1" "0" "1"), "DDT" "ttttt" "T" "t" "T");
+  EXPECT_EQ(run(sm, "111 00000 1 0 1"), "DDT ttttt T t T");
   EXPECT_EQ(sm.consecutiveMisses(), 0);
 }
 
@@ -55,7 +62,7 @@ TEST(TrackStateMachine, TempLostBecomesLostAfterTheTimeout) {
   p.lost_timeout = 0.045;      // s: the 5th missed frame is 0.05 s after the last detection
   p.max_missed_frames = 1000;  // time decides here
   TrackStateMachine sm(p);
-  EXPECT_EQ(run(sm, "111" "000000" "1"), "DDT" "ttttLL" "D");
+  EXPECT_EQ(run(sm, "111 000000 1"), "DDT ttttLL D");
 }
 
 TEST(TrackStateMachine, TempLostBecomesLostAfterMissedFrameCount) {
@@ -63,7 +70,7 @@ TEST(TrackStateMachine, TempLostBecomesLostAfterMissedFrameCount) {
   p.lost_timeout = 100.0;  // frames decide here
   p.max_missed_frames = 3;
   TrackStateMachine sm(p);
-  EXPECT_EQ(run(sm, "111" "0001" "111"), "DDT" "ttLD" "DTT");
+  EXPECT_EQ(run(sm, "111 0001 111"), "DDT ttLD DTT");
 }
 
 TEST(TrackStateMachine, ThresholdOfOneTracksImmediately) {

@@ -1,11 +1,10 @@
 #include "tracker/ballistics.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/Geometry>
 
 namespace tracker {
 namespace {
@@ -45,11 +44,16 @@ void require(bool ok, const std::string& what) {
 
 const char* toString(BallisticStatus s) {
   switch (s) {
-    case BallisticStatus::Ok: return "ok";
-    case BallisticStatus::InvalidTarget: return "invalid_target";
-    case BallisticStatus::OutOfRange: return "out_of_range";
-    case BallisticStatus::TooSteep: return "too_steep";
-    case BallisticStatus::NotConverged: return "not_converged";
+    case BallisticStatus::Ok:
+      return "ok";
+    case BallisticStatus::InvalidTarget:
+      return "invalid_target";
+    case BallisticStatus::OutOfRange:
+      return "out_of_range";
+    case BallisticStatus::TooSteep:
+      return "too_steep";
+    case BallisticStatus::NotConverged:
+      return "not_converged";
   }
   return "?";
 }
@@ -123,7 +127,13 @@ Ballistics::RangeCrossing Ballistics::crossRange(double pitch, double range) con
         at = planarRk4(x, tau, k, g);
         const double s = at[0] - range;
         if (std::abs(s) < 1e-12) break;
-        if (s < 0.0) { tau_lo = tau; s_lo = s; } else { tau_hi = tau; s_hi = s; }
+        if (s < 0.0) {
+          tau_lo = tau;
+          s_lo = s;
+        } else {
+          tau_hi = tau;
+          s_hi = s;
+        }
       }
       return {true, at[1], t + tau};
     }
@@ -157,7 +167,9 @@ bool Ballistics::secantSearch(double range, double height, double pitch_guess,
     if (f1 == f0) return false;
     const double p2 = p1 - f1 * (p1 - p0) / (f1 - f0);
     if (!(p2 > params_.min_pitch - slack && p2 < params_.max_pitch + slack)) return false;
-    p0 = p1; f0 = f1; p1 = p2;
+    p0 = p1;
+    f0 = f1;
+    p1 = p2;
   }
   return false;
 }
@@ -186,11 +198,14 @@ BallisticStatus Ballistics::bracketSearch(double range, double height, PitchSolu
       return BallisticStatus::Ok;
     }
     if (f < 0.0) {
-      lo = p; f_lo = f; lo_usable = c.reached;
+      lo = p;
+      f_lo = f;
+      lo_usable = c.reached;
       if (side == -1) f_hi *= 0.5;
       side = -1;
     } else {
-      hi = p; f_hi = f;
+      hi = p;
+      f_hi = f;
       if (side == 1 && lo_usable) f_lo *= 0.5;
       side = 1;
     }
@@ -227,16 +242,24 @@ BallisticSolution Ballistics::solve(const Eigen::Vector3d& target_n,
     // because the muzzle itself moves with yaw and pitch.
     const Eigen::Vector3d d = target_n - muzzlePosition(yaw, pitch);
     const double range = std::hypot(d.x(), d.y());
-    if (range < kMinHorizontalRange) { sol.status = BallisticStatus::InvalidTarget; return sol; }
-    if (range > params_.max_range) { sol.status = BallisticStatus::OutOfRange; return sol; }
+    if (range < kMinHorizontalRange) {
+      sol.status = BallisticStatus::InvalidTarget;
+      return sol;
+    }
+    if (range > params_.max_range) {
+      sol.status = BallisticStatus::OutOfRange;
+      return sol;
+    }
     const double new_yaw = std::atan2(d.y(), d.x());
     PitchSolution ps;
     sol.status = solvePitch(range, d.z(), pitch, ps);
     if (!sol.ok()) return sol;
     // Settled once the muzzle used for this pass moves less than a tenth of the tolerance.
-    const double angle_change = std::max(std::abs(wrapToPi(new_yaw - yaw)), std::abs(ps.pitch - pitch));
-    const bool settled = angle_change < kAngleConvergence ||
-                         angle_change * params_.muzzle_offset_b.norm() < 0.1 * params_.height_tolerance;
+    const double angle_change =
+        std::max(std::abs(wrapToPi(new_yaw - yaw)), std::abs(ps.pitch - pitch));
+    const bool settled =
+        angle_change < kAngleConvergence ||
+        angle_change * params_.muzzle_offset_b.norm() < 0.1 * params_.height_tolerance;
     yaw = new_yaw;
     pitch = ps.pitch;
     sol.flight_time = ps.flight_time;

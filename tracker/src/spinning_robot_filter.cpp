@@ -1,12 +1,11 @@
 #include "tracker/spinning_robot_filter.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/Cholesky>
 
 namespace tracker {
 namespace {
@@ -52,7 +51,8 @@ SpinningRobotFilter::SpinningRobotFilter(const SpinningRobotFilterParams& p) : p
   require(p.max_dz >= 0.0 && p.max_yaw_rate > 0.0, "max_dz must be >= 0, max_yaw_rate > 0");
   require(p.accel_noise_xy > 0.0 && p.accel_noise_z > 0.0 && p.yaw_accel_noise > 0.0,
           "acceleration noises must be > 0");
-  require(p.yaw_accel_noise_max >= p.yaw_accel_noise, "need yaw_accel_noise_max >= yaw_accel_noise");
+  require(p.yaw_accel_noise_max >= p.yaw_accel_noise,
+          "need yaw_accel_noise_max >= yaw_accel_noise");
   require(p.nis_smoothing > 0.0 && p.nis_smoothing <= 1.0, "nis_smoothing must be in (0, 1]");
   require(p.nis_ratio_calm > 0.0 && p.nis_ratio_calm < p.nis_ratio_full,
           "need 0 < nis_ratio_calm < nis_ratio_full");
@@ -104,7 +104,10 @@ void SpinningRobotFilter::update(double t, const std::vector<ArmorMeasurement>& 
   // A clock going backwards or a long silence leaves nothing worth keeping.
   if (t < t_ || t - last_fused_t_ > params_.max_gap) {
     if (plates.empty()) {
-      if (t < t_) reinitialize(); else reset();
+      if (t < t_)
+        reinitialize();
+      else
+        reset();
     } else {
       reinitialize();
     }
@@ -152,17 +155,24 @@ void SpinningRobotFilter::initialize(double t, const std::vector<ArmorMeasuremen
   U(3, 3) = params_.yaw_measurement_std * params_.yaw_measurement_std;
   U(4, 4) = U(5, 5) = params_.initial_radius_std * params_.initial_radius_std;
   U(6, 6) = params_.initial_dz_std * params_.initial_dz_std;
-  for (int i = 7; i < 10; ++i) U(i, i) = params_.initial_velocity_std * params_.initial_velocity_std;
+  for (int i = 7; i < 10; ++i)
+    U(i, i) = params_.initial_velocity_std * params_.initial_velocity_std;
   U(10, 10) = params_.initial_yaw_rate_std * params_.initial_yaw_rate_std;
   Eigen::Matrix<double, kStateSize, kInputs> J = Eigen::Matrix<double, kStateSize, kInputs>::Zero();
-  J(CX, 0) = 1.0; J(CX, 3) = r * s;  J(CX, 4) = -c;
-  J(CY, 1) = 1.0; J(CY, 3) = -r * c; J(CY, 4) = -s;
+  J(CX, 0) = 1.0;
+  J(CX, 3) = r * s;
+  J(CX, 4) = -c;
+  J(CY, 1) = 1.0;
+  J(CY, 3) = -r * c;
+  J(CY, 4) = -s;
   J(CZ, 2) = 1.0;
   J(YAW, 3) = 1.0;
   J(R1, 4) = 1.0;
   J(R2, 5) = 1.0;
   J(DZ, 6) = 1.0;
-  J(VX, 7) = 1.0; J(VY, 8) = 1.0; J(VZ, 9) = 1.0;
+  J(VX, 7) = 1.0;
+  J(VY, 8) = 1.0;
+  J(VZ, 9) = 1.0;
   J(YAW_RATE, 10) = 1.0;
   P_ = J * U * J.transpose();
 
@@ -220,8 +230,12 @@ SpinningRobotFilter::Innovation SpinningRobotFilter::innovation(const ArmorMeasu
   inn.residual << m.position.x() - (x_[CX] + r * c), m.position.y() - (x_[CY] + r * s),
       m.position.z() - (x_[CZ] + heightOffsetOf(x_, armor_id)), wrapToPi(m.yaw - a);
   inn.H.setZero();
-  inn.H(0, CX) = 1.0; inn.H(0, YAW) = -r * s; inn.H(0, radius_slot) = c;
-  inn.H(1, CY) = 1.0; inn.H(1, YAW) = r * c;  inn.H(1, radius_slot) = s;
+  inn.H(0, CX) = 1.0;
+  inn.H(0, YAW) = -r * s;
+  inn.H(0, radius_slot) = c;
+  inn.H(1, CY) = 1.0;
+  inn.H(1, YAW) = r * c;
+  inn.H(1, radius_slot) = s;
   inn.H(2, CZ) = 1.0;
   if (odd_pair) inn.H(2, DZ) = 1.0;
   inn.H(3, YAW) = 1.0;
@@ -237,8 +251,7 @@ SpinningRobotFilter::Innovation SpinningRobotFilter::innovation(const ArmorMeasu
   return inn;
 }
 
-std::vector<int> SpinningRobotFilter::associate(
-    const std::vector<ArmorMeasurement>& plates) const {
+std::vector<int> SpinningRobotFilter::associate(const std::vector<ArmorMeasurement>& plates) const {
   // Greedy assignment on the Mahalanobis distance: each plate to a distinct armor.
   const int n = params_.armor_count;
   const int count = static_cast<int>(plates.size());

@@ -40,8 +40,8 @@ void TrackStateMachine::onSeen(double t) {
       detections_ = 1;
       [[fallthrough]];
     case TrackState::Detecting:
-      state_ = detections_ >= params_.detections_to_track ? TrackState::Tracking
-                                                          : TrackState::Detecting;
+      state_ =
+          detections_ >= params_.detections_to_track ? TrackState::Tracking : TrackState::Detecting;
       break;
     case TrackState::Tracking:
     case TrackState::TempLost:

@@ -15,45 +15,44 @@
 // yaw state is continuous across plate switches because the armor index absorbs 2*pi/N.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "tracker/target_model.hpp"
 
 namespace tracker {
 
 struct SpinningRobotFilterParams {
-  int armor_count = 4;             // 4 (infantry, hero), 2 (balance), 3 (outpost)
-  double initial_radius = 0.25;    // m, prior for r1 and r2
-  double min_radius = 0.15;        // m, radii are kept within [min_radius, max_radius]
-  double max_radius = 0.40;        // m
-  double max_dz = 0.15;            // m, |dz| bound
-  double max_yaw_rate = 40.0;      // rad/s, |yaw_rate| bound
-  double accel_noise_xy = 3.0;     // m/s^2, std of the centre's horizontal acceleration (dodging)
-  double accel_noise_z = 0.5;      // m/s^2
+  int armor_count = 4;           // 4 (infantry, hero), 2 (balance), 3 (outpost)
+  double initial_radius = 0.25;  // m, prior for r1 and r2
+  double min_radius = 0.15;      // m, radii are kept within [min_radius, max_radius]
+  double max_radius = 0.40;      // m
+  double max_dz = 0.15;          // m, |dz| bound
+  double max_yaw_rate = 40.0;    // rad/s, |yaw_rate| bound
+  double accel_noise_xy = 3.0;   // m/s^2, std of the centre's horizontal acceleration (dodging)
+  double accel_noise_z = 0.5;    // m/s^2
   // Spin angular acceleration noise (rad/s^2) adapts between these two: the low value keeps a
   // steady spin's rate estimate quiet, the high one follows variable-speed spin and reversals.
   // The blend follows the recent normalised innovation (NIS / 4, an EWMA over plates).
-  double yaw_accel_noise = 2.0;      // rad/s^2, while the NIS ratio <= nis_ratio_calm
-  double yaw_accel_noise_max = 30.0; // rad/s^2, once the NIS ratio reaches nis_ratio_full
-  double nis_smoothing = 0.1;        // EWMA weight of each plate's NIS
+  double yaw_accel_noise = 2.0;       // rad/s^2, while the NIS ratio <= nis_ratio_calm
+  double yaw_accel_noise_max = 30.0;  // rad/s^2, once the NIS ratio reaches nis_ratio_full
+  double nis_smoothing = 0.1;         // EWMA weight of each plate's NIS
   double nis_ratio_calm = 1.5;
   double nis_ratio_full = 2.5;
-  double radius_noise = 1e-3;      // m/sqrt(s), random walk of r1, r2 (nearly constant)
-  double dz_noise = 1e-3;          // m/sqrt(s)
-  double yaw_measurement_std = 0.15;  // rad, PnP plate yaw is noisy
-  double initial_velocity_std = 2.0;  // m/s
-  double initial_yaw_rate_std = 10.0; // rad/s
-  double initial_radius_std = 0.08;   // m
-  double initial_dz_std = 0.05;       // m
-  double gate_chi2 = 18.47;       // 4 dof, 99.9 %: plates beyond it are not fused
+  double radius_noise = 1e-3;          // m/sqrt(s), random walk of r1, r2 (nearly constant)
+  double dz_noise = 1e-3;              // m/sqrt(s)
+  double yaw_measurement_std = 0.15;   // rad, PnP plate yaw is noisy
+  double initial_velocity_std = 2.0;   // m/s
+  double initial_yaw_rate_std = 10.0;  // rad/s
+  double initial_radius_std = 0.08;    // m
+  double initial_dz_std = 0.05;        // m
+  double gate_chi2 = 18.47;            // 4 dof, 99.9 %: plates beyond it are not fused
   // Frames in a row with no plate inside the gate: after spin_reopen_frames the yaw and spin
   // uncertainty is widened (a sudden spin change), after max_inconsistent_frames re-init.
   int spin_reopen_frames = 2;
   int max_inconsistent_frames = 5;
-  double max_gap = 0.5;           // s without a fused plate -> the estimate is dropped
+  double max_gap = 0.5;  // s without a fused plate -> the estimate is dropped
 };
 
 // The filter's state in named fields (see the header comment for the model).
@@ -61,8 +60,8 @@ struct SpinningRobotState {
   double t = 0.0;                                      // s, time of the state
   Eigen::Vector3d center = Eigen::Vector3d::Zero();    // m: (cx, cy, cz), cz of armors 0, 2
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s
-  double yaw = 0.0;        // rad, armor 0's outward normal, wrapped to (-pi, pi]
-  double yaw_rate = 0.0;   // rad/s
+  double yaw = 0.0;           // rad, armor 0's outward normal, wrapped to (-pi, pi]
+  double yaw_rate = 0.0;      // rad/s
   double r1 = 0.0, r2 = 0.0;  // m
   double dz = 0.0;            // m
 };
@@ -98,11 +97,11 @@ class SpinningRobotFilter : public TargetEstimator {
 
  private:
   struct Innovation {
-    Eigen::Vector4d residual;                   // position (3) and wrapped yaw
-    Eigen::Matrix<double, 4, kStateSize> H;     // measurement Jacobian
-    Eigen::Matrix4d R;                          // measurement covariance
-    Eigen::Matrix4d S;                          // innovation covariance
-    double nis = 0.0;                           // residual' S^-1 residual
+    Eigen::Vector4d residual;                // position (3) and wrapped yaw
+    Eigen::Matrix<double, 4, kStateSize> H;  // measurement Jacobian
+    Eigen::Matrix4d R;                       // measurement covariance
+    Eigen::Matrix4d S;                       // innovation covariance
+    double nis = 0.0;                        // residual' S^-1 residual
   };
 
   void initialize(double t, const std::vector<ArmorMeasurement>& measurements);
@@ -120,10 +119,10 @@ class SpinningRobotFilter : public TargetEstimator {
   SpinningRobotFilterParams params_;
   bool initialized_ = false;
   bool last_update_reset_ = false;
-  double t_ = 0.0;                // s, time of x_
-  double last_fused_t_ = 0.0;     // s, last time a plate was fused
+  double t_ = 0.0;             // s, time of x_
+  double last_fused_t_ = 0.0;  // s, last time a plate was fused
   int inconsistent_frames_ = 0;
-  double nis_ratio_ = 1.0;        // EWMA of NIS / 4: about 1 while the model fits
+  double nis_ratio_ = 1.0;  // EWMA of NIS / 4: about 1 while the model fits
   StateVector x_ = StateVector::Zero();
   StateMatrix P_ = StateMatrix::Identity();
   ArmorType armor_type_ = ArmorType::Small;
