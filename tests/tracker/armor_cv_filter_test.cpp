@@ -2,12 +2,12 @@
 // chi-square target-switch reset.
 #include "tracker/armor_cv_filter.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "tracker/camera_extrinsics.hpp"
 #include "tracker/measurement_noise.hpp"
@@ -27,7 +27,8 @@ constexpr double kZ975 = 1.959964;  // two-sided 95 %
 
 // The camera sits at the n origin, the gimbal yawed and pitched a little, camera offset in b.
 struct Sensor {
-  CameraExtrinsics extrinsics{cameraExtrinsicsFromDegrees(0.3, -0.5, 0.4, Eigen::Vector3d(0.1, 0.0, 0.05))};
+  CameraExtrinsics extrinsics{
+      cameraExtrinsicsFromDegrees(0.3, -0.5, 0.4, Eigen::Vector3d(0.1, 0.0, 0.05))};
   Eigen::Quaterniond q_nb{Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()) *
                           Eigen::AngleAxisd(-0.05, Eigen::Vector3d::UnitY())};
   MeasurementNoiseParams noise;
@@ -50,7 +51,8 @@ Eigen::Vector3d positionOf(const Vector6d& x) { return Eigen::Vector3d(x(0), x(2
 // Truth follows the filter's own process model: x+ = F x + Gamma w, w ~ N(0, diag(sigma^2)).
 class ConstantVelocityTruth {
  public:
-  ConstantVelocityTruth(const ArmorCvFilterParams& params, std::mt19937_64& rng) : params_(params), rng_(rng) {
+  ConstantVelocityTruth(const ArmorCvFilterParams& params, std::mt19937_64& rng)
+      : params_(params), rng_(rng) {
     std::normal_distribution<double> velocity(0.0, params.initial_velocity_std);
     x_ << 6.0, velocity(rng_), 1.0, velocity(rng_), 0.3, velocity(rng_);
   }
@@ -182,11 +184,13 @@ TEST(ArmorCvFilterTest, JumpToAnotherArmorResetsToTheMeasurement) {
     filter.update(t, {sensor.measure(t, Eigen::Vector3d(6.0, 1.0, 0.3) + velocity * t, rng)});
     ASSERT_FALSE(filter.lastUpdateReset()) << "frame " << k;
   }
-  EXPECT_LT((Eigen::Vector3d(filter.state()(1), filter.state()(3), filter.state()(5)) - velocity).norm(), 0.3);
+  EXPECT_LT(
+      (Eigen::Vector3d(filter.state()(1), filter.state()(3), filter.state()(5)) - velocity).norm(),
+      0.3);
   // The detector now reports the neighbouring armor, 0.3 m to the side.
   const double t = 1.0;
-  const ArmorMeasurement jumped =
-      sensor.measure(t, Eigen::Vector3d(6.0, 1.0, 0.3) + velocity * t + Eigen::Vector3d(0.0, 0.3, 0.0), rng);
+  const ArmorMeasurement jumped = sensor.measure(
+      t, Eigen::Vector3d(6.0, 1.0, 0.3) + velocity * t + Eigen::Vector3d(0.0, 0.3, 0.0), rng);
   filter.update(t, {jumped});
   EXPECT_TRUE(filter.lastUpdateReset());
   EXPECT_GT(filter.lastChiSquare(), params.switch_chi2);

@@ -1,11 +1,11 @@
 // Attitude EKF against analytic attitude trajectories with a BMI088-like noise model.
 #include "tracker/attitude_ekf.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <functional>
 #include <random>
-
-#include <gtest/gtest.h>
 
 namespace tracker {
 namespace {
@@ -15,7 +15,8 @@ constexpr double kDeg = kPi / 180.0;
 constexpr double kGravity = 9.81;
 constexpr int64_t kImuPeriodNs = 1'000'000;  // 1 kHz
 #ifndef SEEDS
-#define SEEDS {1u, 2u, 3u}
+#define SEEDS \
+  { 1u, 2u, 3u }
 #endif
 
 using AttitudeFn = std::function<Eigen::Quaterniond(double)>;
@@ -126,17 +127,18 @@ TEST(AttitudeEkfTest, FirstSampleSetsRollPitchAndZeroYaw) {
 }
 
 TEST(AttitudeEkfTest, StaticTiltConvergesAndFindsHorizontalBias) {
- for (uint64_t seed : SEEDS) {
-  AttitudeEkf ekf;
-  SyntheticImu imu([](double) { return zyx(0.3, 0.2, -0.15); }, noLinearAccel, seed + 10);
-  const RunStats stats = run(ekf, imu, 0, 20'000, 1'000);
-  EXPECT_LT(stats.max_tilt_error, 0.5 * kDeg);
-  // At rest only the bias components perpendicular to gravity are observable.
-  const Eigen::Vector3d up_b = imu.attitude(20'000).conjugate() * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d bias_error = ekf.gyroBias() - imu.bias();
-  const Eigen::Vector3d horizontal_error = bias_error - bias_error.dot(up_b) * up_b;
-  EXPECT_LT(horizontal_error.norm(), 0.1 * kDeg) << "seed " << seed << " bias error " << bias_error.transpose();
- }
+  for (uint64_t seed : SEEDS) {
+    AttitudeEkf ekf;
+    SyntheticImu imu([](double) { return zyx(0.3, 0.2, -0.15); }, noLinearAccel, seed + 10);
+    const RunStats stats = run(ekf, imu, 0, 20'000, 1'000);
+    EXPECT_LT(stats.max_tilt_error, 0.5 * kDeg);
+    // At rest only the bias components perpendicular to gravity are observable.
+    const Eigen::Vector3d up_b = imu.attitude(20'000).conjugate() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d bias_error = ekf.gyroBias() - imu.bias();
+    const Eigen::Vector3d horizontal_error = bias_error - bias_error.dot(up_b) * up_b;
+    EXPECT_LT(horizontal_error.norm(), 0.1 * kDeg)
+        << "seed " << seed << " bias error " << bias_error.transpose();
+  }
 }
 
 TEST(AttitudeEkfTest, SwingingGimbalKeepsTiltAndConvergesBias) {
@@ -161,15 +163,15 @@ TEST(AttitudeEkfTest, SwingingGimbalKeepsTiltAndConvergesBias) {
 }
 
 TEST(AttitudeEkfTest, TenRadPerSecondSpinAboutTiltedAxis) {
- for (uint64_t seed : SEEDS) {
-  AttitudeEkf ekf;
-  SyntheticImu imu(tiltedSpin, noLinearAccel, seed + 6);
-  const RunStats stats = run(ekf, imu, 0, 40'000, 2'000);
-  EXPECT_LT(stats.max_tilt_error, 0.5 * kDeg);
-  const Eigen::Vector3d bias_error = ekf.gyroBias() - imu.bias();
-  EXPECT_LT(bias_error.cwiseAbs().maxCoeff(), 0.1 * kDeg)
-      << "seed " << seed << " bias error " << bias_error.transpose() / kDeg << " deg/s";
- }
+  for (uint64_t seed : SEEDS) {
+    AttitudeEkf ekf;
+    SyntheticImu imu(tiltedSpin, noLinearAccel, seed + 6);
+    const RunStats stats = run(ekf, imu, 0, 40'000, 2'000);
+    EXPECT_LT(stats.max_tilt_error, 0.5 * kDeg);
+    const Eigen::Vector3d bias_error = ekf.gyroBias() - imu.bias();
+    EXPECT_LT(bias_error.cwiseAbs().maxCoeff(), 0.1 * kDeg)
+        << "seed " << seed << " bias error " << bias_error.transpose() / kDeg << " deg/s";
+  }
 }
 
 // 8 m/s^2 horizontal + 3 m/s^2 vertical for 0.5 s after 10 s of convergence.
@@ -177,7 +179,9 @@ Eigen::Vector3d accelerationBurst(double t) {
   return (t >= 10.0 && t < 10.5) ? Eigen::Vector3d(8.0, 0.0, 3.0) : Eigen::Vector3d::Zero();
 }
 
-Eigen::Quaterniond slowSwing(double t) { return zyx(0.5 * std::sin(t), 0.1 * std::sin(0.7 * t), 0.05); }
+Eigen::Quaterniond slowSwing(double t) {
+  return zyx(0.5 * std::sin(t), 0.1 * std::sin(0.7 * t), 0.05);
+}
 
 TEST(AttitudeEkfTest, GateRejectsLinearAccelerationBurst) {
   AttitudeEkf ekf;

@@ -1,11 +1,12 @@
 // Camera extrinsics and the c -> b -> n chain; measurement-noise propagation (eq. 16-21).
 #include "tracker/camera_extrinsics.hpp"
-#include "tracker/measurement_noise.hpp"
+
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include <gtest/gtest.h>
+#include "tracker/measurement_noise.hpp"
 
 namespace tracker {
 namespace {
@@ -15,15 +16,18 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 TEST(CameraExtrinsicsTest, NominalPermutationMapsCameraAxesToBody) {
   const CameraExtrinsics extrinsics;  // no mounting error, no translation
   EXPECT_TRUE(extrinsics.cameraToBody(Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitX()));
-  EXPECT_TRUE(extrinsics.cameraToBody(Eigen::Vector3d::UnitX()).isApprox(-Eigen::Vector3d::UnitY()));
-  EXPECT_TRUE(extrinsics.cameraToBody(Eigen::Vector3d::UnitY()).isApprox(-Eigen::Vector3d::UnitZ()));
+  EXPECT_TRUE(
+      extrinsics.cameraToBody(Eigen::Vector3d::UnitX()).isApprox(-Eigen::Vector3d::UnitY()));
+  EXPECT_TRUE(
+      extrinsics.cameraToBody(Eigen::Vector3d::UnitY()).isApprox(-Eigen::Vector3d::UnitZ()));
   EXPECT_NEAR(extrinsics.C_cb().determinant(), 1.0, 1e-15);  // a rotation, not a reflection
 }
 
 TEST(CameraExtrinsicsTest, MountRotationIsZxyInCameraAxes) {
   // A pure pan of +2 deg about the camera's y (image-down) axis turns the optical axis
   // towards image-right (+x_c), i.e. towards -y_b.
-  const CameraExtrinsics extrinsics(cameraExtrinsicsFromDegrees(0.0, 0.0, 2.0, Eigen::Vector3d::Zero()));
+  const CameraExtrinsics extrinsics(
+      cameraExtrinsicsFromDegrees(0.0, 0.0, 2.0, Eigen::Vector3d::Zero()));
   const Eigen::Vector3d axis_b = extrinsics.cameraToBody(Eigen::Vector3d::UnitZ());
   EXPECT_NEAR(axis_b.x(), std::cos(2.0 * kDeg), 1e-12);
   EXPECT_NEAR(axis_b.y(), -std::sin(2.0 * kDeg), 1e-12);
@@ -48,13 +52,15 @@ TEST(CameraExtrinsicsTest, KnownPointRoundTrips) {
 }
 
 TEST(CameraExtrinsicsTest, CameraToNavUsesTheAttitudeAtCaptureTime) {
-  const CameraExtrinsics extrinsics(cameraExtrinsicsFromDegrees(0, 0, 0, Eigen::Vector3d(0.1, 0, 0)));
+  const CameraExtrinsics extrinsics(
+      cameraExtrinsicsFromDegrees(0, 0, 0, Eigen::Vector3d(0.1, 0, 0)));
   PoseHistoryParams params;
   params.camera_clock_offset_ns = 1'000'000;
   PoseHistory history(params);
   // The gimbal yaws at 1 rad/s about n.z.
   for (int k = 0; k <= 100; ++k) {
-    history.push(k * 1'000'000, Eigen::Quaterniond(Eigen::AngleAxisd(1e-3 * k, Eigen::Vector3d::UnitZ())));
+    history.push(k * 1'000'000,
+                 Eigen::Quaterniond(Eigen::AngleAxisd(1e-3 * k, Eigen::Vector3d::UnitZ())));
   }
   const Eigen::Vector3d r_c(0.0, 0.0, 4.9);  // 4.9 m along the optical axis -> 5 m along b.x
   const auto r_n = extrinsics.cameraToNav(history, 51'000'000, r_c);  // IMU time 50 ms
@@ -101,7 +107,8 @@ TEST(MeasurementNoiseTest, CameraCovarianceMatchesMonteCarloOfRawNoise) {
   // per entry (normalised by the diagonal).
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
-      EXPECT_NEAR(sample(i, j), R_c(i, j), 0.02 * std::sqrt(R_c(i, i) * R_c(j, j))) << i << "," << j;
+      EXPECT_NEAR(sample(i, j), R_c(i, j), 0.02 * std::sqrt(R_c(i, i) * R_c(j, j)))
+          << i << "," << j;
     }
   }
 }
@@ -110,7 +117,8 @@ TEST(MeasurementNoiseTest, FrameChainRotatesTheCovariance) {
   const MeasurementNoiseParams params;
   const Eigen::Vector3d r_c(0.0, 0.0, 4.0);  // on the optical axis: depth noise along c.z only
   const Eigen::Matrix3d C_cb = CameraExtrinsics::nominalPermutation();
-  const Eigen::Quaterniond q_nb(Eigen::AngleAxisd(0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitZ()));
+  const Eigen::Quaterniond q_nb(
+      Eigen::AngleAxisd(0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitZ()));
   const Eigen::Matrix3d R_n = measurementCovarianceNav(r_c, C_cb, q_nb, params);
   // c.z -> b.x -> (yaw 90 deg) n.y: the large depth variance must land on n.y.
   const double depth_var = std::pow(0.003 * 16.0, 2);
@@ -122,8 +130,10 @@ TEST(MeasurementNoiseTest, FrameChainRotatesTheCovariance) {
 }
 
 TEST(MeasurementNoiseTest, RejectsPointsBehindTheCamera) {
-  EXPECT_THROW(cameraCovariance(Eigen::Vector3d(0, 0, 0), MeasurementNoiseParams{}), std::invalid_argument);
-  EXPECT_THROW(cameraCovariance(Eigen::Vector3d(0, 0, -2), MeasurementNoiseParams{}), std::invalid_argument);
+  EXPECT_THROW(cameraCovariance(Eigen::Vector3d(0, 0, 0), MeasurementNoiseParams{}),
+               std::invalid_argument);
+  EXPECT_THROW(cameraCovariance(Eigen::Vector3d(0, 0, -2), MeasurementNoiseParams{}),
+               std::invalid_argument);
 }
 
 }  // namespace

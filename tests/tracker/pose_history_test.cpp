@@ -1,10 +1,10 @@
 // Pose history: slerp lookups against analytic attitudes, clock-offset sign, range limits.
 #include "tracker/pose_history.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 namespace tracker {
 namespace {
@@ -30,7 +30,8 @@ Eigen::Quaterniond constantSpin(double t) {
 }
 
 template <typename Attitude>
-PoseHistory filledHistory(Attitude attitude, int64_t first_ns, int count, PoseHistoryParams params = {}) {
+PoseHistory filledHistory(Attitude attitude, int64_t first_ns, int count,
+                          PoseHistoryParams params = {}) {
   PoseHistory history(params);
   for (int k = 0; k < count; ++k) {
     const int64_t t_ns = first_ns + k * kPeriodNs;

@@ -55,9 +55,7 @@ Eigen::Matrix<double, 3, 6> ArmorCvFilter::observation() {
   return H;
 }
 
-Eigen::Matrix<double, 6, 3> ArmorCvFilter::positionToState() {
-  return observation().transpose();
-}
+Eigen::Matrix<double, 6, 3> ArmorCvFilter::positionToState() { return observation().transpose(); }
 
 void ArmorCvFilter::reset() {
   initialized_ = false;

@@ -10,9 +10,11 @@ namespace {
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;
+  // clang-format off
   m << 0.0, -v.z(), v.y(),
        v.z(), 0.0, -v.x(),
        -v.y(), v.x(), 0.0;
+  // clang-format on
   return m;
 }
 
@@ -79,7 +81,8 @@ void AttitudeEkf::reset() {
 
 void AttitudeEkf::initialize(const ImuSample& sample) {
   if (sample.accel.norm() < 1e-6 || !sample.accel.allFinite()) {
-    throw std::invalid_argument("AttitudeEkf: first IMU sample has no usable accelerometer reading");
+    throw std::invalid_argument(
+        "AttitudeEkf: first IMU sample has no usable accelerometer reading");
   }
   q_nb_ = levelAttitudeFromAccel(sample.accel);
   bias_.setZero();

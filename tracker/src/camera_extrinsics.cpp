@@ -5,7 +5,7 @@
 
 namespace tracker {
 namespace {
-constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 }  // namespace
 
 CameraExtrinsicsParams cameraExtrinsicsFromDegrees(double mount_z_deg, double mount_x_deg,
@@ -31,9 +31,11 @@ CameraExtrinsics::CameraExtrinsics(const CameraExtrinsicsParams& params)
 Eigen::Matrix3d CameraExtrinsics::nominalPermutation() {
   // Columns are the c axes expressed in b: c.x = -b.y, c.y = -b.z, c.z = b.x.
   Eigen::Matrix3d P;
+  // clang-format off
   P << 0.0, 0.0, 1.0,
       -1.0, 0.0, 0.0,
       0.0, -1.0, 0.0;
+  // clang-format on
   return P;
 }
 

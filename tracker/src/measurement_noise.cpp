@@ -9,8 +9,9 @@ namespace {
 
 void requireInFront(const Eigen::Vector3d& r_c) {
   if (!(r_c.z() > 0.0) || !r_c.allFinite()) {
-    throw std::invalid_argument("measurement noise: point must be in front of the camera (z_c > 0), got z_c = " +
-                                std::to_string(r_c.z()));
+    throw std::invalid_argument(
+        "measurement noise: point must be in front of the camera (z_c > 0), got z_c = " +
+        std::to_string(r_c.z()));
   }
 }
 
@@ -18,7 +19,8 @@ void requireInFront(const Eigen::Vector3d& r_c) {
 
 Eigen::Matrix3d rawMeasurementCovariance(double z_c, const MeasurementNoiseParams& params) {
   if (!(params.depth_noise_per_m > 0.0) || !(params.angle_noise_rad > 0.0)) {
-    throw std::invalid_argument("MeasurementNoiseParams: depth_noise_per_m and angle_noise_rad must be positive");
+    throw std::invalid_argument(
+        "MeasurementNoiseParams: depth_noise_per_m and angle_noise_rad must be positive");
   }
   const double sigma_z = params.depth_noise_per_m * z_c * z_c;
   const double var_angle = params.angle_noise_rad * params.angle_noise_rad;
@@ -32,9 +34,11 @@ Eigen::Matrix3d polarJacobian(const Eigen::Vector3d& r_c) {
   const double tan_beta = r_c.y() / z;
   // z / cos^2 = z (1 + tan^2)
   Eigen::Matrix3d G;
+  // clang-format off
   G << tan_alpha, z * (1.0 + tan_alpha * tan_alpha), 0.0,
        tan_beta, 0.0, z * (1.0 + tan_beta * tan_beta),
        1.0, 0.0, 0.0;
+  // clang-format on
   return G;
 }
 

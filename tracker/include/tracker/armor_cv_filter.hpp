@@ -4,10 +4,9 @@
 // tracked armor switched; then the state is re-initialised on the new one (eq. 23).
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "tracker/target_model.hpp"
 
@@ -56,11 +55,11 @@ class ArmorCvFilter : public TargetEstimator {
   double lastChiSquare() const { return last_chi2_; }
 
   // Model matrices, exposed for tests and for whoever needs the same prediction.
-  static Matrix6d transition(double dt);                              // F, eq. (12)
-  static Eigen::Matrix<double, 6, 3> noiseGain(double dt);            // Gamma, eq. (11)
-  Matrix6d processNoise(double dt) const;                             // Gamma Q Gamma^T
-  static Eigen::Matrix<double, 3, 6> observation();                   // H, eq. (15)
-  static Eigen::Matrix<double, 6, 3> positionToState();               // G, eq. (23)
+  static Matrix6d transition(double dt);                    // F, eq. (12)
+  static Eigen::Matrix<double, 6, 3> noiseGain(double dt);  // Gamma, eq. (11)
+  Matrix6d processNoise(double dt) const;                   // Gamma Q Gamma^T
+  static Eigen::Matrix<double, 3, 6> observation();         // H, eq. (15)
+  static Eigen::Matrix<double, 6, 3> positionToState();     // G, eq. (23)
 
  private:
   void predict(double t);

@@ -9,10 +9,9 @@
 // grow without bound. Yaw reference: 0 at start (barrel heading defines n's x axis).
 #pragma once
 
-#include <cstdint>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 
 #include "tracker/types.hpp"
 
@@ -20,16 +19,16 @@ namespace tracker {
 
 // Defaults: BMI088 (DESIGN.md). Densities are continuous-time; per-sample std = density/sqrt(dt).
 struct AttitudeEkfParams {
-  double gyro_noise_density = 2.44e-4;     // rad/s/sqrt(Hz)
-  double gyro_bias_random_walk = 2.0e-5;   // rad/s^2/sqrt(Hz) (Kalibr-style; not in the datasheet)
+  double gyro_noise_density = 2.44e-4;    // rad/s/sqrt(Hz)
+  double gyro_bias_random_walk = 2.0e-5;  // rad/s^2/sqrt(Hz) (Kalibr-style; not in the datasheet)
   double gyro_turn_on_bias_std = 0.0174533;  // rad/s (1 deg/s): prior std of the initial bias
-  double accel_noise_density = 1.5e-3;     // m/s^2/sqrt(Hz)
+  double accel_noise_density = 1.5e-3;       // m/s^2/sqrt(Hz)
   // Added to the white accel noise: vibration and small unmodelled accelerations, so the
   // filter does not trust a single 1 kHz sample to micro-radians.
-  double accel_extra_std = 0.05;           // m/s^2
-  double gravity = 9.81;                   // m/s^2
-  double initial_tilt_std = 0.1745;        // rad (10 deg): loose, so a bad first sample heals
-  double max_yaw_std = 3.14159;            // rad: cap of the unobservable yaw error std
+  double accel_extra_std = 0.05;     // m/s^2
+  double gravity = 9.81;             // m/s^2
+  double initial_tilt_std = 0.1745;  // rad (10 deg): loose, so a bad first sample heals
+  double max_yaw_std = 3.14159;      // rad: cap of the unobservable yaw error std
   // Chi-square gate on the accel residual, 3 dof. 11.34 = 99 % quantile.
   double accel_gate_chi2 = 11.34;
   // Stamps further apart than this are a gap: the gyro is not integrated across it.
@@ -45,7 +44,7 @@ class AttitudeEkf {
   bool update(const ImuSample& sample);
 
   bool initialized() const { return initialized_; }
-  const Eigen::Quaterniond& q_nb() const { return q_nb_; }  // b -> n
+  const Eigen::Quaterniond& q_nb() const { return q_nb_; }   // b -> n
   const Eigen::Vector3d& gyroBias() const { return bias_; }  // rad/s, b-frame
   // Bias-corrected angular rate of b relative to n, in b, at the last sample.
   Eigen::Vector3d angularVelocity() const { return last_gyro_ - bias_; }

@@ -5,11 +5,10 @@
 // (z: roll about the optical axis, x: tilt about image-right, y: pan about image-down).
 #pragma once
 
-#include <cstdint>
-#include <optional>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
 
 #include "tracker/pose_history.hpp"
 

@@ -3,11 +3,10 @@
 // its capture time, looked up here.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <deque>
 #include <optional>
-
-#include <Eigen/Geometry>
 
 namespace tracker {
 
