@@ -1,0 +1,265 @@
+// Armor detector on synthetic frames with exact ground truth (tests/tracker/synthetic_armor.hpp).
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "synthetic_armor.hpp"
+#include "tracker/armor_detector.hpp"
+
+namespace {
+
+using synthetic::ArmorSpec;
+using synthetic::kDegToRad;
+using tracker::ArmorDetection;
+using tracker::ArmorDetector;
+using tracker::ArmorType;
+using tracker::Color;
+
+double keypointRmsPx(const std::array<cv::Point2f, 4>& a, const std::array<cv::Point2f, 4>& b) {
+  double sum = 0;
+  for (int i = 0; i < 4; ++i) sum += std::pow(a[i].x - b[i].x, 2) + std::pow(a[i].y - b[i].y, 2);
+  return std::sqrt(sum / 4);
+}
+
+// A plate at distance d, off the optical axis a little, yawed, pitched back 15 deg.
+ArmorSpec plateAt(double distance_m, double yaw_deg, ArmorType type, Color color, double lateral_m = 0.0) {
+  ArmorSpec a;
+  a.type = type;
+  a.color = color;
+  a.position_c = Eigen::Vector3d(lateral_m, -0.05, distance_m);
+  a.R_c_armor = synthetic::armorRotation(yaw_deg * kDegToRad, 15 * kDegToRad);
+  return a;
+}
+
+// The largest yaw at which a large plate's centre ratio (4.18 cos yaw) still reads large.
+constexpr double kLargeTypeUnambiguousYawDeg = 35.0;
+
+struct SweepStats {
+  int frames = 0;
+  int detected = 0;
+  int color_ok = 0;
+  int type_checked = 0;
+  int type_ok = 0;
+  double worst_rms_px = 0;
+  double sum_sq_rms = 0;
+};
+
+SweepStats sweep(double blur_sigma_px, double noise_sigma_dn, tracker::DetectorParams params = {}) {
+  const auto cam = synthetic::testCamera();
+  ArmorDetector detector(params);
+  SweepStats s;
+  uint64_t seed = 1;
+  for (double d : {1.0, 2.0, 3.5, 5.0, 8.0})
+    for (double yaw : {-60.0, -30.0, 0.0, 30.0, 60.0})
+      for (ArmorType type : {ArmorType::Small, ArmorType::Large})
+        for (Color color : {Color::Red, Color::Blue}) {
+          const double lateral = 0.15 * d * std::sin(yaw * kDegToRad);  // spread over the image, deterministic
+          const auto frame =
+              synthetic::renderArmors(cam, {plateAt(d, yaw, type, color, lateral)}, blur_sigma_px, noise_sigma_dn, seed++);
+          const auto found = detector.detect(frame.bgr);
+          ++s.frames;
+          if (found.size() != 1) {
+            std::printf("  miss: d=%.1f yaw=%.0f %s %s -> %zu detections, %zu bars\n", d, yaw, tracker::toString(type),
+                        tracker::toString(color), found.size(), detector.lightBars().size());
+            continue;
+          }
+          ++s.detected;
+          s.color_ok += found[0].color == color;
+          if (type == ArmorType::Small || std::abs(yaw) <= kLargeTypeUnambiguousYawDeg) {
+            ++s.type_checked;
+            s.type_ok += found[0].type == type;
+          }
+          const double rms = keypointRmsPx(found[0].keypoints, frame.keypoints[0]);
+          if (rms > 0.4)
+            std::printf("  d=%.1f yaw=%.0f %s %s: keypoint RMS %.3f px\n", d, yaw, tracker::toString(type),
+                        tracker::toString(color), rms);
+          s.worst_rms_px = std::max(s.worst_rms_px, rms);
+          s.sum_sq_rms += rms * rms;
+        }
+  std::printf("  %d/%d detected, color %d, type %d/%d, keypoint RMS: overall %.3f px, worst frame %.3f px\n",
+              s.detected, s.frames, s.color_ok, s.type_ok, s.type_checked,
+              std::sqrt(s.sum_sq_rms / std::max(1, s.detected)), s.worst_rms_px);
+  return s;
+}
+
+TEST(ArmorDetector, SharpSweepDetectsEveryPlateWithSubPixelKeypoints) {
+  const SweepStats s = sweep(0.0, 0.0);
+  EXPECT_EQ(s.detected, s.frames);
+  EXPECT_EQ(s.color_ok, s.detected);
+  EXPECT_EQ(s.type_ok, s.type_checked);
+  EXPECT_LE(s.worst_rms_px, 0.5);
+}
+
+TEST(ArmorDetector, BlurredNoisySweepDetectsEveryPlate) {
+  const SweepStats s = sweep(1.0, 3.0);
+  EXPECT_EQ(s.detected, s.frames);
+  EXPECT_EQ(s.color_ok, s.detected);
+  EXPECT_EQ(s.type_ok, s.type_checked);
+  EXPECT_LE(s.worst_rms_px, 1.0);
+}
+
+}  // namespace
+
+namespace {
+
+cv::Mat darkTestFrame() { return synthetic::darkFrame(synthetic::testCamera()); }
+
+TEST(ArmorDetector, HarshBlurAndNoiseStillDetectsAtMidRange) {
+  // 1.5 px blur, 6 DN noise: a soft, noisy camera. Looser bound: 1.0 px.
+  const auto cam = synthetic::testCamera();
+  ArmorDetector detector;
+  double worst = 0;
+  uint64_t seed = 100;
+  for (double d : {2.0, 4.0, 6.0})
+    for (double yaw : {-45.0, 0.0, 45.0}) {
+      const auto frame = synthetic::renderArmors(cam, {plateAt(d, yaw, ArmorType::Small, Color::Red)}, 1.5, 6.0, seed++);
+      const auto found = detector.detect(frame.bgr);
+      ASSERT_EQ(found.size(), 1u) << "d=" << d << " yaw=" << yaw;
+      EXPECT_EQ(found[0].color, Color::Red);
+      worst = std::max(worst, keypointRmsPx(found[0].keypoints, frame.keypoints[0]));
+    }
+  std::printf("  harsh: worst keypoint RMS %.3f px\n", worst);
+  EXPECT_LE(worst, 1.0);
+}
+
+TEST(ArmorDetector, OutputIsDeterministicAndConfidenceIsInRange) {
+  const auto frame = synthetic::renderArmors(synthetic::testCamera(), {plateAt(3.0, 20, ArmorType::Small, Color::Blue)},
+                                             1.0, 3.0, 7);
+  ArmorDetector a, b;
+  const auto ra = a.detect(frame.bgr), rb = b.detect(frame.bgr);
+  ASSERT_EQ(ra.size(), 1u);
+  ASSERT_EQ(rb.size(), 1u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(ra[0].keypoints[i].x, rb[0].keypoints[i].x);
+    EXPECT_EQ(ra[0].keypoints[i].y, rb[0].keypoints[i].y);
+  }
+  EXPECT_GE(ra[0].confidence, 0.f);
+  EXPECT_LE(ra[0].confidence, 1.f);
+  EXPECT_EQ(ra[0].number, -1);
+}
+
+TEST(ArmorDetector, KeypointOrderIsTopLeftBottomLeftBottomRightTopRight) {
+  const auto frame = synthetic::renderArmors(synthetic::testCamera(), {plateAt(2.0, 0, ArmorType::Large, Color::Red)});
+  ArmorDetector detector;
+  const auto found = detector.detect(frame.bgr);
+  ASSERT_EQ(found.size(), 1u);
+  const auto& k = found[0].keypoints;
+  EXPECT_LT(k[0].y, k[1].y);  // left bar: top above bottom
+  EXPECT_LT(k[3].y, k[2].y);  // right bar
+  EXPECT_LT(k[0].x, k[3].x);  // left bar left of right bar
+  EXPECT_LT(k[1].x, k[2].x);
+  EXPECT_EQ(found[0].type, ArmorType::Large);
+}
+
+TEST(ArmorDetector, TwoArmorsInOneFrameAreBothFound) {
+  const auto cam = synthetic::testCamera();
+  ArmorSpec left = plateAt(4.0, 10, ArmorType::Small, Color::Blue, -0.6);
+  ArmorSpec right = plateAt(3.0, -20, ArmorType::Large, Color::Red, 0.5);
+  const auto frame = synthetic::renderArmors(cam, {left, right}, 0.8, 2.0, 3);
+  ArmorDetector detector;
+  const auto found = detector.detect(frame.bgr);
+  ASSERT_EQ(found.size(), 2u);
+  int matched = 0;
+  for (const auto& f : found)
+    for (size_t i = 0; i < frame.keypoints.size(); ++i)
+      if (keypointRmsPx(f.keypoints, frame.keypoints[i]) < 0.5) {
+        ++matched;
+        EXPECT_EQ(f.color, i == 0 ? Color::Blue : Color::Red);
+        EXPECT_EQ(f.type, i == 0 ? ArmorType::Small : ArmorType::Large);
+      }
+  EXPECT_EQ(matched, 2);
+}
+
+// A spinning robot shows two adjacent plates at +-45 deg: their inner bars must not be
+// paired into a phantom armor across the robot's corner.
+TEST(ArmorDetector, AdjacentPlatesOfOneRobotGiveTwoArmorsNotAPhantom) {
+  const auto cam = synthetic::testCamera();
+  const Eigen::Vector3d robot_center(0.1, 0.0, 4.0);
+  const double radius = 0.25;
+  std::vector<ArmorSpec> plates;
+  for (double heading_deg : {-45.0, 45.0}) {
+    const double h = heading_deg * kDegToRad;
+    ArmorSpec a;
+    a.color = Color::Red;
+    // Plate centre on the robot's circle, facing outward (towards the camera side).
+    a.position_c = robot_center + radius * Eigen::Vector3d(std::sin(h), 0.0, -std::cos(h));
+    a.R_c_armor = synthetic::armorRotation(-h, 15 * kDegToRad);
+    plates.push_back(a);
+  }
+  const auto frame = synthetic::renderArmors(cam, plates, 0.8, 2.0, 5);
+  ArmorDetector detector;
+  const auto found = detector.detect(frame.bgr);
+  EXPECT_EQ(detector.lightBars().size(), 4u);
+  ASSERT_EQ(found.size(), 2u);
+  for (const auto& f : found) {
+    const double best = std::min(keypointRmsPx(f.keypoints, frame.keypoints[0]), keypointRmsPx(f.keypoints, frame.keypoints[1]));
+    EXPECT_LT(best, 0.6);
+  }
+}
+
+TEST(ArmorDetector, SingleBarIsNotAnArmor) {
+  cv::Mat img = darkTestFrame();
+  synthetic::drawBar2d(img, {600, 480}, {600, 520}, 6, Color::Red);
+  ArmorDetector detector;
+  EXPECT_TRUE(detector.detect(img).empty());
+  EXPECT_EQ(detector.lightBars().size(), 1u);
+}
+
+TEST(ArmorDetector, BarsOfDifferentColorsAreNotPaired) {
+  cv::Mat img = darkTestFrame();
+  synthetic::drawBar2d(img, {600, 480}, {600, 520}, 6, Color::Red);
+  synthetic::drawBar2d(img, {700, 480}, {700, 520}, 6, Color::Blue);
+  ArmorDetector detector;
+  EXPECT_TRUE(detector.detect(img).empty());
+  EXPECT_EQ(detector.lightBars().size(), 2u);
+}
+
+TEST(ArmorDetector, RoundLampsAreRejected) {
+  cv::Mat img = darkTestFrame();
+  synthetic::drawLamp(img, {500, 500}, 12, Color::Blue);
+  synthetic::drawLamp(img, {580, 500}, 12, Color::Blue);
+  synthetic::drawLamp(img, {900, 300}, 4, Color::Red);
+  ArmorDetector detector;
+  EXPECT_TRUE(detector.detect(img).empty());
+  EXPECT_TRUE(detector.lightBars().empty());
+}
+
+TEST(ArmorDetector, WideAndWhiteLightSourcesAreRejected) {
+  cv::Mat img = darkTestFrame();
+  // A horizontal strip light and a wide panel, colored; then two white vertical tubes.
+  synthetic::drawBar2d(img, {400, 300}, {700, 300}, 8, Color::Blue);
+  synthetic::fillSupersampled(img, {{{{800, 600}, {1000, 600}, {1000, 700}, {800, 700}}, cv::Scalar(255, 200, 160)}});
+  for (double x : {300.0, 380.0})
+    synthetic::fillSupersampled(img, {{{{x - 3, 700}, {x - 3, 740}, {x + 3, 740}, {x + 3, 700}}, cv::Scalar(250, 250, 250)}});
+  ArmorDetector detector;
+  EXPECT_TRUE(detector.detect(img).empty());
+  EXPECT_TRUE(detector.lightBars().empty());
+}
+
+TEST(ArmorDetector, PairWithAnotherBarBetweenIsRejected) {
+  // Three same-color bars in a row: the outer pair encloses the middle bar. The two inner
+  // pairs are legal, and each bar may serve one armor only.
+  cv::Mat img = darkTestFrame();
+  synthetic::drawBar2d(img, {500, 480}, {500, 520}, 6, Color::Blue);
+  synthetic::drawBar2d(img, {600, 480}, {600, 520}, 6, Color::Red);
+  synthetic::drawBar2d(img, {700, 480}, {700, 520}, 6, Color::Blue);
+  ArmorDetector detector;
+  EXPECT_TRUE(detector.detect(img).empty());  // blue pair encloses the red bar
+  EXPECT_EQ(detector.lightBars().size(), 3u);
+}
+
+TEST(ArmorDetector, RejectsBadInputWithClearErrors) {
+  ArmorDetector detector;
+  EXPECT_THROW(detector.detect(cv::Mat()), std::invalid_argument);
+  EXPECT_THROW(detector.detect(cv::Mat(10, 10, CV_8UC1, cv::Scalar(0))), std::invalid_argument);
+  tracker::DetectorParams bad;
+  bad.pair.max_small_center_ratio = 6.0;  // above max_large_center_ratio
+  EXPECT_THROW(ArmorDetector{bad}, std::invalid_argument);
+  bad = {};
+  bad.light_bar.brightness_threshold = 300;
+  EXPECT_THROW(ArmorDetector{bad}, std::invalid_argument);
+}
+
+}  // namespace
