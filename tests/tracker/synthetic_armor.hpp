@@ -30,7 +30,8 @@ using tracker::CameraCalibration;
 using tracker::Color;
 
 constexpr int kSupersample = 8;
-constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
 
 // 1280x1024, fx = fy = 1400 px (fovy ~ 40 deg), principal point at the image centre.
 inline CameraCalibration testCamera() {
@@ -198,7 +199,7 @@ inline void drawLamp(cv::Mat& img, cv::Point2d center, double radius_px, Color c
   auto disc = [&](double r) {
     std::vector<cv::Point2d> pts;
     for (int i = 0; i < 48; ++i)
-      pts.emplace_back(center.x + r * std::cos(2 * M_PI * i / 48), center.y + r * std::sin(2 * M_PI * i / 48));
+      pts.emplace_back(center.x + r * std::cos(2 * kPi * i / 48), center.y + r * std::sin(2 * kPi * i / 48));
     return pts;
   };
   fillSupersampled(img, {{disc(radius_px + 2), haloColor(color, style)}, {disc(radius_px), coreColor(color, style)}});

@@ -9,7 +9,8 @@
 namespace tracker {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRadToDeg = 180.0 / kPi;
 
 struct PairCandidate {
   int left;

@@ -1,6 +1,7 @@
 #include "tracker/pnp_solver.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -90,13 +91,50 @@ std::optional<ArmorPose> PnpSolver::solve(const std::array<cv::Point2f, 4>& keyp
   }
   std::vector<cv::Mat> rvecs, tvecs;
   try {
-    cv::solvePnPGeneric(model, image, K_, dist_, rvecs, tvecs, false,
-                        static_cast<cv::SolvePnPMethod>(opencvFlagOf(method_)));
+    if (method_ == PnpMethod::Ippe) {
+      cv::solvePnPGeneric(model, image, K_, dist_, rvecs, tvecs, false, cv::SOLVEPNP_IPPE);
+    } else if (method_ == PnpMethod::P3p) {
+      // OpenCV's P3P is inexact when its three points form a right angle
+      // (opencv/opencv#4854), which any three corners of a plate do (errors of pixels on
+      // exact input): solve with each corner as the picker in turn, keep the best by the
+      // four-point reprojection error, and polish it with Levenberg-Marquardt.
+      cv::Mat best_r, best_t;
+      double best_error = std::numeric_limits<double>::infinity();
+      for (int first = 0; first < 4; ++first) {
+        std::vector<cv::Point3d> m(4);
+        std::vector<cv::Point2d> q(4);
+        for (int i = 0; i < 4; ++i) {
+          m[i] = model[(first + i) % 4];
+          q[i] = image[(first + i) % 4];
+        }
+        cv::Mat rvec, tvec;
+        if (!cv::solvePnP(m, q, K_, dist_, rvec, tvec, false, cv::SOLVEPNP_P3P)) continue;
+        const double error = rmsReprojectionPx(model, image, rvec, tvec, K_, dist_);
+        if (error < best_error) {
+          best_error = error;
+          best_r = rvec;
+          best_t = tvec;
+        }
+      }
+      if (!best_r.empty()) {
+        cv::solvePnPRefineLM(model, image, K_, dist_, best_r, best_t);
+        rvecs.push_back(best_r);
+        tvecs.push_back(best_t);
+      }
+    } else {
+      // solvePnP, not solvePnPGeneric: for P3P/AP3P it uses the fourth point to pick one of
+      // the up to four three-point solutions.
+      cv::Mat rvec, tvec;
+      if (cv::solvePnP(model, image, K_, dist_, rvec, tvec, false, opencvFlagOf(method_))) {
+        rvecs.push_back(rvec);
+        tvecs.push_back(tvec);
+      }
+    }
   } catch (const cv::Exception&) {
     return std::nullopt;  // degenerate keypoints (e.g. collinear): no pose this frame
   }
-  // IPPE returns the two planar solutions, P3P/AP3P the one the fourth point picked:
-  // keep the lowest reprojection error among those in front of the camera.
+  // IPPE returns the two planar solutions (P3P one per left-out corner): keep the lowest
+  // reprojection error among those in front of the camera.
   std::optional<ArmorPose> best;
   for (size_t i = 0; i < rvecs.size(); ++i) {
     cv::Mat rvec, tvec;

@@ -12,8 +12,9 @@
 namespace tracker {
 
 // IPPE suits four coplanar points (default); P3P (the seed's choice) and AP3P use
-// exactly four points (the fourth picks among the P3P solutions); ITERATIVE is
-// Levenberg-Marquardt from OpenCV's own initial guess.
+// exactly four points (three solve, the fourth picks among the solutions; OpenCV's P3P
+// is inexact on a rectangle's corners, so its best pose is polished by LM, see
+// pnp_solver.cpp); ITERATIVE is Levenberg-Marquardt from OpenCV's own initial guess.
 enum class PnpMethod { Ippe, P3p, Ap3p, Iterative };
 
 const char* toString(PnpMethod m);
