@@ -107,8 +107,9 @@ AimResult AimController::compute(const TargetModel& target, double t_frame, doub
                                  double gimbal_pitch) {
   AimResult r;
   const double t_shot = t_frame + params_.processing_latency + params_.command_latency;
-  const Shot shot = solveShot(target, t_shot, -1, nullptr);
+  const Shot shot = solveShot(target, t_shot, -1, last_shot_.found ? &last_shot_ : nullptr);
   r.ballistic_status = shot.solution.status;
+  last_shot_ = shot;
   if (!shot.found) return r;
   last_armor_id_ = shot.armor.id;
 

@@ -56,7 +56,10 @@ class AimController {
   AimResult compute(const TargetModel& target, double t_frame, double gimbal_yaw,
                     double gimbal_pitch);
   // Forgets the chosen armor (call when the target changes or the estimator re-initialises).
-  void reset() { last_armor_id_ = -1; }
+  void reset() {
+    last_armor_id_ = -1;
+    last_shot_ = Shot{};
+  }
 
   const Ballistics& ballistics() const { return ballistics_; }
   const AimParams& params() const { return params_; }
@@ -78,6 +81,7 @@ class AimController {
   AimParams params_;
   Ballistics ballistics_;
   int last_armor_id_ = -1;
+  Shot last_shot_;  // previous frame's shot: only a warm start for the iterations
 };
 
 // Angle between a plate's outward normal (heading `yaw`) and the direction from the plate to
