@@ -141,6 +141,12 @@ void readShooter(StrictReader& r, ShooterSpec& s) {
   r.read("drag_k", s.drag_k, Range::closed(0, 1), "1/m");
 }
 
+void readLink(StrictReader& r, LinkSpec& l) {
+  r.read("compute_latency_ms", l.compute_latency_ms, kMilliseconds, "ms");
+  r.read("compute_jitter_ms", l.compute_jitter_ms, kMilliseconds, "ms");
+  r.read("command_latency_ms", l.command_latency_ms, kMilliseconds, "ms");
+}
+
 void readExpectations(StrictReader& r, std::vector<Expectation>& out) {
   out.clear();
   const std::vector<std::string> metrics = r.keys();  // take() below does not change keys()
@@ -163,6 +169,7 @@ Scenario readScenarioKeys(const YAML::Node& root, const std::string& file) {
   r.readSection("camera", [&](StrictReader& s) { readCamera(s, sc.camera); });
   r.readSection("imu", [&](StrictReader& s) { readImu(s, sc.imu); });
   r.readSection("shooter", [&](StrictReader& s) { readShooter(s, sc.shooter); });
+  r.readSection("link", [&](StrictReader& s) { readLink(s, sc.link); });
   if (auto t = r.take("tracker")) {
     if (!t->node().IsNull() && !t->node().IsMap())
       t->fail("expected a mapping of tracker config keys, got " + tracker::describeNode(t->node()));

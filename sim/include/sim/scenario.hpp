@@ -112,6 +112,14 @@ struct ShooterSpec {
   double drag_k = 0.019;         // 1/m quadratic drag
 };
 
+// Timing of the PC side of the loop, modelled so that runs stay deterministic (the real
+// compute time is measured and reported, never used).
+struct LinkSpec {
+  double compute_latency_ms = 2.0;  // frame delivery to aim command sent
+  double compute_jitter_ms = 0.0;   // std of a seeded Gaussian added to it (clamped >= 0)
+  double command_latency_ms = 1.0;  // serial PC -> MCU
+};
+
 // One `expect:` entry, e.g. hit_rate: ">= 0.8".
 struct Expectation {
   std::string metric;
@@ -131,6 +139,7 @@ struct Scenario {
   CameraSpec camera;
   ImuSpec imu;
   ShooterSpec shooter;
+  LinkSpec link;
   YAML::Node tracker;        // overrides of tracker config keys, validated by the tracker's loader
   std::vector<Expectation> expect;
 };

@@ -1,0 +1,128 @@
+// aimloop: the harness CLI. Exit status: 0 all expectations hold, 1 one failed,
+// 2 bad input (scenario, config or command line), 3 the run itself failed.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "sim/egl_context.hpp"
+#include "sim/result_file.hpp"
+#include "sim/runner.hpp"
+#include "sim/scenario_loader.hpp"
+#include "tracker/strict_yaml.hpp"
+
+#include <unistd.h>
+
+namespace {
+
+constexpr int kExitFailedExpectation = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitRunFailed = 3;
+
+struct RunArgs {
+  std::string scenario;
+  std::string tracker = "inproc";
+  std::string tracker_config;
+  std::string out = "out/run";
+  std::vector<std::string> sets;
+  bool video = false;
+  bool quiet = false;
+  int egl_device = -1;
+};
+
+sim::TrackerKind parseTrackerKind(const std::string& name) {
+  if (name == "none") return sim::TrackerKind::None;
+  if (name == "oracle") return sim::TrackerKind::Oracle;
+  return sim::TrackerKind::InProcess;
+}
+
+// A device index that cannot exist is bad input; a device that exists but fails is not.
+void checkEglDeviceIndex(int index) {
+  if (index < 0) return;
+  const auto devices = sim::listEglDevices();
+  if (index >= static_cast<int>(devices.size()))
+    throw tracker::ConfigError("--egl-device", "",
+                               "expected -1 or a device index below " + std::to_string(devices.size()) +
+                                   ", got " + std::to_string(index) + " (see `aimloop devices`)");
+}
+
+int runCommand(const RunArgs& args) {
+  checkEglDeviceIndex(args.egl_device);
+  const sim::Scenario scenario = sim::loadScenario(args.scenario, args.sets);
+  sim::validateExpectationNames(scenario, sim::metricNames());
+  sim::RunOptions options;
+  options.tracker = parseTrackerKind(args.tracker);
+  options.tracker_config = sim::trackerConfigFor(scenario, args.tracker_config);
+  options.out_dir = args.out;
+  options.video = args.video;
+  options.egl_device = args.egl_device;
+  options.progress = !args.quiet && ::isatty(STDERR_FILENO);
+
+  std::filesystem::create_directories(args.out);
+  const sim::RunResult result = sim::runScenario(scenario, options);
+  const std::string result_path = (std::filesystem::path(args.out) / "result.json").string();
+  sim::writeJsonAtomically(result_path, sim::resultJson(scenario, options, result));
+  if (!args.quiet) {
+    std::fprintf(stderr, "%s: %s (%s)\n", scenario.name.c_str(), result.passed ? "passed" : "FAILED",
+                 result_path.c_str());
+    for (const sim::ExpectationResult& e : result.expectations) {
+      if (e.passed) continue;
+      std::fprintf(stderr, "  expectation failed: %s %s %g, actual %s\n", e.expectation.metric.c_str(),
+                   e.expectation.op.c_str(), e.expectation.value,
+                   e.actual ? std::to_string(*e.actual).c_str() : "null");
+    }
+  }
+  return result.passed ? 0 : kExitFailedExpectation;
+}
+
+int devicesCommand() {
+  std::cout << sim::describeEglDevices(sim::listEglDevices());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"aimloop: simulation-in-the-loop harness for the RoboMaster armor tracker"};
+  app.require_subcommand(1);
+
+  RunArgs args;
+  CLI::App* run = app.add_subcommand("run", "Run one scenario and write OUT/result.json");
+  run->add_option("scenario", args.scenario, "Scenario YAML file")->required();
+  run->add_option("--tracker", args.tracker, "Tracker link: none (open loop), inproc, oracle")
+      ->check(CLI::IsMember({"none", "inproc", "oracle"}))
+      ->capture_default_str();
+  run->add_option("--tracker-config", args.tracker_config,
+                  "Tracker config YAML (default: tracker/config/default.yaml)");
+  run->add_option("--out", args.out, "Output folder")->capture_default_str();
+  run->add_option("--set", args.sets, "Override a scenario key: --set enemy.spin.rate=7 (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  run->add_flag("--video", args.video, "Also write OUT/video.mp4 with overlays");
+  run->add_option("--egl-device", args.egl_device, "EGL device index (-1: first that works)")
+      ->capture_default_str();
+  run->add_flag("--quiet", args.quiet, "No progress line and no summary");
+
+  app.add_subcommand("devices", "List the EGL devices rendering can use");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    if (run->parsed()) return runCommand(args);
+    return devicesCommand();
+  } catch (const tracker::ConfigError& e) {
+    std::fprintf(stderr, "aimloop: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "aimloop: error: %s\n", e.what());
+    return kExitRunFailed;
+  }
+}

@@ -1,0 +1,56 @@
+// Projectiles in flight: each physics step every projectile advances (gravity + drag) and
+// its path segment is ray-tested against the arena and the enemy (never our own robot).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/projectile.hpp"
+#include "sim/world.hpp"
+
+namespace sim {
+
+struct ShotOutcome {
+  int id = 0;
+  double t_exit = 0.0;
+  double t_end = 0.0;
+  bool hit = false;
+  int plate = -1;                // armor id when hit
+  double incidence_rad = 0.0;    // angle between the path and the plate's inward normal
+  double closest_approach = 1e9; // m, to the nearest plate centre over the flight
+  int aimed_plate = -1;          // the plate the aim was meant for (-1: unknown)
+};
+
+class ProjectileField {
+ public:
+  ProjectileField(const World& world, double drag_k, double max_flight_s = 2.0);
+
+  void launch(double t, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity, int aimed_plate);
+  // Advances every projectile by dt from time t; finished flights move to outcomes.
+  void step(double t, double dt, const std::vector<ArmorPlateState>& plates);
+
+  const std::vector<ShotOutcome>& outcomes() const { return outcomes_; }
+  // Projectile positions in flight (for the video).
+  std::vector<Eigen::Vector3d> positions() const;
+  std::size_t inFlight() const { return flying_.size(); }
+
+ private:
+  struct Flying {
+    ProjectileState state;
+    ShotOutcome outcome;
+  };
+  // Returns true when the flight ended on this segment.
+  bool traceSegment(Flying& f, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                    const std::vector<ArmorPlateState>& plates) const;
+
+  const World& world_;
+  double drag_k_;
+  double max_flight_s_;
+  std::vector<int> plate_of_body_;  // MuJoCo body id -> armor id, or -1
+  std::vector<Flying> flying_;
+  std::vector<ShotOutcome> outcomes_;
+  int next_id_ = 0;
+};
+
+}  // namespace sim

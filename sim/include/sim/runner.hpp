@@ -1,0 +1,46 @@
+// One scenario run: the world, its sensors and firmware, and a tracker link, stepped in
+// lockstep on simulated time. Deterministic: the metrics depend only on the scenario.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/expectations.hpp"
+#include "sim/scenario.hpp"
+#include "tracker/tracker_config.hpp"
+
+namespace sim {
+
+enum class TrackerKind { None, InProcess, Oracle };
+const char* toString(TrackerKind k);
+
+struct RunOptions {
+  TrackerKind tracker = TrackerKind::InProcess;
+  tracker::TrackerConfig tracker_config;  // the scenario's `tracker:` section already applied
+  std::string out_dir;                    // where video.mp4 goes (result.json is the caller's)
+  bool video = false;
+  int egl_device = -1;                    // -1: first working EGL device
+  bool progress = false;                  // a progress line on stderr
+};
+
+struct RunResult {
+  nlohmann::json metrics;  // deterministic
+  nlohmann::json timing;   // wall clock: reported only
+  std::vector<ExpectationResult> expectations;
+  bool passed = true;
+};
+
+// Names of every metric a run reports (what `expect:` may name).
+const std::vector<std::string>& metricNames();
+
+// The tracker configuration a scenario runs with: `config_path` (the default config when
+// empty), the simulated camera's calibration and mounting, then the scenario's overrides.
+tracker::TrackerConfig trackerConfigFor(const Scenario& scenario, const std::string& config_path);
+
+RunResult runScenario(const Scenario& scenario, const RunOptions& options);
+
+nlohmann::json resultJson(const Scenario& scenario, const RunOptions& options, const RunResult& result);
+
+}  // namespace sim

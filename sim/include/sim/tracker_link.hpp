@@ -1,0 +1,38 @@
+// How the harness talks to a tracker: IMU samples and frames in (at their delivery times),
+// aim commands out. Implementations: none (open loop), inproc (the production Tracker fed
+// through the same TrackerFeeder the robot binary uses), oracle (ground truth into the
+// same aim code).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "sim/world.hpp"
+#include "tracker/tracker.hpp"
+#include "tracker/tracker_config.hpp"
+
+namespace sim {
+
+enum class TrackerKind;
+
+class TrackerLink {
+ public:
+  virtual ~TrackerLink() = default;
+  virtual void onImu(const tracker::ImuSample& sample) = 0;
+  // A frame delivered now (t_delivery_ns on the IMU clock), captured at t_capture_ns
+  // (camera clock). Returns the command the tracker answers with, if any.
+  virtual std::optional<tracker::AimCommand> onFrame(const cv::Mat& frame, int64_t t_capture_ns,
+                                                     int64_t t_delivery_ns) = 0;
+  // What the tracker made of the last frame (null when the link has no such thing).
+  virtual const tracker::FrameDiagnostics* diagnostics() const = 0;
+  // Whether the link needs rendered frames (the oracle does not).
+  virtual bool needsImages() const { return true; }
+};
+
+std::unique_ptr<TrackerLink> makeTrackerLink(TrackerKind kind, const tracker::TrackerConfig& config,
+                                             const World& world);
+
+}  // namespace sim

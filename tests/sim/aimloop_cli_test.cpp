@@ -1,0 +1,101 @@
+// The aimloop CLI as a user runs it: exit statuses, messages for bad input, output files.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Outcome runCommand(const std::string& command) {
+  Outcome o;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return o;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), pipe)) o.output += buf.data();
+  const int raw = ::pclose(pipe);
+  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return o;
+}
+
+std::string aimloop() { return std::string(AIMLOOP_BIN_DIR) + "/aimloop"; }
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("aimloop_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  fs::path dir_;
+};
+
+struct BadInput {
+  const char* label;
+  const char* yaml;        // scenario text (nullptr: use `args` alone)
+  const char* args;        // extra arguments
+  const char* fragment;    // expected in the message
+};
+
+TEST_F(CliTest, BadInputExitsWithStatus2AndNamesTheProblem) {
+  const BadInput cases[] = {
+      {"unknown key", "duration: 1\nenemyy: {}\n", "", "unknown key \"enemyy\""},
+      {"wrong type", "duration: fast\n", "", "duration"},
+      {"negative duration", "duration: -1\n", "", "duration"},
+      {"bad enum", "enemy: {type: tank}\n", "", "enemy.type"},
+      {"unknown metric", "expect: {hitrate: \">= 0.5\"}\n", "", "expect.hitrate"},
+      {"bad tracker key", "tracker: {estimatorr: armor_cv}\n", "", "estimatorr"},
+      {"bad tracker value", "tracker: {estimator: kalman}\n", "", "estimator"},
+      {"bad --set", "duration: 1\n", "--set enemy.spin.rate=fast", "enemy.spin.rate"},
+      {"missing file", nullptr, "/nonexistent/x.yaml", "/nonexistent/x.yaml"},
+      {"bogus EGL device", "duration: 0.1\n", "--egl-device 99", "--egl-device"},
+      {"bad tracker option", "duration: 0.1\n", "--tracker magic", "--tracker"},
+  };
+  for (const BadInput& c : cases) {
+    std::string cmd = aimloop() + " run";
+    if (c.yaml) cmd += " " + write("bad.yaml", c.yaml);
+    cmd += std::string(" ") + c.args + " --out " + (dir_ / "out").string() + " --quiet";
+    const Outcome o = runCommand(cmd);
+    EXPECT_EQ(o.status, 2) << c.label << ": " << o.output;
+    EXPECT_NE(o.output.find(c.fragment), std::string::npos) << c.label << ": " << o.output;
+  }
+}
+
+TEST_F(CliTest, OpenLoopRunWritesResultAndPlayableVideo) {
+  const std::string scenario = write("short.yaml", "extends: " + std::string(AIMLOOP_SOURCE_DIR) +
+                                                       "/scenarios/smoke.yaml\nduration: 0.3\n"
+                                                       "camera: {width: 320, height: 256}\n");
+  const fs::path out = dir_ / "out";
+  const Outcome o = runCommand(aimloop() + " run " + scenario + " --tracker none --video --quiet --out " +
+                               out.string());
+  ASSERT_EQ(o.status, 0) << o.output;
+  std::ifstream in(out / "result.json");
+  const nlohmann::json result = nlohmann::json::parse(in);
+  EXPECT_EQ(result["passed"], true);
+  EXPECT_EQ(result["metrics"]["frames"], 30);  // 0.3 s at 100 Hz, all delivered in time
+  EXPECT_NEAR(result["metrics"]["sim_seconds"].get<double>(), 0.3, 1e-9);
+  EXPECT_TRUE(result["timing"].contains("wall_seconds"));
+
+  const Outcome probe = runCommand("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                                   "stream=nb_read_frames,width,height -of csv=p=0 " + (out / "video.mp4").string());
+  ASSERT_EQ(probe.status, 0) << probe.output;
+  EXPECT_NE(probe.output.find("320,256,30"), std::string::npos) << probe.output;
+}
+
+}  // namespace

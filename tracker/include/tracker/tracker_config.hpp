@@ -1,0 +1,56 @@
+// The tracker's whole configuration: one plain struct per stage, loaded strictly from YAML
+// (tracker/config/default.yaml documents every key). Defaults live in the stages' Params
+// structs; YAML only overrides them, so a partial file (or a scenario's `tracker:` section)
+// applied on top of a loaded config changes just the keys it names.
+#pragma once
+
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "tracker/aim_controller.hpp"
+#include "tracker/armor_cv_filter.hpp"
+#include "tracker/armor_detector.hpp"
+#include "tracker/attitude_ekf.hpp"
+#include "tracker/ballistics.hpp"
+#include "tracker/camera_extrinsics.hpp"
+#include "tracker/measurement_noise.hpp"
+#include "tracker/pnp_solver.hpp"
+#include "tracker/pose_history.hpp"
+#include "tracker/spinning_robot_filter.hpp"
+#include "tracker/track_state_machine.hpp"
+#include "tracker/types.hpp"
+
+namespace tracker {
+
+enum class EstimatorKind { ArmorCv, SpinningRobot };
+const char* toString(EstimatorKind k);
+
+struct TrackerConfig {
+  Color enemy_color = Color::Red;
+  CameraCalibration camera;
+  CameraExtrinsicsParams extrinsics;
+  DetectorParams detector;
+  PnpMethod pnp_method = PnpMethod::Ippe;
+  AttitudeEkfParams attitude;
+  PoseHistoryParams pose_history;
+  MeasurementNoiseParams measurement_noise;
+  EstimatorKind estimator = EstimatorKind::SpinningRobot;
+  ArmorCvFilterParams armor_cv;
+  SpinningRobotFilterParams spinning_robot;
+  BallisticsParams ballistics;
+  AimParams aim;
+  TrackStateMachineParams state_machine;
+};
+
+// Reads `node` (a mapping, possibly partial) onto `config`; throws ConfigError naming
+// `file`, the key path and the expectation on unknown keys or bad values.
+void applyTrackerConfig(const YAML::Node& node, const std::string& file, TrackerConfig& config);
+
+// Loads a whole config file over the built-in defaults.
+TrackerConfig loadTrackerConfig(const std::string& path);
+
+// The repository's tracker/config/default.yaml (compiled-in path, for tools and tests).
+std::string defaultTrackerConfigPath();
+
+}  // namespace tracker
