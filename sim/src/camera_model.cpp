@@ -1,7 +1,10 @@
 #include "sim/camera_model.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 #include <opencv2/calib3d.hpp>
@@ -23,9 +26,52 @@ void validate(const CameraSpec& c) {
   }
 }
 
-// Fixed-point iteration of OpenCV's undistortion; 12 rounds converge far below 1e-3 px for
-// the distortions of real armor-camera lenses.
-const cv::TermCriteria kUndistortCriteria(cv::TermCriteria::COUNT, 12, 0.0);
+// Undistortion by the fixed-point iteration OpenCV uses (x = (x_d - tangential(x)) /
+// radial(x)); 12 rounds converge far below 1e-3 px for real armor-camera lenses.
+constexpr int kUndistortIterations = 12;
+
+cv::Point2d undistortNormalized(const cv::Point2d& distorted, const std::array<double, 5>& d) {
+  const double k1 = d[0], k2 = d[1], p1 = d[2], p2 = d[3], k3 = d[4];
+  double x = distorted.x, y = distorted.y;
+  for (int i = 0; i < kUndistortIterations; ++i) {
+    const double r2 = x * x + y * y;
+    const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+    const double dx = 2 * p1 * x * y + p2 * (r2 + 2 * x * x);
+    const double dy = p1 * (r2 + 2 * y * y) + 2 * p2 * x * y;
+    x = (distorted.x - dx) / radial;
+    y = (distorted.y - dy) / radial;
+  }
+  return {x, y};
+}
+
+// Read noise is drawn by inverse-CDF lookup: 16 random bits pick one of 65536 equiprobable
+// quantiles of N(0, 1) (tails reach 4.3 sigma); one 64-bit draw gives four samples.
+constexpr int kNoiseTableBits = 16;
+
+uint64_t splitmix64(uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+const std::vector<float>& unitGaussianQuantiles() {
+  static const std::vector<float> table = [] {
+    const int n = 1 << kNoiseTableBits;
+    std::vector<float> t(static_cast<size_t>(n));
+    for (int i = 0; i < n / 2; ++i) {
+      const double p = (i + 0.5) / n;  // below 0.5: the quantile is negative
+      double lo = -10.0, hi = 0.0;
+      for (int it = 0; it < 48; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
+      }
+      t[static_cast<size_t>(i)] = static_cast<float>(0.5 * (lo + hi));
+      t[static_cast<size_t>(n - 1 - i)] = -t[static_cast<size_t>(i)];
+    }
+    return t;
+  }();
+  return table;
+}
 
 }  // namespace
 
@@ -56,19 +102,12 @@ tracker::CameraCalibration CameraModel::calibration() const {
 // For every output (distorted) pixel, the undistorted render location it images.
 void CameraModel::buildDistortionMaps() {
   const int w = spec_.width, h = spec_.height;
-  cv::Mat pixels(1, w * h, CV_64FC2);
-  auto* p = pixels.ptr<cv::Vec2d>();
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) p[v * w + u] = cv::Vec2d(u, v);
-  }
-  cv::Mat sources;
-  cv::undistortPoints(pixels, sources, K_, dist_, cv::noArray(), K_, kUndistortCriteria);
   cv::Mat map_x(h, w, CV_32F), map_y(h, w, CV_32F);
-  const auto* s = sources.ptr<cv::Vec2d>();
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
-      map_x.at<float>(v, u) = static_cast<float>(s[v * w + u][0]);
-      map_y.at<float>(v, u) = static_cast<float>(s[v * w + u][1]);
+      const cv::Point2d src = undistortedSource({double(u), double(v)});
+      map_x.at<float>(v, u) = static_cast<float>(src.x);
+      map_y.at<float>(v, u) = static_cast<float>(src.y);
     }
   }
   // Fixed-point tables (1/32 px) remap several times faster than float ones.
@@ -109,30 +148,68 @@ cv::Mat CameraModel::distort(const cv::Mat& undistorted) const {
 }
 
 cv::Mat CameraModel::expose(const std::vector<cv::Mat>& subframes, std::mt19937_64& rng) const {
-  cv::Mat light;  // CV_32FC3, undistorted
+  if (subframes.empty()) throw std::invalid_argument("camera: no sub-frames to expose");
+  for (const cv::Mat& f : subframes) {
+    if (f.type() != CV_8UC3 || f.cols != spec_.width || f.rows != spec_.height) {
+      throw std::invalid_argument(fmt::format("camera: frames must be CV_8UC3 {}x{}, got type {} {}x{}", spec_.width,
+                                              spec_.height, f.type(), f.cols, f.rows));
+    }
+  }
+  // Collected light: one 8-bit frame, or the exact 16-bit sum of the sub-frames.
+  cv::Mat light;
   if (subframes.size() == 1) {
-    if (subframes[0].type() != CV_8UC3) throw std::invalid_argument("camera: frames must be CV_8UC3");
-    subframes[0].convertTo(light, CV_32F);
+    light = subframes[0];
   } else {
-    light = combineSubframes(subframes);
+    if (subframes.size() > 257) throw std::invalid_argument("camera: at most 257 sub-frames");
+    subframes[0].convertTo(light, CV_16UC3);
+    for (size_t i = 1; i < subframes.size(); ++i) cv::add(light, subframes[i], light, cv::noArray(), CV_16UC3);
   }
-  if (light.cols != spec_.width || light.rows != spec_.height) {
-    throw std::invalid_argument(fmt::format("camera: frame is {}x{}, camera is {}x{}", light.cols, light.rows,
-                                            spec_.width, spec_.height));
+  const cv::Mat sensor = has_distortion_ ? distort(light) : light;
+  const float scale = static_cast<float>(brightnessScale() / static_cast<double>(subframes.size()));
+  return quantize(sensor, scale, rng);
+}
+
+namespace {
+
+// dst = saturate(round(src * scale + noise)) over one chunk, with OpenCV's SIMD kernels.
+void scaleAddRound(const cv::Mat& src, const cv::Mat& noise, float scale, cv::Mat& scratch, cv::Mat dst) {
+  src.convertTo(scratch, CV_32F, scale);
+  if (!noise.empty()) scratch += noise;
+  scratch.convertTo(dst, CV_8U);
+}
+
+}  // namespace
+
+// value * scale + read noise, rounded and saturated to 8 bits (bright bars clip at 255).
+// Works in chunks so the noise buffer stays in L1.
+cv::Mat CameraModel::quantize(const cv::Mat& sensor, float scale, std::mt19937_64& rng) const {
+  cv::Mat out(sensor.size(), CV_8UC3);
+  const size_t count = sensor.total() * 3;
+  const std::vector<float>& quantiles = unitGaussianQuantiles();
+  const float sigma = static_cast<float>(spec_.read_noise);
+  constexpr int kChunk = 16384;  // multiple of 4: four noise samples per 64-bit draw
+  cv::Mat noise(1, kChunk, CV_32F), scratch;
+  // One mt19937_64 draw per frame seeds a splitmix64 counter stream: the field is a pure
+  // function of the caller's generator state, ten times faster than drawing every pixel
+  // from mt19937_64 (which would cost more than the render itself).
+  const uint64_t frame_seed = rng();
+  uint64_t counter = 0;
+  const cv::Mat flat_src = sensor.reshape(1, 1);
+  cv::Mat flat_dst = out.reshape(1, 1);
+  for (int start = 0; start < static_cast<int>(count); start += kChunk) {
+    const int n = std::min(kChunk, static_cast<int>(count) - start);
+    cv::Mat noise_chunk;
+    if (sigma > 0.f) {
+      float* nz = noise.ptr<float>();
+      for (int i = 0; i < n; i += 4) {
+        uint64_t bits = splitmix64(frame_seed + (++counter) * 0x9E3779B97F4A7C15ull);
+        for (int k = 0; k < 4; ++k, bits >>= 16) nz[i + k] = quantiles[bits & 0xFFFF] * sigma;
+      }
+      noise_chunk = noise.colRange(0, n);
+    }
+    scaleAddRound(flat_src.colRange(start, start + n), noise_chunk, scale, scratch,
+                  flat_dst.colRange(start, start + n));
   }
-  cv::Mat sensor = distort(light);
-  sensor *= brightnessScale();
-  // cv::RNG fills the noise field quickly; it is seeded from the caller's stream, so the
-  // frame is a pure function of (sub-frames, rng state).
-  const uint64_t noise_seed = rng();
-  if (spec_.read_noise > 0.0) {
-    cv::Mat noise(sensor.size(), CV_32FC3);
-    cv::RNG noise_rng(noise_seed);
-    noise_rng.fill(noise, cv::RNG::NORMAL, 0.0, spec_.read_noise);
-    sensor += noise;
-  }
-  cv::Mat out;
-  sensor.convertTo(out, CV_8U);  // rounds and saturates: bright light bars clip at 255
   return out;
 }
 
@@ -148,9 +225,10 @@ std::vector<cv::Point2d> CameraModel::project(const std::vector<cv::Point3d>& po
 }
 
 cv::Point2d CameraModel::undistortedSource(const cv::Point2d& distorted_pixel) const {
-  std::vector<cv::Point2d> in{distorted_pixel}, out;
-  cv::undistortPoints(in, out, K_, dist_, cv::noArray(), K_, kUndistortCriteria);
-  return out[0];
+  const double fx = K_(0, 0), fy = K_(1, 1), cx = K_(0, 2), cy = K_(1, 2);
+  const cv::Point2d n = undistortNormalized({(distorted_pixel.x - cx) / fx, (distorted_pixel.y - cy) / fy},
+                                            spec_.distortion);
+  return {n.x * fx + cx, n.y * fy + cy};
 }
 
 }  // namespace sim

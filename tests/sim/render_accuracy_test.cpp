@@ -84,12 +84,12 @@ bool blobCentroid(const cv::Mat& channel, const cv::Point2d& predicted, cv::Poin
 // Worst blob-vs-projection error (px) over all cases and both bars of armor 0.
 double worstBarError(const std::array<double, 5>& distortion, const char* label) {
   const EglContext context;
+  const CameraModel camera(sceneFor(kCases[0], distortion).camera);  // one lens for all poses
   double worst = 0.0;
   for (const PoseCase& c : kCases) {
     const Scenario s = sceneFor(c, distortion);
     World world(s);
     OffscreenRenderer renderer(world, context);
-    const CameraModel camera(s.camera);
     std::mt19937_64 rng(1);
     const cv::Mat image = camera.expose(renderer.render(world), rng);
     const FrameGroundTruth truth = computeGroundTruth(world, camera);

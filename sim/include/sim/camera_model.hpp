@@ -36,12 +36,13 @@ class CameraModel {
   // Times at which to render the sub-frames of a frame whose exposure is centred at
   // t_mid: blur_subframes instants evenly spread across the exposure (midpoint rule).
   std::vector<double> subframeTimes(double t_mid) const;
-  // Average of equally weighted sub-frames (CV_8UC3, same size) as CV_32FC3.
+  // Average of equally weighted sub-frames (CV_8UC3, same size) as CV_32FC3 (for callers
+  // that want the blurred light; expose() sums them exactly in 16 bits itself).
   static cv::Mat combineSubframes(const std::vector<cv::Mat>& subframes);
 
   // The full sensor on undistorted renders: average the sub-frames, apply the lens
   // distortion, scale by exposure and gain, add read noise, round and saturate to 8 bits.
-  // Noise draws come from `rng` (one 64-bit draw seeds the frame's noise field).
+  // Noise comes from `rng`: one draw per frame seeds that frame's noise field.
   cv::Mat expose(const std::vector<cv::Mat>& subframes, std::mt19937_64& rng) const;
   cv::Mat expose(const cv::Mat& frame, std::mt19937_64& rng) const;
   // Only the lens: the distorted image of an undistorted one (any type, same size).
@@ -54,6 +55,7 @@ class CameraModel {
 
  private:
   void buildDistortionMaps();
+  cv::Mat quantize(const cv::Mat& sensor, float scale, std::mt19937_64& rng) const;
 
   CameraSpec spec_;
   cv::Matx33d K_;
