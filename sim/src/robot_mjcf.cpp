@@ -26,7 +26,9 @@ PlateDimensions plateDimensions(tracker::ArmorType type) {
   d.bar_length = g.bar_length_m;
   d.bar_width = 0.010;
   d.bar_depth = 0.001;
-  d.plate_width = g.bar_spacing_m + 0.005;  // 140 mm small, 235 mm large
+  // 2 mm beyond the bars' outer edges (149 / 244 mm): from behind, the plate hides the
+  // bars' thin side faces, so back-facing plates show no light.
+  d.plate_width = g.bar_spacing_m + d.bar_width + 0.004;
   d.plate_height = 0.125;
   d.plate_thickness = 0.010;
   return d;
@@ -154,7 +156,7 @@ std::string armorPlate(const ArmorMount& m) {
   const std::string sticker_quat = "0.5 0.5 0.5 0.5";
   const double half_spacing = d.bar_spacing / 2.0;
   const double half_len = d.bar_length / 2.0;
-  const double plate_back = -d.bar_depth - 0.002;  // the plate front sits 2 mm behind the bars
+  const double plate_front = -d.bar_depth;  // the plate's front face, where the bars sit
   std::string out = fmt::format(R"(      <body name="{}" pos="{}" quat="{}">
         <geom name="{}" type="box" size="{}" pos="{}" material="plate" group="{}" {}/>
         <geom name="armor{}_sticker" type="box" size="{}" pos="{}" quat="{}" material="sticker" group="{}" {}/>
@@ -165,8 +167,8 @@ std::string armorPlate(const ArmorMount& m) {
                                 mjcf::armorBody(m.id), vec(pos), quat(q),
                                 mjcf::armorPlateGeom(m.id),
                                 vec(d.plate_thickness / 2, d.plate_width / 2, d.plate_height / 2),
-                                vec(plate_back - d.plate_thickness / 2, 0, 0), mjcf::kEnemyGroup, kNoContact,
-                                m.id, vec(0.032, 0.045, 0.0005), vec(plate_back + 0.0005, 0, 0), sticker_quat,
+                                vec(plate_front - d.plate_thickness / 2, 0, 0), mjcf::kEnemyGroup, kNoContact,
+                                m.id, vec(0.032, 0.045, 0.0005), vec(plate_front + 0.0005, 0, 0), sticker_quat,
                                 mjcf::kEnemyGroup, kNoContact,
                                 m.id, vec(d.bar_depth / 2, d.bar_width / 2, half_len),
                                 vec(-d.bar_depth / 2, -half_spacing, 0), mjcf::kEnemyGroup, kNoContact,
