@@ -35,3 +35,15 @@ foreach(_src IN LISTS _benches)
   target_compile_definitions(${_name} PRIVATE AIMLOOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     AIMLOOP_SHARED_DIR="${AIMLOOP_SHARED_DIR}")
 endforeach()
+
+# Regression scenarios: each scenarios/regression/*.yaml is one ctest test (label scenario)
+# that runs the closed loop and passes when every `expect:` entry holds.
+if(AIMLOOP_BUILD_SIM)
+  file(GLOB _scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/regression/*.yaml)
+  foreach(_scenario IN LISTS _scenarios)
+    get_filename_component(_name ${_scenario} NAME_WE)
+    add_test(NAME scenario.${_name}
+             COMMAND aimloop run ${_scenario} --quiet --out ${CMAKE_BINARY_DIR}/scenario-runs/${_name})
+    set_tests_properties(scenario.${_name} PROPERTIES LABELS scenario TIMEOUT 600)
+  endforeach()
+endif()
