@@ -49,7 +49,11 @@ OffscreenRenderer::OffscreenRenderer(const World& world, const EglContext& conte
     : OffscreenRenderer(world.model(), context) {}
 
 OffscreenRenderer::~OffscreenRenderer() {
-  context_.makeCurrent();
+  try {
+    context_.makeCurrent();
+  } catch (...) {
+    // The GL objects die with the context anyway; never throw from a destructor.
+  }
   mjr_freeContext(&gl_);
   mjv_freeScene(&scene_);
 }
