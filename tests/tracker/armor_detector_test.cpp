@@ -1,12 +1,13 @@
 // Armor detector on synthetic frames with exact ground truth (tests/tracker/synthetic_armor.hpp).
+#include "tracker/armor_detector.hpp"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "synthetic_armor.hpp"
-#include "tracker/armor_detector.hpp"
 
 namespace {
 
@@ -24,7 +25,8 @@ double keypointRmsPx(const std::array<cv::Point2f, 4>& a, const std::array<cv::P
 }
 
 // A plate at distance d, off the optical axis a little, yawed, pitched back 15 deg.
-ArmorSpec plateAt(double distance_m, double yaw_deg, ArmorType type, Color color, double lateral_m = 0.0) {
+ArmorSpec plateAt(double distance_m, double yaw_deg, ArmorType type, Color color,
+                  double lateral_m = 0.0) {
   ArmorSpec a;
   a.type = type;
   a.color = color;
@@ -46,23 +48,26 @@ struct SweepStats {
   double sum_sq_rms = 0;
 };
 
-SweepStats sweep(double blur_sigma_px, double noise_sigma_dn, tracker::DetectorParams params = {}) {
+SweepStats sweep(double blur_sigma_px, double noise_sigma_dn,
+                 const synthetic::BarStyle& style = {}) {
   const auto cam = synthetic::testCamera();
-  ArmorDetector detector(params);
+  ArmorDetector detector;
   SweepStats s;
   uint64_t seed = 1;
   for (double d : {1.0, 2.0, 3.5, 5.0, 8.0})
     for (double yaw : {-60.0, -30.0, 0.0, 30.0, 60.0})
       for (ArmorType type : {ArmorType::Small, ArmorType::Large})
         for (Color color : {Color::Red, Color::Blue}) {
-          const double lateral = 0.15 * d * std::sin(yaw * kDegToRad);  // spread over the image, deterministic
-          const auto frame =
-              synthetic::renderArmors(cam, {plateAt(d, yaw, type, color, lateral)}, blur_sigma_px, noise_sigma_dn, seed++);
+          const double lateral =
+              0.15 * d * std::sin(yaw * kDegToRad);  // spread over the image, deterministic
+          const auto frame = synthetic::renderArmors(cam, {plateAt(d, yaw, type, color, lateral)},
+                                                     blur_sigma_px, noise_sigma_dn, seed++, style);
           const auto found = detector.detect(frame.bgr);
           ++s.frames;
           if (found.size() != 1) {
-            std::printf("  miss: d=%.1f yaw=%.0f %s %s -> %zu detections, %zu bars\n", d, yaw, tracker::toString(type),
-                        tracker::toString(color), found.size(), detector.lightBars().size());
+            std::printf("  miss: d=%.1f yaw=%.0f %s %s -> %zu detections, %zu bars\n", d, yaw,
+                        tracker::toString(type), tracker::toString(color), found.size(),
+                        detector.lightBars().size());
             continue;
           }
           ++s.detected;
@@ -72,15 +77,17 @@ SweepStats sweep(double blur_sigma_px, double noise_sigma_dn, tracker::DetectorP
             s.type_ok += found[0].type == type;
           }
           const double rms = keypointRmsPx(found[0].keypoints, frame.keypoints[0]);
-          if (rms > 0.4)
-            std::printf("  d=%.1f yaw=%.0f %s %s: keypoint RMS %.3f px\n", d, yaw, tracker::toString(type),
-                        tracker::toString(color), rms);
+          if (rms > 0.45)
+            std::printf("  d=%.1f yaw=%.0f %s %s: keypoint RMS %.3f px\n", d, yaw,
+                        tracker::toString(type), tracker::toString(color), rms);
           s.worst_rms_px = std::max(s.worst_rms_px, rms);
           s.sum_sq_rms += rms * rms;
         }
-  std::printf("  %d/%d detected, color %d, type %d/%d, keypoint RMS: overall %.3f px, worst frame %.3f px\n",
-              s.detected, s.frames, s.color_ok, s.type_ok, s.type_checked,
-              std::sqrt(s.sum_sq_rms / std::max(1, s.detected)), s.worst_rms_px);
+  std::printf(
+      "  %d/%d detected, color %d, type %d/%d, keypoint RMS: overall %.3f px, worst frame %.3f "
+      "px\n",
+      s.detected, s.frames, s.color_ok, s.type_ok, s.type_checked,
+      std::sqrt(s.sum_sq_rms / std::max(1, s.detected)), s.worst_rms_px);
   return s;
 }
 
@@ -90,6 +97,20 @@ TEST(ArmorDetector, SharpSweepDetectsEveryPlateWithSubPixelKeypoints) {
   EXPECT_EQ(s.color_ok, s.detected);
   EXPECT_EQ(s.type_ok, s.type_checked);
   EXPECT_LE(s.worst_rms_px, 0.5);
+}
+
+// An unsaturated bar (one color channel lit, dimmer, halo barely brighter than the
+// background), as a low-exposure render may give: measured on max(B, G, R).
+TEST(ArmorDetector, UnsaturatedColoredBarsSweep) {
+  synthetic::BarStyle style;
+  style.white_core = false;
+  style.core_level = 180;
+  style.halo_level = 40;
+  const SweepStats s = sweep(0.7, 2.0, style);
+  EXPECT_EQ(s.detected, s.frames);
+  EXPECT_EQ(s.color_ok, s.detected);
+  EXPECT_EQ(s.type_ok, s.type_checked);
+  EXPECT_LE(s.worst_rms_px, 0.6);
 }
 
 TEST(ArmorDetector, BlurredNoisySweepDetectsEveryPlate) {
@@ -114,7 +135,8 @@ TEST(ArmorDetector, HarshBlurAndNoiseStillDetectsAtMidRange) {
   uint64_t seed = 100;
   for (double d : {2.0, 4.0, 6.0})
     for (double yaw : {-45.0, 0.0, 45.0}) {
-      const auto frame = synthetic::renderArmors(cam, {plateAt(d, yaw, ArmorType::Small, Color::Red)}, 1.5, 6.0, seed++);
+      const auto frame = synthetic::renderArmors(
+          cam, {plateAt(d, yaw, ArmorType::Small, Color::Red)}, 1.5, 6.0, seed++);
       const auto found = detector.detect(frame.bgr);
       ASSERT_EQ(found.size(), 1u) << "d=" << d << " yaw=" << yaw;
       EXPECT_EQ(found[0].color, Color::Red);
@@ -125,8 +147,8 @@ TEST(ArmorDetector, HarshBlurAndNoiseStillDetectsAtMidRange) {
 }
 
 TEST(ArmorDetector, OutputIsDeterministicAndConfidenceIsInRange) {
-  const auto frame = synthetic::renderArmors(synthetic::testCamera(), {plateAt(3.0, 20, ArmorType::Small, Color::Blue)},
-                                             1.0, 3.0, 7);
+  const auto frame = synthetic::renderArmors(
+      synthetic::testCamera(), {plateAt(3.0, 20, ArmorType::Small, Color::Blue)}, 1.0, 3.0, 7);
   ArmorDetector a, b;
   const auto ra = a.detect(frame.bgr), rb = b.detect(frame.bgr);
   ASSERT_EQ(ra.size(), 1u);
@@ -141,7 +163,8 @@ TEST(ArmorDetector, OutputIsDeterministicAndConfidenceIsInRange) {
 }
 
 TEST(ArmorDetector, KeypointOrderIsTopLeftBottomLeftBottomRightTopRight) {
-  const auto frame = synthetic::renderArmors(synthetic::testCamera(), {plateAt(2.0, 0, ArmorType::Large, Color::Red)});
+  const auto frame = synthetic::renderArmors(synthetic::testCamera(),
+                                             {plateAt(2.0, 0, ArmorType::Large, Color::Red)});
   ArmorDetector detector;
   const auto found = detector.detect(frame.bgr);
   ASSERT_EQ(found.size(), 1u);
@@ -194,7 +217,8 @@ TEST(ArmorDetector, AdjacentPlatesOfOneRobotGiveTwoArmorsNotAPhantom) {
   EXPECT_EQ(detector.lightBars().size(), 4u);
   ASSERT_EQ(found.size(), 2u);
   for (const auto& f : found) {
-    const double best = std::min(keypointRmsPx(f.keypoints, frame.keypoints[0]), keypointRmsPx(f.keypoints, frame.keypoints[1]));
+    const double best = std::min(keypointRmsPx(f.keypoints, frame.keypoints[0]),
+                                 keypointRmsPx(f.keypoints, frame.keypoints[1]));
     EXPECT_LT(best, 0.6);
   }
 }
@@ -230,9 +254,11 @@ TEST(ArmorDetector, WideAndWhiteLightSourcesAreRejected) {
   cv::Mat img = darkTestFrame();
   // A horizontal strip light and a wide panel, colored; then two white vertical tubes.
   synthetic::drawBar2d(img, {400, 300}, {700, 300}, 8, Color::Blue);
-  synthetic::fillSupersampled(img, {{{{800, 600}, {1000, 600}, {1000, 700}, {800, 700}}, cv::Scalar(255, 200, 160)}});
+  synthetic::fillSupersampled(
+      img, {{{{800, 600}, {1000, 600}, {1000, 700}, {800, 700}}, cv::Scalar(255, 200, 160)}});
   for (double x : {300.0, 380.0})
-    synthetic::fillSupersampled(img, {{{{x - 3, 700}, {x - 3, 740}, {x + 3, 740}, {x + 3, 700}}, cv::Scalar(250, 250, 250)}});
+    synthetic::fillSupersampled(img, {{{{x - 3, 700}, {x - 3, 740}, {x + 3, 740}, {x + 3, 700}},
+                                       cv::Scalar(250, 250, 250)}});
   ArmorDetector detector;
   EXPECT_TRUE(detector.detect(img).empty());
   EXPECT_TRUE(detector.lightBars().empty());

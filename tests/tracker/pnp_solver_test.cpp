@@ -1,13 +1,14 @@
 // PnP on exact and noisy keypoints from known armor poses.
+#include "tracker/pnp_solver.hpp"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "synthetic_armor.hpp"
-#include "tracker/pnp_solver.hpp"
 
 namespace {
 
@@ -42,7 +43,8 @@ TEST(PnpSolver, P3pIsRightOnMostExactKeypoints) {
         const ArmorSpec truth = poseAt(d, yaw, type, 0.1 * d);
         const auto pose = solver.solve(synthetic::groundTruthKeypoints(cam, truth), type);
         ++cases;
-        right += pose && (pose->position_c - truth.position_c).norm() < 1e-3 * truth.position_c.norm();
+        right +=
+            pose && (pose->position_c - truth.position_c).norm() < 1e-3 * truth.position_c.norm();
       }
   std::printf("  p3p: %d of %d exact-keypoint poses within 0.1%% of distance\n", right, cases);
   EXPECT_GE(right, cases * 3 / 4);
@@ -61,7 +63,8 @@ TEST_P(PnpMethods, ExactKeypointsGivePositionWithinATenthOfAPercent) {
         const ArmorSpec truth = poseAt(d, yaw, type, 0.1 * d);
         const auto pose = solver.solve(synthetic::groundTruthKeypoints(cam, truth), type);
         ASSERT_TRUE(pose.has_value()) << "d=" << d << " yaw=" << yaw;
-        worst_rel = std::max(worst_rel, (pose->position_c - truth.position_c).norm() / truth.position_c.norm());
+        worst_rel = std::max(
+            worst_rel, (pose->position_c - truth.position_c).norm() / truth.position_c.norm());
         worst_rot = std::max(worst_rot, rotationErrorDeg(pose->R_c_armor, truth.R_c_armor));
         EXPECT_LT(pose->reprojection_error_px, 0.01);
       }
@@ -73,7 +76,9 @@ TEST_P(PnpMethods, ExactKeypointsGivePositionWithinATenthOfAPercent) {
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, PnpMethods,
                          ::testing::Values(PnpMethod::Ippe, PnpMethod::Ap3p, PnpMethod::Iterative),
-                         [](const auto& info) { return std::string(tracker::toString(info.param)); });
+                         [](const auto& info) {
+                           return std::string(tracker::toString(info.param));
+                         });
 
 // Depth noise model. Depth comes from the image size of the plate: the bar spacing d_px =
 // f s cos(yaw) / z (from 4 x coordinates, std sigma_px each, so std sigma_px) and the bar
@@ -97,7 +102,8 @@ Eigen::Matrix<double, 8, 1> projectedKeypoints(const synthetic::ArmorSpec& a) {
   const auto model = tracker::armorModelPoints(a.type);
   Eigen::Matrix<double, 8, 1> v;
   for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector3d p = a.R_c_armor * Eigen::Vector3d(model[i].x, model[i].y, model[i].z) + a.position_c;
+    const Eigen::Vector3d p =
+        a.R_c_armor * Eigen::Vector3d(model[i].x, model[i].y, model[i].z) + a.position_c;
     v.segment<2>(2 * i) << K(0, 0) * p.x() / p.z() + K(0, 2), K(1, 1) * p.y() / p.z() + K(1, 2);
   }
   return v;
@@ -115,8 +121,10 @@ double cramerRaoDepthStd(const synthetic::ArmorSpec& truth, double sigma_px) {
       plus.position_c += delta;
       minus.position_c -= delta;
     } else {
-      plus.R_c_armor = Eigen::AngleAxisd(h, delta.normalized()).toRotationMatrix() * truth.R_c_armor;
-      minus.R_c_armor = Eigen::AngleAxisd(-h, delta.normalized()).toRotationMatrix() * truth.R_c_armor;
+      plus.R_c_armor =
+          Eigen::AngleAxisd(h, delta.normalized()).toRotationMatrix() * truth.R_c_armor;
+      minus.R_c_armor =
+          Eigen::AngleAxisd(-h, delta.normalized()).toRotationMatrix() * truth.R_c_armor;
     }
     J.col(p) = (projectedKeypoints(plus) - projectedKeypoints(minus)) / (2 * h);
   }
@@ -129,7 +137,8 @@ struct DepthStats {
   double std = 0;
 };
 
-DepthStats monteCarloDepth(PnpMethod method, ArmorType type, double yaw_deg, int trials, uint64_t seed) {
+DepthStats monteCarloDepth(PnpMethod method, ArmorType type, double yaw_deg, int trials,
+                           uint64_t seed) {
   const auto cam = synthetic::testCamera();
   const PnpSolver solver(cam, method);
   const ArmorSpec truth = poseAt(5.0, yaw_deg, type);
@@ -140,7 +149,8 @@ DepthStats monteCarloDepth(PnpMethod method, ArmorType type, double yaw_deg, int
   int n = 0;
   for (int t = 0; t < trials; ++t) {
     auto k = exact;
-    for (auto& p : k) p += cv::Point2f(static_cast<float>(noise(rng)), static_cast<float>(noise(rng)));
+    for (auto& p : k)
+      p += cv::Point2f(static_cast<float>(noise(rng)), static_cast<float>(noise(rng)));
     const auto pose = solver.solve(k, type);
     if (!pose) continue;
     const double e = pose->position_c.z() - truth.position_c.z();
@@ -161,8 +171,9 @@ TEST(PnpSolver, DepthNoiseAtFiveMetresMatchesTheModel) {
     for (double yaw : {0.0, 30.0}) {
       const DepthStats s = monteCarloDepth(PnpMethod::Ippe, type, yaw, 2000, 42);
       const double crb = cramerRaoDepthStd(poseAt(5.0, yaw, type), 0.5);
-      std::printf("  ippe %s yaw %2.0f: depth std %.4f m, bias %+.4f m; Cramer-Rao %.4f m (ratio %.2f)",
-                  tracker::toString(type), yaw, s.std, s.mean_error, crb, s.std / crb);
+      std::printf(
+          "  ippe %s yaw %2.0f: depth std %.4f m, bias %+.4f m; Cramer-Rao %.4f m (ratio %.2f)",
+          tracker::toString(type), yaw, s.std, s.mean_error, crb, s.std / crb);
       if (yaw == 0.0) {
         const double closed = closedFormDepthStd(5.0, 0.5, f, type);
         std::printf("; closed form %.4f m (ratio %.2f)", closed, s.std / closed);
@@ -179,8 +190,8 @@ TEST(PnpSolver, OtherMethodsDepthNoiseIsNearTheBound) {
   const double crb = cramerRaoDepthStd(poseAt(5.0, 0.0, ArmorType::Small), 0.5);
   for (PnpMethod m : {PnpMethod::Ap3p, PnpMethod::Iterative}) {
     const DepthStats s = monteCarloDepth(m, ArmorType::Small, 0.0, 1000, 43);
-    std::printf("  %s small yaw 0: depth std %.4f m (ratio to Cramer-Rao %.2f)\n", tracker::toString(m), s.std,
-                s.std / crb);
+    std::printf("  %s small yaw 0: depth std %.4f m (ratio to Cramer-Rao %.2f)\n",
+                tracker::toString(m), s.std, s.std / crb);
     EXPECT_LE(s.std / crb, 2.5);  // AP3P solves from three points: somewhat above the bound
   }
 }

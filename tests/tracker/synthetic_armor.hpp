@@ -7,18 +7,17 @@
 // projected ends of the bar centrelines, in ArmorDetection's order (TL, BL, BR, TR).
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <random>
-#include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <random>
+#include <vector>
 
 #include "tracker/pnp_solver.hpp"
 #include "tracker/types.hpp"
@@ -62,10 +61,12 @@ struct BarStyle {
   double halo_m = 0.003;       // glow around it
   double core_level = 245;     // DN of the core's color channel; the others ~92% of it
   double halo_level = 200;     // DN of the halo's color channel
+  // false: an unsaturated low-exposure bar, the core in the bar's color only (no white).
+  bool white_core = true;
 };
 
 inline cv::Scalar coreColor(Color c, const BarStyle& s) {
-  const double hi = s.core_level, lo = 0.92 * s.core_level;
+  const double hi = s.core_level, lo = (s.white_core ? 0.92 : 0.12) * s.core_level;
   return c == Color::Blue ? cv::Scalar(hi, lo, lo) : cv::Scalar(lo, lo, hi);
 }
 inline cv::Scalar haloColor(Color c, const BarStyle& s) {
@@ -90,20 +91,26 @@ struct Polygon {
 // Sets every pixel whose centre lies inside the convex polygon (either winding). Unlike
 // cv::fillConvexPoly, which also paints the right and bottom boundary pixels, this has
 // no bias, so the supersampled coverage is exact to 1/S^2.
-inline void fillConvexByCentres(cv::Mat& img, const std::vector<cv::Point2d>& poly, const cv::Scalar& bgr) {
+inline void fillConvexByCentres(cv::Mat& img, const std::vector<cv::Point2d>& poly,
+                                const cv::Scalar& bgr) {
   double x_lo = 1e18, x_hi = -1e18, y_lo = 1e18, y_hi = -1e18;
   for (const auto& p : poly) {
-    x_lo = std::min(x_lo, p.x); x_hi = std::max(x_hi, p.x);
-    y_lo = std::min(y_lo, p.y); y_hi = std::max(y_hi, p.y);
+    x_lo = std::min(x_lo, p.x);
+    x_hi = std::max(x_hi, p.x);
+    y_lo = std::min(y_lo, p.y);
+    y_hi = std::max(y_hi, p.y);
   }
   const int n = static_cast<int>(poly.size());
   double area2 = 0;
-  for (int i = 0; i < n; ++i) area2 += poly[i].x * poly[(i + 1) % n].y - poly[(i + 1) % n].x * poly[i].y;
+  for (int i = 0; i < n; ++i)
+    area2 += poly[i].x * poly[(i + 1) % n].y - poly[(i + 1) % n].x * poly[i].y;
   const double orient = area2 >= 0 ? 1.0 : -1.0;
   const cv::Vec3b value(cv::saturate_cast<uchar>(bgr[0]), cv::saturate_cast<uchar>(bgr[1]),
                         cv::saturate_cast<uchar>(bgr[2]));
-  const int y0 = std::max(0, static_cast<int>(std::ceil(y_lo))), y1 = std::min(img.rows - 1, static_cast<int>(std::floor(y_hi)));
-  const int x0 = std::max(0, static_cast<int>(std::ceil(x_lo))), x1 = std::min(img.cols - 1, static_cast<int>(std::floor(x_hi)));
+  const int y0 = std::max(0, static_cast<int>(std::ceil(y_lo))),
+            y1 = std::min(img.rows - 1, static_cast<int>(std::floor(y_hi)));
+  const int x0 = std::max(0, static_cast<int>(std::ceil(x_lo))),
+            x1 = std::min(img.cols - 1, static_cast<int>(std::floor(x_hi)));
   for (int y = y0; y <= y1; ++y) {
     cv::Vec3b* row = img.ptr<cv::Vec3b>(y);
     for (int x = x0; x <= x1; ++x) {
@@ -123,10 +130,12 @@ inline void fillConvexByCentres(cv::Mat& img, const std::vector<cv::Point2d>& po
 inline void fillSupersampled(cv::Mat& img, const std::vector<Polygon>& polygons) {
   std::vector<cv::Point2f> all;
   for (const auto& poly : polygons)
-    for (const auto& p : poly.points) all.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+    for (const auto& p : poly.points)
+      all.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
   if (all.empty()) return;
   cv::Rect roi = cv::boundingRect(all);
-  roi = cv::Rect(roi.x - 2, roi.y - 2, roi.width + 4, roi.height + 4) & cv::Rect(0, 0, img.cols, img.rows);
+  roi = cv::Rect(roi.x - 2, roi.y - 2, roi.width + 4, roi.height + 4) &
+        cv::Rect(0, 0, img.cols, img.rows);
   if (roi.empty()) return;
   const int S = kSupersample;
   cv::Mat hi;
@@ -143,10 +152,11 @@ inline void fillSupersampled(cv::Mat& img, const std::vector<Polygon>& polygons)
 }
 
 // Projected outline of a flat rectangle in the armor plane (armor frame, z = 0).
-inline std::vector<cv::Point2d> projectRect(const CameraCalibration& cam, const ArmorSpec& a, double cx, double cy,
-                                            double half_w, double half_h) {
+inline std::vector<cv::Point2d> projectRect(const CameraCalibration& cam, const ArmorSpec& a,
+                                            double cx, double cy, double half_w, double half_h) {
   std::vector<cv::Point2d> out;
-  for (const auto& d : {Eigen::Vector2d(-1, -1), Eigen::Vector2d(-1, 1), Eigen::Vector2d(1, 1), Eigen::Vector2d(1, -1)}) {
+  for (const auto& d : {Eigen::Vector2d(-1, -1), Eigen::Vector2d(-1, 1), Eigen::Vector2d(1, 1),
+                        Eigen::Vector2d(1, -1)}) {
     const Eigen::Vector3d p_a(cx + d.x() * half_w, cy + d.y() * half_h, 0.0);
     out.push_back(project(cam, a.R_c_armor * p_a + a.position_c));
   }
@@ -154,7 +164,8 @@ inline std::vector<cv::Point2d> projectRect(const CameraCalibration& cam, const 
 }
 
 // Ground-truth keypoints of an armor: projected bar-centreline ends.
-inline std::array<cv::Point2f, 4> groundTruthKeypoints(const CameraCalibration& cam, const ArmorSpec& a) {
+inline std::array<cv::Point2f, 4> groundTruthKeypoints(const CameraCalibration& cam,
+                                                       const ArmorSpec& a) {
   std::array<cv::Point2f, 4> k;
   const auto model = tracker::armorModelPoints(a.type);
   for (int i = 0; i < 4; ++i) {
@@ -166,14 +177,15 @@ inline std::array<cv::Point2f, 4> groundTruthKeypoints(const CameraCalibration& 
 }
 
 // Draws both light bars of an armor; returns its ground-truth keypoints.
-inline std::array<cv::Point2f, 4> drawArmor(cv::Mat& img, const CameraCalibration& cam, const ArmorSpec& a,
-                                            const BarStyle& style = {}) {
+inline std::array<cv::Point2f, 4> drawArmor(cv::Mat& img, const CameraCalibration& cam,
+                                            const ArmorSpec& a, const BarStyle& style = {}) {
   const auto& g = tracker::geometryOf(a.type);
   std::vector<Polygon> polys;
   for (double side : {-1.0, 1.0}) {
     const double x = side * 0.5 * g.bar_spacing_m;
     const double hw = 0.5 * style.bar_width_m, hl = 0.5 * g.bar_length_m;
-    polys.push_back({projectRect(cam, a, x, 0.0, hw + style.halo_m, hl + style.halo_m), haloColor(a.color, style)});
+    polys.push_back({projectRect(cam, a, x, 0.0, hw + style.halo_m, hl + style.halo_m),
+                     haloColor(a.color, style)});
     polys.push_back({projectRect(cam, a, x, 0.0, hw, hl), coreColor(a.color, style)});
   }
   fillSupersampled(img, polys);
@@ -181,8 +193,8 @@ inline std::array<cv::Point2f, 4> drawArmor(cv::Mat& img, const CameraCalibratio
 }
 
 // A lone bar drawn straight in the image (distractor), from its two end points.
-inline void drawBar2d(cv::Mat& img, cv::Point2d top, cv::Point2d bottom, double width_px, Color color,
-                      const BarStyle& style = {}) {
+inline void drawBar2d(cv::Mat& img, cv::Point2d top, cv::Point2d bottom, double width_px,
+                      Color color, const BarStyle& style = {}) {
   const cv::Point2d d = bottom - top;
   const cv::Point2d axis = d / std::hypot(d.x, d.y);
   const cv::Point2d n(-axis.y, axis.x);
@@ -191,18 +203,22 @@ inline void drawBar2d(cv::Mat& img, cv::Point2d top, cv::Point2d bottom, double 
     return std::vector<cv::Point2d>{top - grow * axis - hw * n, bottom + grow * axis - hw * n,
                                     bottom + grow * axis + hw * n, top - grow * axis + hw * n};
   };
-  fillSupersampled(img, {{quad(2.0), haloColor(color, style)}, {quad(0.0), coreColor(color, style)}});
+  fillSupersampled(img,
+                   {{quad(2.0), haloColor(color, style)}, {quad(0.0), coreColor(color, style)}});
 }
 
 // A round lamp (distractor): colored disc with a white centre.
-inline void drawLamp(cv::Mat& img, cv::Point2d center, double radius_px, Color color, const BarStyle& style = {}) {
+inline void drawLamp(cv::Mat& img, cv::Point2d center, double radius_px, Color color,
+                     const BarStyle& style = {}) {
   auto disc = [&](double r) {
     std::vector<cv::Point2d> pts;
     for (int i = 0; i < 48; ++i)
-      pts.emplace_back(center.x + r * std::cos(2 * kPi * i / 48), center.y + r * std::sin(2 * kPi * i / 48));
+      pts.emplace_back(center.x + r * std::cos(2 * kPi * i / 48),
+                       center.y + r * std::sin(2 * kPi * i / 48));
     return pts;
   };
-  fillSupersampled(img, {{disc(radius_px + 2), haloColor(color, style)}, {disc(radius_px), coreColor(color, style)}});
+  fillSupersampled(img, {{disc(radius_px + 2), haloColor(color, style)},
+                         {disc(radius_px), coreColor(color, style)}});
 }
 
 // Optical blur and sensor noise over the whole frame (seeded: same seed, same image).
@@ -241,8 +257,9 @@ struct SyntheticFrame {
 };
 
 // A dark low-exposure frame holding the given armors.
-inline SyntheticFrame renderArmors(const CameraCalibration& cam, const std::vector<ArmorSpec>& armors,
-                                   double blur_sigma_px = 0.0, double noise_sigma_dn = 0.0, uint64_t seed = 1,
+inline SyntheticFrame renderArmors(const CameraCalibration& cam,
+                                   const std::vector<ArmorSpec>& armors, double blur_sigma_px = 0.0,
+                                   double noise_sigma_dn = 0.0, uint64_t seed = 1,
                                    const BarStyle& style = {}) {
   SyntheticFrame f{darkFrame(cam), {}};
   for (const auto& a : armors) f.keypoints.push_back(drawArmor(f.bgr, cam, a, style));

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 namespace tracker {
 namespace {
@@ -30,7 +29,8 @@ std::array<cv::Point2f, 4> keypointsOf(const LightBar& left, const LightBar& rig
 
 // True when another bar's centre lies inside the armor's quadrilateral: a real plate has
 // only its number between its bars.
-bool containsOtherBar(const std::vector<LightBar>& bars, int a, int b, const std::array<cv::Point2f, 4>& quad) {
+bool containsOtherBar(const std::vector<LightBar>& bars, int a, int b,
+                      const std::array<cv::Point2f, 4>& quad) {
   const std::vector<cv::Point2f> contour(quad.begin(), quad.end());
   for (int k = 0; k < static_cast<int>(bars.size()); ++k) {
     if (k == a || k == b) continue;
@@ -45,7 +45,8 @@ bool tryPair(const std::vector<LightBar>& bars, int i, int j, const ArmorPairPar
   const LightBar& bi = bars[i];
   const LightBar& bj = bars[j];
   if (bi.color != bj.color) return false;
-  const double length_ratio = std::min(bi.length_px, bj.length_px) / std::max(bi.length_px, bj.length_px);
+  const double length_ratio =
+      std::min(bi.length_px, bj.length_px) / std::max(bi.length_px, bj.length_px);
   if (length_ratio < p.min_length_ratio) return false;
   const cv::Point2f ai = barAxis(bi), aj = barAxis(bj);
   const double angle_diff = angleBetweenDeg(ai, aj);
@@ -83,7 +84,8 @@ bool tryPair(const std::vector<LightBar>& bars, int i, int j, const ArmorPairPar
 
 }  // namespace
 
-std::vector<ArmorDetection> pairLightBars(const std::vector<LightBar>& bars, const ArmorPairParams& params) {
+std::vector<ArmorDetection> pairLightBars(const std::vector<LightBar>& bars,
+                                          const ArmorPairParams& params) {
   std::vector<PairCandidate> candidates;
   const int n = static_cast<int>(bars.size());
   for (int i = 0; i < n; ++i) {
@@ -93,10 +95,12 @@ std::vector<ArmorDetection> pairLightBars(const std::vector<LightBar>& bars, con
     }
   }
   // Best-scoring pairs claim their bars first; ties go to the tighter pair.
-  std::stable_sort(candidates.begin(), candidates.end(), [](const PairCandidate& a, const PairCandidate& b) {
-    if (a.armor.confidence != b.armor.confidence) return a.armor.confidence > b.armor.confidence;
-    return a.center_distance_px < b.center_distance_px;
-  });
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const PairCandidate& a, const PairCandidate& b) {
+                     if (a.armor.confidence != b.armor.confidence)
+                       return a.armor.confidence > b.armor.confidence;
+                     return a.center_distance_px < b.center_distance_px;
+                   });
   std::vector<bool> used(bars.size(), false);
   std::vector<ArmorDetection> armors;
   for (const PairCandidate& c : candidates) {
@@ -111,9 +115,11 @@ ArmorDetector::ArmorDetector(DetectorParams params) : params_(params), finder_(p
   const ArmorPairParams& p = params_.pair;
   if (p.min_length_ratio <= 0.0 || p.min_length_ratio >= 1.0)
     throw std::invalid_argument("ArmorPairParams.min_length_ratio must be in (0, 1)");
-  if (!(p.min_small_center_ratio < p.max_small_center_ratio && p.max_small_center_ratio < p.max_large_center_ratio))
+  if (!(p.min_small_center_ratio < p.max_small_center_ratio &&
+        p.max_small_center_ratio < p.max_large_center_ratio))
     throw std::invalid_argument(
-        "ArmorPairParams: need min_small_center_ratio < max_small_center_ratio < max_large_center_ratio");
+        "ArmorPairParams: need min_small_center_ratio < max_small_center_ratio < "
+        "max_large_center_ratio");
 }
 
 std::vector<ArmorDetection> ArmorDetector::detect(const cv::Mat& bgr) {

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-
+#include <cstring>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 namespace tracker {
 namespace {
@@ -50,7 +50,8 @@ double tiltDegOf(cv::Point2f axis_down) {
 
 // Sums R and B over the lit pixels (halo included) of the blob's neighbourhood.
 float colorContrastOf(const cv::Mat& bgr, const cv::Rect& blob_box, int lit_level) {
-  const cv::Rect roi = (blob_box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  const cv::Rect roi =
+      (blob_box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, bgr.cols, bgr.rows);
   double sum_b = 0.0, sum_r = 0.0;
   for (int y = roi.y; y < roi.y + roi.height; ++y) {
     const uchar* p = bgr.ptr<uchar>(y) + 3 * roi.x;
@@ -85,12 +86,13 @@ float sampleBilinear(const cv::Mat& grey, float x, float y) {
 struct BarPatch {
   cv::Mat max_ch;
   cv::Mat mid_ch;
-  cv::Point2f origin;  // image position of the patch's pixel (0, 0)
+  cv::Point2f origin;     // image position of the patch's pixel (0, 0)
   int brightest_max = 0;  // highest max(B, G, R) in the patch
   int brightest_mid = 0;  // highest middle channel in the patch
 };
 
-BarPatch intensityPatchAround(const cv::Mat& bgr, const CoarseBar& bar, float margin, float half_width) {
+BarPatch intensityPatchAround(const cv::Mat& bgr, const CoarseBar& bar, float margin,
+                              float half_width) {
   const cv::Point2f n = normalOf(bar.axis);
   const float half_len = 0.5f * bar.length_px + margin;
   std::vector<cv::Point2f> corners;
@@ -141,8 +143,12 @@ bool refineAxis(const cv::Mat& grey, cv::Point2f origin, CoarseBar& bar, float h
       if (std::abs(dot(d, n)) > half_width || std::abs(dot(d, bar.axis)) > half_len) continue;
       const double w = row[x] - level;
       if (w <= 0) continue;
-      sw += w; sx += w * x; sy += w * y;
-      sxx += w * x * x; syy += w * y * y; sxy += w * x * y;
+      sw += w;
+      sx += w * x;
+      sy += w * y;
+      sxx += w * x * x;
+      syy += w * y * y;
+      sxy += w * x * y;
     }
   }
   if (sw <= 0) return false;
@@ -179,8 +185,8 @@ double steepestEdgeIndex(const std::vector<float>& slope, int lo, int hi, float 
 // Sub-pixel ends from the longitudinal profile (grey summed across the bar): each end is
 // where the profile is steepest. For a symmetric blur that is the true edge whatever the
 // blur width and whatever the levels on either side (background, or a dimmer halo).
-bool refineEnds(const cv::Mat& grey, cv::Point2f origin, const CoarseBar& bar, float margin, float half_width,
-                cv::Point2f& top, cv::Point2f& bottom) {
+bool refineEnds(const cv::Mat& grey, cv::Point2f origin, const CoarseBar& bar, float margin,
+                float half_width, cv::Point2f& top, cv::Point2f& bottom) {
   constexpr float kStep = 0.25f;
   const cv::Point2f n = normalOf(bar.axis);
   const cv::Point2f c = bar.center - origin;
@@ -219,12 +225,14 @@ bool refineEnds(const cv::Mat& grey, cv::Point2f origin, const CoarseBar& bar, f
 // Sub-pixel axis and ends. A saturated bar is a bright core inside a single-color glow
 // (optical spread): its ends are the core's, measured on the middle channel. A bar bright
 // in one channel only (unsaturated, low exposure) is measured on max(B, G, R).
-void refineBar(const cv::Mat& bgr, const CoarseBar& coarse, const LightBarParams& params, LightBar& bar) {
+void refineBar(const cv::Mat& bgr, const CoarseBar& coarse, const LightBarParams& params,
+               LightBar& bar) {
   const float margin = std::max(4.f, 0.2f * coarse.length_px);
   const float half_width = std::ceil(0.5f * coarse.width_px) + 2.f;
   const BarPatch patch = intensityPatchAround(bgr, coarse, margin, half_width);
   if (patch.max_ch.empty()) return;
-  const bool saturated_core = patch.brightest_mid >= params.saturated_core_ratio * patch.brightest_max;
+  const bool saturated_core =
+      patch.brightest_mid >= params.saturated_core_ratio * patch.brightest_max;
   const cv::Mat& intensity = saturated_core ? patch.mid_ch : patch.max_ch;
   CoarseBar refined = coarse;
   if (!refineAxis(intensity, patch.origin, refined, half_width)) refined = coarse;
@@ -237,7 +245,8 @@ void refineBar(const cv::Mat& bgr, const CoarseBar& coarse, const LightBarParams
 // One physical bar can break into several blobs (JPEG ringing, uneven saturation): keep
 // the longest of bars whose centres lie next to each other.
 void dropDuplicateBars(std::vector<LightBar>& bars) {
-  std::sort(bars.begin(), bars.end(), [](const LightBar& a, const LightBar& b) { return a.length_px > b.length_px; });
+  std::sort(bars.begin(), bars.end(),
+            [](const LightBar& a, const LightBar& b) { return a.length_px > b.length_px; });
   std::vector<LightBar> kept;
   for (const LightBar& bar : bars) {
     bool duplicate = false;
@@ -246,7 +255,8 @@ void dropDuplicateBars(std::vector<LightBar>& bars) {
       const cv::Point2f d = bar.center - k.center;
       // Closer than 0.4 bar lengths across: no armor pairs bars that close (spacing >= 1 length).
       duplicate = std::abs(dot(d, axis)) <= 0.5f * k.length_px &&
-                  std::abs(dot(d, normalOf(axis))) <= 0.5f * std::max(k.width_px, bar.width_px) + 0.4f * k.length_px;
+                  std::abs(dot(d, normalOf(axis))) <=
+                      0.5f * std::max(k.width_px, bar.width_px) + 0.4f * k.length_px;
       if (duplicate) break;
     }
     if (!duplicate) kept.push_back(bar);
@@ -269,36 +279,61 @@ LightBarFinder::LightBarFinder(LightBarParams params) : params_(params) {
     throw std::invalid_argument("LightBarParams: need 0 < min_aspect_ratio <= max_aspect_ratio");
 }
 
-// One pass over the frame: lit where max(B, G, R) > threshold. Cheaper than a grey
-// conversion plus threshold, and color-agnostic so that saturated red and blue both pass.
-void LightBarFinder::binarise(const cv::Mat& bgr) {
+// Lit where max(B, G, R) > threshold; color-agnostic, so saturated red and blue both pass.
+// A low-exposure frame is almost all dark, so each row is scanned in blocks: a block's
+// bytes are max-reduced first (vectorises well) and only lit blocks are done per pixel.
+// Returns the bounding box of the lit blocks (empty if none) so contours are traced there.
+cv::Rect LightBarFinder::binarise(const cv::Mat& bgr) {
+  constexpr int kBlockPx = 32;
   binary_.create(bgr.rows, bgr.cols, CV_8UC1);
   const uchar thr = static_cast<uchar>(params_.brightness_threshold);
+  int x_lo = bgr.cols, x_hi = -1, y_lo = bgr.rows, y_hi = -1;
   for (int y = 0; y < bgr.rows; ++y) {
-    const uchar* __restrict src = bgr.ptr<uchar>(y);
-    uchar* __restrict dst = binary_.ptr<uchar>(y);
-    for (int x = 0; x < bgr.cols; ++x) {
-      const uchar m = std::max(std::max(src[3 * x], src[3 * x + 1]), src[3 * x + 2]);
-      dst[x] = m > thr ? 255 : 0;
+    const uchar* src = bgr.ptr<uchar>(y);
+    uchar* dst = binary_.ptr<uchar>(y);
+    for (int bx = 0; bx < bgr.cols; bx += kBlockPx) {
+      const int n = std::min(kBlockPx, bgr.cols - bx);
+      const uchar* block = src + 3 * bx;
+      uchar brightest = 0;
+      for (int i = 0; i < 3 * n; ++i) brightest = std::max(brightest, block[i]);
+      if (brightest <= thr) {
+        std::memset(dst + bx, 0, n);
+        continue;
+      }
+      for (int x = bx; x < bx + n; ++x) {
+        const uchar m = std::max(std::max(src[3 * x], src[3 * x + 1]), src[3 * x + 2]);
+        dst[x] = m > thr ? 255 : 0;
+      }
+      x_lo = std::min(x_lo, bx);
+      x_hi = std::max(x_hi, bx + n);
+      y_lo = std::min(y_lo, y);
+      y_hi = std::max(y_hi, y + 1);
     }
   }
+  if (x_hi < 0) return {};
+  // One pixel of dark margin where the frame allows, so no blob touches the ROI border.
+  const cv::Rect lit(x_lo - 1, y_lo - 1, x_hi - x_lo + 2, y_hi - y_lo + 2);
+  return lit & cv::Rect(0, 0, bgr.cols, bgr.rows);
 }
 
 std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
   if (bgr.empty() || bgr.type() != CV_8UC3)
     throw std::invalid_argument("LightBarFinder::find needs a non-empty CV_8UC3 BGR image");
-  binarise(bgr);
+  const cv::Rect lit = binarise(bgr);
   contours_.clear();
-  cv::findContours(binary_, contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (!lit.empty())
+    cv::findContours(binary_(lit), contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, lit.tl());
 
   std::vector<LightBar> bars;
-  const int lit_level = static_cast<int>(params_.color_pixel_fraction * params_.brightness_threshold);
+  const int lit_level =
+      static_cast<int>(params_.color_pixel_fraction * params_.brightness_threshold);
   for (const auto& contour : contours_) {
     if (contour.size() < 3 || blobAreaPx(contour) < params_.min_area_px) continue;
     CoarseBar coarse = coarseBarOf(contour);
     const double aspect = coarse.length_px / coarse.width_px;
     if (coarse.length_px < params_.min_length_px || aspect < params_.min_aspect_ratio ||
-        aspect > params_.max_aspect_ratio || std::abs(tiltDegOf(coarse.axis)) > params_.max_tilt_deg)
+        aspect > params_.max_aspect_ratio ||
+        std::abs(tiltDegOf(coarse.axis)) > params_.max_tilt_deg)
       continue;
     const float contrast = colorContrastOf(bgr, cv::boundingRect(contour), lit_level);
     if (std::abs(contrast) < params_.min_color_contrast) continue;

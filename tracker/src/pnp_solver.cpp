@@ -2,26 +2,30 @@
 
 #include <cmath>
 #include <limits>
+#include <opencv2/calib3d.hpp>
 #include <stdexcept>
 #include <vector>
-
-#include <opencv2/calib3d.hpp>
 
 namespace tracker {
 namespace {
 
 int opencvFlagOf(PnpMethod m) {
   switch (m) {
-    case PnpMethod::Ippe: return cv::SOLVEPNP_IPPE;
-    case PnpMethod::P3p: return cv::SOLVEPNP_P3P;
-    case PnpMethod::Ap3p: return cv::SOLVEPNP_AP3P;
-    case PnpMethod::Iterative: return cv::SOLVEPNP_ITERATIVE;
+    case PnpMethod::Ippe:
+      return cv::SOLVEPNP_IPPE;
+    case PnpMethod::P3p:
+      return cv::SOLVEPNP_P3P;
+    case PnpMethod::Ap3p:
+      return cv::SOLVEPNP_AP3P;
+    case PnpMethod::Iterative:
+      return cv::SOLVEPNP_ITERATIVE;
   }
   throw std::invalid_argument("unknown PnpMethod");
 }
 
-double rmsReprojectionPx(const std::vector<cv::Point3d>& model, const std::vector<cv::Point2d>& image,
-                         const cv::Mat& rvec, const cv::Mat& tvec, const cv::Mat& K, const cv::Mat& dist) {
+double rmsReprojectionPx(const std::vector<cv::Point3d>& model,
+                         const std::vector<cv::Point2d>& image, const cv::Mat& rvec,
+                         const cv::Mat& tvec, const cv::Mat& K, const cv::Mat& dist) {
   std::vector<cv::Point2d> projected;
   cv::projectPoints(model, rvec, tvec, K, dist, projected);
   double sum_sq = 0.0;
@@ -53,10 +57,14 @@ bool isUsable(const ArmorPose& pose) {
 
 const char* toString(PnpMethod m) {
   switch (m) {
-    case PnpMethod::Ippe: return "ippe";
-    case PnpMethod::P3p: return "p3p";
-    case PnpMethod::Ap3p: return "ap3p";
-    case PnpMethod::Iterative: return "iterative";
+    case PnpMethod::Ippe:
+      return "ippe";
+    case PnpMethod::P3p:
+      return "p3p";
+    case PnpMethod::Ap3p:
+      return "ap3p";
+    case PnpMethod::Iterative:
+      return "iterative";
   }
   return "?";
 }
@@ -64,14 +72,16 @@ const char* toString(PnpMethod m) {
 std::array<cv::Point3d, 4> armorModelPoints(ArmorType type) {
   const ArmorGeometry& g = geometryOf(type);
   const double hs = 0.5 * g.bar_spacing_m, hl = 0.5 * g.bar_length_m;
-  return {cv::Point3d(-hs, -hl, 0.0), cv::Point3d(-hs, hl, 0.0), cv::Point3d(hs, hl, 0.0), cv::Point3d(hs, -hl, 0.0)};
+  return {cv::Point3d(-hs, -hl, 0.0), cv::Point3d(-hs, hl, 0.0), cv::Point3d(hs, hl, 0.0),
+          cv::Point3d(hs, -hl, 0.0)};
 }
 
 PnpSolver::PnpSolver(CameraCalibration calibration, PnpMethod method)
     : calibration_(calibration), method_(method) {
   const cv::Matx33d& K = calibration_.K;
   if (!(K(0, 0) > 0.0 && K(1, 1) > 0.0) || !std::isfinite(K(0, 2)) || !std::isfinite(K(1, 2)))
-    throw std::invalid_argument("PnpSolver: camera matrix needs positive finite fx, fy and finite cx, cy");
+    throw std::invalid_argument(
+        "PnpSolver: camera matrix needs positive finite fx, fy and finite cx, cy");
   K_ = cv::Mat(K).clone();
   dist_ = cv::Mat(1, 5, CV_64F);
   for (int i = 0; i < 5; ++i) dist_.at<double>(i) = calibration_.dist[i];
@@ -81,7 +91,8 @@ std::optional<ArmorPose> PnpSolver::solve(const ArmorDetection& armor) const {
   return solve(armor.keypoints, armor.type);
 }
 
-std::optional<ArmorPose> PnpSolver::solve(const std::array<cv::Point2f, 4>& keypoints, ArmorType type) const {
+std::optional<ArmorPose> PnpSolver::solve(const std::array<cv::Point2f, 4>& keypoints,
+                                          ArmorType type) const {
   const auto model_arr = armorModelPoints(type);
   const std::vector<cv::Point3d> model(model_arr.begin(), model_arr.end());
   std::vector<cv::Point2d> image;
@@ -140,7 +151,8 @@ std::optional<ArmorPose> PnpSolver::solve(const std::array<cv::Point2f, 4>& keyp
     cv::Mat rvec, tvec;
     rvecs[i].convertTo(rvec, CV_64F);
     tvecs[i].convertTo(tvec, CV_64F);
-    const ArmorPose pose = poseOf(rvec, tvec, rmsReprojectionPx(model, image, rvec, tvec, K_, dist_));
+    const ArmorPose pose =
+        poseOf(rvec, tvec, rmsReprojectionPx(model, image, rvec, tvec, K_, dist_));
     if (!isUsable(pose)) continue;
     if (!best || pose.reprojection_error_px < best->reprojection_error_px) best = pose;
   }

@@ -1,9 +1,8 @@
 // Feature-point armor detector (seed section 2.1): light bars are paired into armors.
 #pragma once
 
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "tracker/light_bar.hpp"
 #include "tracker/types.hpp"
@@ -48,6 +47,7 @@ class ArmorDetector {
 // Pairs light bars into armors (exposed for tests): each bar joins at most one armor,
 // best-scoring pairs first (parallel bars of equal length on a line across them), so a
 // bar is not claimed by a pair straddling two plates, whose bars lean differently.
-std::vector<ArmorDetection> pairLightBars(const std::vector<LightBar>& bars, const ArmorPairParams& params);
+std::vector<ArmorDetection> pairLightBars(const std::vector<LightBar>& bars,
+                                          const ArmorPairParams& params);
 
 }  // namespace tracker

@@ -4,9 +4,8 @@
 // from the intensity profile along it, computed on a small ROI only.
 #pragma once
 
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "tracker/types.hpp"
 
@@ -30,7 +29,7 @@ struct LightBarParams {
   // channels, so the single-color glow around it drops out) when the core's brightest
   // pixel reaches this fraction of the brightest max(B, G, R); else on max(B, G, R).
   double saturated_core_ratio = 0.6;
-  bool refine_subpixel = true;     // false: end points from the rotated rect only
+  bool refine_subpixel = true;  // false: end points from the rotated rect only
 };
 
 // One light bar. top/bottom are the ends of its centreline (top = smaller image y).
@@ -59,7 +58,7 @@ class LightBarFinder {
   const LightBarParams& params() const { return params_; }
 
  private:
-  void binarise(const cv::Mat& bgr);
+  cv::Rect binarise(const cv::Mat& bgr);
 
   LightBarParams params_;
   cv::Mat binary_;

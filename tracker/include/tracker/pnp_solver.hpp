@@ -1,11 +1,10 @@
 // Armor pose from its four light-bar end points (seed section 2.3).
 #pragma once
 
-#include <array>
-#include <optional>
-
 #include <Eigen/Core>
+#include <array>
 #include <opencv2/core.hpp>
+#include <optional>
 
 #include "tracker/types.hpp"
 
@@ -20,9 +19,9 @@ enum class PnpMethod { Ippe, P3p, Ap3p, Iterative };
 const char* toString(PnpMethod m);
 
 struct ArmorPose {
-  Eigen::Vector3d position_c = Eigen::Vector3d::Zero();      // plate centre, m, camera frame
-  Eigen::Matrix3d R_c_armor = Eigen::Matrix3d::Identity();   // armor frame -> camera frame
-  double reprojection_error_px = 0.0;                        // RMS over the 4 points
+  Eigen::Vector3d position_c = Eigen::Vector3d::Zero();     // plate centre, m, camera frame
+  Eigen::Matrix3d R_c_armor = Eigen::Matrix3d::Identity();  // armor frame -> camera frame
+  double reprojection_error_px = 0.0;                       // RMS over the 4 points
 };
 
 // Model points of an armor in its own frame (x right, y down, z into the plate), in the
