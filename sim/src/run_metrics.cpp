@@ -62,12 +62,13 @@ RunMetrics::RunMetrics(const tracker::BallisticsParams& true_ballistics, tracker
     : ballistics_(true_ballistics), enemy_color_(enemy_color) {}
 
 void RunMetrics::addFrame(const FrameGroundTruth& truth, const tracker::FrameDiagnostics* diag,
-                          const OwnTruth& own) {
+                          const OwnTruth& own, bool vision) {
   ++frames_;
   if (!diag) return;
+  if (diag->attitude_valid) addTracking(truth, *diag, own);
+  if (!vision) return;
   addDetections(truth, *diag);
   if (diag->attitude_valid) {
-    addTracking(truth, *diag, own);
     // Tilt error only: yaw is unobservable and its reference arbitrary.
     const Eigen::Vector3d up_est = diag->q_nb.conjugate() * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d up_true = own.R_world_b.transpose() * Eigen::Vector3d::UnitZ();

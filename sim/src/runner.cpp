@@ -87,6 +87,21 @@ struct TimedCommand {
   tracker::AimCommand command;
 };
 
+nlohmann::json shotLog(const std::vector<ShotOutcome>& outcomes) {
+  nlohmann::json log = nlohmann::json::array();
+  for (const ShotOutcome& o : outcomes) {
+    nlohmann::json entry = {{"t_exit", o.t_exit}, {"t_end", o.t_end}, {"hit", o.hit}};
+    if (o.hit) {
+      entry["plate"] = o.plate;
+      entry["incidence_deg"] = o.incidence_rad * 180.0 / M_PI;
+    } else {
+      entry["closest_approach_mm"] = o.closest_approach * 1e3;
+    }
+    log.push_back(entry);
+  }
+  return log;
+}
+
 OwnTruth ownTruth(const World& world) {
   const Pose imu = world.imuPose();
   return {imu.R, imu.position};
@@ -174,7 +189,7 @@ class Run {
     const double wall = std::chrono::duration<double>(SteadyClock::now() - wall_start).count();
 
     RunResult result;
-    result.metrics = metrics_.toJson(world_.time(), projectiles_.outcomes());
+    result.metrics = metrics_.toJson(static_cast<double>(steps) / sc_.physics_rate, projectiles_.outcomes());
     result.timing = {{"wall_seconds", wall},
                      {"realtime_factor", wall > 0 ? world_.time() / wall : 0.0},
                      {"render_ms_median", median(render_ms_)},
@@ -183,6 +198,7 @@ class Run {
                       {{"detect", median(stage_ms_[0])}, {"pnp", median(stage_ms_[1])},
                        {"filter", median(stage_ms_[2])}, {"aim", median(stage_ms_[3])}}}};
     if (egl_) result.timing["gl_renderer"] = egl_->glRenderer();
+    result.shots = shotLog(projectiles_.outcomes());
     result.expectations = checkExpectations(sc_.expect, result.metrics);
     result.passed = std::all_of(result.expectations.begin(), result.expectations.end(),
                                 [](const ExpectationResult& e) { return e.passed; });
@@ -276,7 +292,7 @@ class Run {
       stage_ms_[2].push_back(diag->timing_ms.filter);
       stage_ms_[3].push_back(diag->timing_ms.aim);
     }
-    metrics_.addFrame(f.truth, diag, f.own);
+    metrics_.addFrame(f.truth, diag, f.own, link_->needsImages());
     if (cmd) {
       std::normal_distribution<double> jitter(0.0, sc_.link.compute_jitter_ms * 1e-3);
       const double compute = std::max(0.0, sc_.link.compute_latency_ms * 1e-3 +
@@ -406,7 +422,7 @@ tracker::TrackerConfig trackerConfigFor(const Scenario& scenario, const std::str
   config.enemy_color = scenario.enemy.color;
   config.ballistics.muzzle_speed = scenario.shooter.speed;
   config.spinning_robot.armor_count = armorCount(scenario.enemy.type);
-  tracker::applyTrackerConfig(scenario.tracker, scenario.file + " (tracker:)", config);
+  tracker::applyTrackerConfig(scenario.tracker, scenario.file, config, "tracker");
   return config;
 }
 
@@ -424,6 +440,7 @@ nlohmann::json resultJson(const Scenario& scenario, const RunOptions& options, c
           {"passed", result.passed},
           {"metrics", result.metrics},
           {"expectations", toJson(result.expectations)},
+          {"shots", result.shots},
           {"timing", result.timing}};
 }
 

@@ -23,7 +23,7 @@ extrinsics:
   translation: [0.08, 0.0, 0.05]   # m
 
 detector:
-  brightness_threshold: 120        # DN, max(B,G,R) above it is "lit"
+  brightness_threshold: 80         # DN, max(B,G,R) above it is "lit" (low-exposure camera)
   min_area_px: 6.0
   min_length_px: 4.0
   min_aspect_ratio: 1.6            # bar length / width
@@ -31,6 +31,7 @@ detector:
   max_tilt_deg: 40.0               # bar axis from the image vertical
   min_color_contrast: 0.15
   color_pixel_fraction: 0.5
+  saturated_core_ratio: 0.6
   refine_subpixel: true
   min_length_ratio: 0.6            # shorter / longer bar of a pair
   max_angle_diff_deg: 12.0

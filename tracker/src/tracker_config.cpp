@@ -44,6 +44,7 @@ void readDetector(StrictReader& r, DetectorParams& d) {
   r.read("max_tilt_deg", b.max_tilt_deg, Range::closed(0.0, 90.0), "deg");
   r.read("min_color_contrast", b.min_color_contrast, Range::closed(0.0, 1.0));
   r.read("color_pixel_fraction", b.color_pixel_fraction, Range::closed(0.0, 1.0));
+  r.read("saturated_core_ratio", b.saturated_core_ratio, Range::closed(0.0, 1.0));
   r.read("refine_subpixel", b.refine_subpixel);
   ArmorPairParams& p = d.pair;
   r.read("min_length_ratio", p.min_length_ratio, Range::closed(0.0, 1.0));
@@ -155,8 +156,9 @@ void readStateMachine(StrictReader& r, TrackStateMachineParams& s) {
 
 const char* toString(EstimatorKind k) { return k == EstimatorKind::ArmorCv ? "armor_cv" : "spinning_robot"; }
 
-void applyTrackerConfig(const YAML::Node& node, const std::string& file, TrackerConfig& c) {
-  StrictReader r(node, file);
+void applyTrackerConfig(const YAML::Node& node, const std::string& file, TrackerConfig& c,
+                        const std::string& key_prefix) {
+  StrictReader r(node, file, key_prefix);
   r.readEnum("enemy_color", c.enemy_color, EnumNames<Color>{{"red", Color::Red}, {"blue", Color::Blue}});
   r.readSection("camera", [&](StrictReader& s) { readCamera(s, c.camera); });
   r.readSection("extrinsics", [&](StrictReader& s) { readExtrinsics(s, c.extrinsics); });

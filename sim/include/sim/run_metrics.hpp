@@ -27,7 +27,9 @@ class RunMetrics {
   explicit RunMetrics(const tracker::BallisticsParams& true_ballistics, tracker::Color enemy_color);
 
   // One delivered frame: what the camera saw (truth) and what the tracker made of it.
-  void addFrame(const FrameGroundTruth& truth, const tracker::FrameDiagnostics* diag, const OwnTruth& own);
+  // `vision` is false for links that see no images (the oracle): then only tracking counts.
+  void addFrame(const FrameGroundTruth& truth, const tracker::FrameDiagnostics* diag, const OwnTruth& own,
+                bool vision);
   // Aim error of the barrel at time t against the ideal ballistic direction to the plate
   // nearest the tracker's aim point (world frame). Called while the tracker is tracking.
   // `plates_at(t)` gives the world plate centres at any time t.

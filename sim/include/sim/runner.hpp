@@ -28,6 +28,7 @@ struct RunOptions {
 struct RunResult {
   nlohmann::json metrics;  // deterministic
   nlohmann::json timing;   // wall clock: reported only
+  nlohmann::json shots;    // one entry per finished flight (deterministic)
   std::vector<ExpectationResult> expectations;
   bool passed = true;
 };

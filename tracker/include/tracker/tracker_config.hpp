@@ -44,8 +44,10 @@ struct TrackerConfig {
 };
 
 // Reads `node` (a mapping, possibly partial) onto `config`; throws ConfigError naming
-// `file`, the key path and the expectation on unknown keys or bad values.
-void applyTrackerConfig(const YAML::Node& node, const std::string& file, TrackerConfig& config);
+// `file`, the key path (under `key_prefix`, e.g. "tracker" inside a scenario) and the
+// expectation on unknown keys or bad values.
+void applyTrackerConfig(const YAML::Node& node, const std::string& file, TrackerConfig& config,
+                        const std::string& key_prefix = "");
 
 // Loads a whole config file over the built-in defaults.
 TrackerConfig loadTrackerConfig(const std::string& path);
