@@ -1,7 +1,7 @@
 #include "sim/egl_context.hpp"
 
-#include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -48,35 +48,23 @@ std::vector<EGLDeviceEXT> queryDevices() {
   return devices;
 }
 
-// The same device always yields the same EGLDisplay, and eglTerminate would destroy every
-// context on it, so displays are initialised once per user and terminated by the last one.
+// The same device always yields the same EGLDisplay, shared by every context on it. Displays
+// are initialised once and stay initialised for the life of the process: eglTerminate would
+// destroy other users' contexts, and it unloads Mesa's driver, after which the driver's
+// internal allocations show up as unattributable leaks under LeakSanitizer.
 std::mutex g_display_mutex;
-std::map<EGLDisplay, int> g_display_users;
+std::set<EGLDisplay> g_initialized_displays;
 
 EGLDisplay acquireDisplay(EGLDeviceEXT device) {
   EGLDisplay display = deviceApi().getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
   if (display == EGL_NO_DISPLAY) return EGL_NO_DISPLAY;
   std::lock_guard<std::mutex> lock(g_display_mutex);
-  int& users = g_display_users[display];
-  if (users == 0) {
+  if (g_initialized_displays.count(display) == 0) {
     EGLint major = 0, minor = 0;
-    if (!eglInitialize(display, &major, &minor)) {
-      g_display_users.erase(display);
-      return EGL_NO_DISPLAY;
-    }
+    if (!eglInitialize(display, &major, &minor)) return EGL_NO_DISPLAY;
+    g_initialized_displays.insert(display);
   }
-  ++users;
   return display;
-}
-
-void releaseDisplay(EGLDisplay display) {
-  std::lock_guard<std::mutex> lock(g_display_mutex);
-  auto it = g_display_users.find(display);
-  if (it == g_display_users.end()) return;
-  if (--it->second == 0) {
-    eglTerminate(display);
-    g_display_users.erase(it);
-  }
 }
 
 std::string errorName(EGLint code) {
@@ -149,7 +137,6 @@ std::vector<EglDeviceInfo> listEglDevices() {
     if (display != EGL_NO_DISPLAY) {
       const char* vendor = eglQueryString(display, EGL_VENDOR);
       if (vendor) info.vendor = vendor;
-      releaseDisplay(display);
     }
     infos.push_back(info);
   }
@@ -186,7 +173,6 @@ EglContext::EglContext(int device_index) {
     std::string why;
     CreatedContext created = createContext(display, &why);
     if (created.context == EGL_NO_CONTEXT) {
-      releaseDisplay(display);
       failures += "\n  device " + std::to_string(i) + ": " + why;
       continue;
     }
@@ -207,7 +193,6 @@ EglContext::~EglContext() {
   }
   eglDestroySurface(display, static_cast<EGLSurface>(surface_));
   eglDestroyContext(display, static_cast<EGLContext>(context_));
-  releaseDisplay(display);
 }
 
 void EglContext::makeCurrent() const {

@@ -20,7 +20,8 @@ std::vector<EglDeviceInfo> listEglDevices();
 std::string describeEglDevices(const std::vector<EglDeviceInfo>& devices);
 
 // An OpenGL (desktop, compatibility profile, as MuJoCo needs) context on one EGL device,
-// current on the constructing thread. Non-copyable; releases everything in the destructor.
+// current on the constructing thread. Non-copyable; the destructor destroys the context and
+// its surface (the display itself stays initialised for the process, see egl_context.cpp).
 class EglContext {
  public:
   static constexpr int kAutoDevice = -1;  // the first device that yields a working context
