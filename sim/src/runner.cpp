@@ -43,6 +43,10 @@ constexpr uint64_t kLinkStream = 0x6c696e6b;          // "link"
 
 int64_t toNs(double t) { return std::llround(t * 1e9); }
 
+double msSince(SteadyClock::time_point start) {
+  return std::chrono::duration<double, std::milli>(SteadyClock::now() - start).count();
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -193,6 +197,9 @@ class Run {
     result.timing = {{"wall_seconds", wall},
                      {"realtime_factor", wall > 0 ? world_.time() / wall : 0.0},
                      {"render_ms_median", median(render_ms_)},
+                     {"camera_model_ms_median", median(expose_ms_)},
+                     {"ground_truth_ms_median", median(truth_ms_)},
+                     {"video_ms_median", median(video_ms_)},
                      {"tracker_ms_median", median(tracker_ms_)},
                      {"tracker_stage_ms_median",
                       {{"detect", median(stage_ms_[0])}, {"pnp", median(stage_ms_[1])},
@@ -253,7 +260,9 @@ class Run {
   void captureCamera(double t) {
     const double half_step = 0.5 * world_.timestep();
     if (!truth_taken_ && frame_.exposure_mid <= t + half_step) {
+      const auto start = SteadyClock::now();
       truth_ = computeGroundTruth(world_, camera_);
+      truth_ms_.push_back(msSince(start));
       own_ = ownTruth(world_);
       truth_taken_ = true;
     }
@@ -261,13 +270,17 @@ class Run {
       if (renderer_) {
         const auto start = SteadyClock::now();
         subframes_.push_back(renderer_->render(world_));
-        render_ms_.push_back(std::chrono::duration<double, std::milli>(SteadyClock::now() - start).count());
+        render_ms_.push_back(msSince(start));
       }
       ++next_subframe_;
     }
     if (next_subframe_ < subframe_times_.size() || !truth_taken_) return;
     PendingFrame pending{frame_, cv::Mat(), truth_, own_};
-    if (renderer_) pending.image = camera_.expose(subframes_, camera_rng_);
+    if (renderer_) {
+      const auto start = SteadyClock::now();
+      pending.image = camera_.expose(subframes_, camera_rng_);
+      expose_ms_.push_back(msSince(start));
+    }
     pending_.push_back(std::move(pending));
     truth_taken_ = false;
     startFrame();
@@ -286,7 +299,7 @@ class Run {
     const std::optional<tracker::AimCommand> cmd = link_->onFrame(f.image, f.timing.camera_stamp_ns, toNs(t));
     const tracker::FrameDiagnostics* diag = link_->diagnostics();
     if (link_->needsImages() && diag) {
-      tracker_ms_.push_back(std::chrono::duration<double, std::milli>(SteadyClock::now() - start).count());
+      tracker_ms_.push_back(msSince(start));
       stage_ms_[0].push_back(diag->timing_ms.detect);
       stage_ms_[1].push_back(diag->timing_ms.pnp);
       stage_ms_[2].push_back(diag->timing_ms.filter);
@@ -301,9 +314,11 @@ class Run {
       addAimSample(t, *diag);
     }
     if (video_) {
+      const auto start_video = SteadyClock::now();
       HudInfo hud{t, static_cast<int>(projectiles_.outcomes().size()), hits(), toString(opt_.tracker)};
       overlay_.draw(f.image, f.truth, diag, hud);
       video_->write(f.image);
+      video_ms_.push_back(msSince(start_video));
     }
   }
 
@@ -389,7 +404,7 @@ class Run {
   std::deque<PendingFrame> pending_;
   std::deque<TimedImu> imu_queue_;
   std::deque<TimedCommand> commands_;
-  std::vector<double> render_ms_, tracker_ms_, stage_ms_[4];
+  std::vector<double> render_ms_, expose_ms_, truth_ms_, video_ms_, tracker_ms_, stage_ms_[4];
 };
 
 }  // namespace
