@@ -1,0 +1,18 @@
+# Variable-speed spin: 6 ± 3 rad/s, period 1.5 s, infantry at 4 m.
+extends: ../base.yaml
+name: spin_sinusoidal
+duration: 3.0
+enemy:
+  position: [4.0, 0.0]
+  spin: {kind: sinusoidal, rate: 6.0, amplitude: 3.0, period: 1.5}
+
+# Expectations from the default variant (inproc, spinning_robot), seed 1. Measured:
+#   hit_rate 0.750 of 16 shots, aim_error_rms 61.6 mrad, track_pos_rms 81.5 mm,
+#   detect_recall 0.735, attitude_rms 0.114 deg.
+# Margins: hit_rate -0.15, aim and track error x1.5, detect_recall -0.10, attitude x2.
+expect:
+  hit_rate: ">= 0.60"
+  aim_error_rms_mrad: "<= 92.5"
+  track_pos_rms_mm: "<= 122.3"
+  detect_recall: ">= 0.63"
+  attitude_rms_deg: "<= 0.23"
