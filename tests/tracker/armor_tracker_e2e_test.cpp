@@ -1,0 +1,355 @@
+// The built armor_tracker binary end to end: a test-side simulator (Unix socket server for
+// frames, pty master for the MCU's serial side) feeds it IMU samples, a status message and
+// one synthetic frame with a red armor, then reads back its ack and aim command.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <pty.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <sys/wait.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "synthetic_armor.hpp"
+#include "tracker/drivers/sim_frame_stream.hpp"
+#include "tracker/protocol/messages.hpp"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+namespace proto = tracker::protocol;
+namespace ss = tracker::simstream;
+
+namespace {
+
+constexpr int64_t kMcuMinusHostNs = 1'000'000'000'000;  // the fake MCU's clock: host + 1000 s
+
+int64_t hostNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+void setCloexec(int fd) { ::fcntl(fd, F_SETFD, FD_CLOEXEC); }
+
+// A scratch directory, a pty pair in raw mode, a listening socket: the simulator's side.
+class FakeSimulator {
+ public:
+  FakeSimulator() {
+    dir_ = fs::temp_directory_path() / ("armor_tracker_e2e_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++));
+    fs::create_directories(dir_);
+    char name[256];
+    if (::openpty(&master_, &slave_, name, nullptr, nullptr) != 0) throw std::runtime_error("openpty");
+    pty_name_ = name;
+    setCloexec(master_);
+    setCloexec(slave_);
+    termios tio{};
+    ::tcgetattr(slave_, &tio);
+    ::cfmakeraw(&tio);
+    ::tcsetattr(slave_, TCSANOW, &tio);
+    listen_ = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    sockaddr_un addr{};
+    addr.sun_family = AF_UNIX;
+    const std::string path = socketPath();
+    std::memcpy(addr.sun_path, path.c_str(), path.size() + 1);
+    if (::bind(listen_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 || ::listen(listen_, 1) != 0)
+      throw std::runtime_error("bind/listen " + path);
+  }
+  ~FakeSimulator() {
+    closeStream();
+    for (int fd : {listen_, master_, slave_})
+      if (fd >= 0) ::close(fd);
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  std::string socketPath() const { return (dir_ / "frames.sock").string(); }
+  const std::string& ptyName() const { return pty_name_; }
+  fs::path dir() const { return dir_; }
+
+  bool accept(int timeout_ms) {
+    pollfd p{listen_, POLLIN, 0};
+    if (::poll(&p, 1, timeout_ms) <= 0) return false;
+    stream_ = ::accept4(listen_, nullptr, nullptr, SOCK_CLOEXEC);
+    return stream_ >= 0;
+  }
+  void closeStream() {
+    if (stream_ >= 0) ::close(stream_);
+    stream_ = -1;
+  }
+
+  template <typename M>
+  void sendSerial(const M& message) {
+    const std::vector<uint8_t> bytes = proto::encode(message, tx_seq_++);
+    ASSERT_EQ(::write(master_, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+  }
+
+  // Waits (up to timeout_ms) for the next serial message the binary sent that `parse` accepts.
+  template <typename M>
+  std::optional<M> receiveSerial(std::optional<M> (*parse)(const proto::Frame&), int timeout_ms) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    while (std::chrono::steady_clock::now() < deadline) {
+      while (std::optional<proto::Frame> f = decoder_.pop())
+        if (std::optional<M> m = parse(*f)) return m;
+      pollfd p{master_, POLLIN, 0};
+      if (::poll(&p, 1, 20) <= 0) continue;
+      uint8_t buf[1024];
+      const ssize_t n = ::read(master_, buf, sizeof(buf));
+      if (n > 0) decoder_.push(buf, static_cast<size_t>(n));
+    }
+    return std::nullopt;
+  }
+
+  void sendFrame(const cv::Mat& bgr, uint32_t seq, int64_t stamp_ns) {
+    ss::SimFrameHeader h{seq, static_cast<uint32_t>(bgr.cols), static_cast<uint32_t>(bgr.rows), stamp_ns};
+    const auto head = ss::encodeHeader(h);
+    writeAll(head.data(), head.size());
+    writeAll(bgr.data, h.imageBytes());
+  }
+
+  std::optional<ss::SimFrameAck> receiveAck(int timeout_ms) {
+    uint8_t buf[ss::kAckSize];
+    size_t got = 0;
+    while (got < sizeof(buf)) {
+      pollfd p{stream_, POLLIN, 0};
+      if (::poll(&p, 1, timeout_ms) <= 0) return std::nullopt;
+      const ssize_t n = ::read(stream_, buf + got, sizeof(buf) - got);
+      if (n <= 0) return std::nullopt;
+      got += static_cast<size_t>(n);
+    }
+    return ss::decodeAck(buf);
+  }
+
+ private:
+  void writeAll(const uint8_t* data, size_t size) {
+    size_t done = 0;
+    while (done < size) {
+      const ssize_t n = ::send(stream_, data + done, size - done, MSG_NOSIGNAL);
+      ASSERT_GT(n, 0);
+      done += static_cast<size_t>(n);
+    }
+  }
+
+  static inline int counter_ = 0;
+  fs::path dir_;
+  int master_ = -1, slave_ = -1, listen_ = -1, stream_ = -1;
+  std::string pty_name_;
+  proto::FrameDecoder decoder_;
+  uint8_t tx_seq_ = 0;
+};
+
+// armor_tracker as a child process, its stdout+stderr in a file.
+class TrackerProcess {
+ public:
+  TrackerProcess(const std::vector<std::string>& args, const fs::path& log) : log_(log) {
+    std::vector<std::string> all{std::string(AIMLOOP_BIN_DIR) + "/armor_tracker"};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  ~TrackerProcess() {
+    if (pid_ > 0 && !exited_) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+  }
+  bool started() const { return pid_ > 0; }
+  void signal(int sig) { ::kill(pid_, sig); }
+  // The exit status, or -1 when it did not exit normally within timeout_ms (then killed).
+  int waitExit(int timeout_ms) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    int status = 0;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+        exited_ = true;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return -1;
+  }
+  std::string log() const {
+    std::ifstream in(log_);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+ private:
+  fs::path log_;
+  pid_t pid_ = -1;
+  bool exited_ = false;
+};
+
+// The synthetic camera's calibration; the config leaves the enemy blue, so only the
+// status message ("we are blue") makes the red armor a target.
+fs::path writeConfig(const fs::path& dir) {
+  const fs::path path = dir / "tracker.yaml";
+  std::ofstream(path) << "enemy_color: blue\n"
+                         "camera:\n  width: 1280\n  height: 1024\n  fx: 1400\n  fy: 1400\n"
+                         "  cx: 639.5\n  cy: 511.5\n  distortion: [0, 0, 0, 0, 0]\n";
+  return path;
+}
+
+cv::Mat redArmorFrame() {
+  synthetic::ArmorSpec armor;
+  armor.color = tracker::Color::Red;
+  armor.position_c = {0.1, 0.05, 3.0};
+  armor.R_c_armor = synthetic::armorRotation(0.2, 15.0 * synthetic::kDegToRad);
+  return synthetic::renderArmors(synthetic::testCamera(), {armor}).bgr;
+}
+
+proto::ImuSampleMessage levelSample(int64_t t_ns) {
+  proto::ImuSampleMessage m;
+  m.t_ns = t_ns;
+  m.accel = {0.f, 0.f, 9.81f};  // at rest, level: the accelerometer reads +g along b.z
+  return m;
+}
+
+}  // namespace
+
+// One frame through the binary on the host clock; extra_args are appended to its command line.
+void runSyntheticArmorScenario(FakeSimulator& sim, const std::vector<std::string>& extra_args) {
+  std::vector<std::string> args{"--camera", "sim:" + sim.socketPath(), "--serial", sim.ptyName(), "--config",
+                                writeConfig(sim.dir()).string(), "--log-level", "debug"};
+  args.insert(args.end(), extra_args.begin(), extra_args.end());
+  TrackerProcess proc(args, sim.dir() / "log.txt");
+  ASSERT_TRUE(proc.started());
+  ASSERT_TRUE(sim.accept(5000)) << proc.log();
+
+  // The binary asks for the MCU's time (10 Hz); the fake MCU answers at once, three times
+  // (the binary keeps the exchange with the shortest round trip).
+  for (int exchange = 0; exchange < 3; ++exchange) {
+    const auto request = sim.receiveSerial(&proto::parseSyncRequest, 5000);
+    ASSERT_TRUE(request) << proc.log();
+    const int64_t mcu_now = hostNowNs() + kMcuMinusHostNs;
+    sim.sendSerial(proto::SyncReplyMessage{request->pc_t_ns, mcu_now, mcu_now});
+  }
+
+  proto::StatusMessage status;
+  status.our_color = proto::TeamColor::Blue;
+  status.mode = proto::RobotMode::AutoAim;
+  sim.sendSerial(status);
+  // 0.5 s of 1 kHz IMU samples up to now (MCU clock).
+  const int64_t host_now = hostNowNs();
+  for (int i = 0; i <= 500; ++i) sim.sendSerial(levelSample(host_now + kMcuMinusHostNs - 500'000'000 + int64_t{i} * 1'000'000));
+
+  const int64_t capture_host_ns = host_now - 100'000'000;  // captured 0.1 s ago
+  sim.sendFrame(redArmorFrame(), 1, capture_host_ns);
+  const auto ack = sim.receiveAck(10000);
+  ASSERT_TRUE(ack) << proc.log();
+  EXPECT_EQ(ack->seq, 1u);
+  EXPECT_EQ(ack->commands_sent, 1u) << proc.log();
+
+  const auto aim = sim.receiveSerial(&proto::parseAimCommand, 2000);
+  ASSERT_TRUE(aim) << proc.log();
+  // A first sighting of an enemy armor: the track is being confirmed.
+  EXPECT_EQ(aim->state, proto::TrackStateCode::Detecting) << proc.log();
+  // The command refers to the capture instant on the MCU clock (via the sync exchange; its
+  // error is at most half the round trip through the pty).
+  const double t_ref_error_ms = (aim->t_ref_ns - (capture_host_ns + kMcuMinusHostNs)) * 1e-6;
+  std::printf("t_ref error %.3f ms\n", t_ref_error_ms);
+  EXPECT_LT(std::abs(t_ref_error_ms), 5.0);
+  EXPECT_NEAR(aim->pitch_est, 0.0, 0.01);  // the gimbal is level
+  EXPECT_NEAR(aim->yaw_est, 0.0, 0.01);    // yaw 0 where the attitude filter started
+
+  sim.closeStream();  // the simulator is done: the binary exits 0
+  EXPECT_EQ(proc.waitExit(5000), 0) << proc.log();
+}
+
+TEST(ArmorTrackerBinary, AimsAtASyntheticArmorThroughSocketAndPty) {
+  FakeSimulator sim;
+  runSyntheticArmorScenario(sim, {});
+}
+
+// --record writes the serial bytes and frame times; replaying them against the same frame
+// (as an image sequence) gives the same decision offline.
+TEST(ArmorTrackerBinary, RecordThenReplay) {
+  FakeSimulator sim;
+  const fs::path log = sim.dir() / "serial.log";
+  runSyntheticArmorScenario(sim, {"--record", log.string()});
+  ASSERT_TRUE(fs::exists(log.string() + ".frames"));
+  fs::create_directories(sim.dir() / "frames");
+  ASSERT_TRUE(cv::imwrite((sim.dir() / "frames" / "000000.png").string(), redArmorFrame()));
+  TrackerProcess replay({"--camera", "file:" + (sim.dir() / "frames" / "%06d.png").string(), "--replay",
+                         log.string(), "--config", writeConfig(sim.dir()).string(), "--log-level", "debug"},
+                        sim.dir() / "replay.txt");
+  ASSERT_TRUE(replay.started());
+  EXPECT_EQ(replay.waitExit(10000), 0) << replay.log();
+  const std::string out = replay.log();
+  EXPECT_NE(out.find("1 frames, 1 with detections"), std::string::npos) << out;
+  EXPECT_NE(out.find("state detecting, aim"), std::string::npos) << out;
+  EXPECT_NE(out.find("1 aim sent"), std::string::npos) << out;
+}
+
+TEST(ArmorTrackerBinary, McuFrameClockNeedsNoSyncExchange) {
+  FakeSimulator sim;
+  TrackerProcess proc({"--camera", "sim:" + sim.socketPath(), "--serial", sim.ptyName(), "--config",
+                       writeConfig(sim.dir()).string(), "--set", "enemy_color=red", "--frame-clock", "mcu"},
+                      sim.dir() / "log.txt");
+  ASSERT_TRUE(proc.started());
+  ASSERT_TRUE(sim.accept(5000)) << proc.log();
+  // Simulated time: the frame and the IMU share the simulator's clock, starting at 1 s.
+  for (int i = 0; i <= 200; ++i) sim.sendSerial(levelSample(1'000'000'000 + int64_t{i} * 1'000'000));
+  sim.sendFrame(redArmorFrame(), 7, 1'150'000'000);
+  const auto ack = sim.receiveAck(10000);
+  ASSERT_TRUE(ack) << proc.log();
+  EXPECT_EQ(ack->seq, 7u);
+  EXPECT_EQ(ack->commands_sent, 1u) << proc.log();
+  const auto aim = sim.receiveSerial(&proto::parseAimCommand, 2000);
+  ASSERT_TRUE(aim) << proc.log();
+  EXPECT_EQ(aim->t_ref_ns, 1'150'000'000);  // the capture stamp, unchanged
+  EXPECT_EQ(aim->state, proto::TrackStateCode::Detecting);
+  sim.closeStream();
+  EXPECT_EQ(proc.waitExit(5000), 0) << proc.log();
+}
+
+TEST(ArmorTrackerBinary, BadCameraUriExitsTwoNamingIt) {
+  const fs::path log = fs::temp_directory_path() / ("armor_tracker_baduri_" + std::to_string(::getpid()) + ".txt");
+  TrackerProcess proc({"--camera", "nosuch:thing0", "--serial", "/dev/null"}, log);
+  ASSERT_TRUE(proc.started());
+  EXPECT_EQ(proc.waitExit(5000), 2);
+  EXPECT_NE(proc.log().find("nosuch:thing0"), std::string::npos) << proc.log();
+  fs::remove(log);
+}
+
+TEST(ArmorTrackerBinary, BadConfigValueExitsTwoNamingTheKey) {
+  const fs::path log = fs::temp_directory_path() / ("armor_tracker_badcfg_" + std::to_string(::getpid()) + ".txt");
+  TrackerProcess proc({"--camera", "sim:/nonexistent.sock", "--set", "camera.fx=-1"}, log);
+  ASSERT_TRUE(proc.started());
+  EXPECT_EQ(proc.waitExit(5000), 2);
+  EXPECT_NE(proc.log().find("camera.fx"), std::string::npos) << proc.log();
+  fs::remove(log);
+}
+
+TEST(ArmorTrackerBinary, SigtermExitsZero) {
+  FakeSimulator sim;
+  TrackerProcess proc({"--camera", "sim:" + sim.socketPath(), "--serial", sim.ptyName(), "--config",
+                       writeConfig(sim.dir()).string()},
+                      sim.dir() / "log.txt");
+  ASSERT_TRUE(proc.started());
+  ASSERT_TRUE(sim.accept(5000)) << proc.log();
+  ASSERT_TRUE(sim.receiveSerial(&proto::parseSyncRequest, 5000)) << proc.log();  // it is running
+  proc.signal(SIGTERM);
+  EXPECT_EQ(proc.waitExit(5000), 0) << proc.log();
+  EXPECT_NE(proc.log().find("stopping on signal"), std::string::npos) << proc.log();
+}
