@@ -16,7 +16,8 @@ struct TrueClocks {
   double offset_ns = 123.456e9;  // MCU booted long before... any large offset
   double drift = 42e-6;          // MCU crystal 42 ppm fast
   int64_t mcu(int64_t host_ns) const {
-    return static_cast<int64_t>(std::llround(static_cast<double>(host_ns) * (1.0 + drift) + offset_ns));
+    return static_cast<int64_t>(
+        std::llround(static_cast<double>(host_ns) * (1.0 + drift) + offset_ns));
   }
   double offsetAt(int64_t host_ns) const { return static_cast<double>(mcu(host_ns) - host_ns); }
 };
@@ -56,7 +57,7 @@ TEST(ClockMapper, SyncExchangesRecoverOffsetAndDrift) {
   for (int i = 0; i < 900; ++i) {  // 10 Hz for 90 s (the fit uses the last 60 s)
     const int64_t send = host;
     const int64_t mcu_rx = truth.mcu(send + delays.next());
-    const int64_t mcu_tx = mcu_rx + 20'000;  // MCU answers 20 us later
+    const int64_t mcu_tx = mcu_rx + 20'000;                        // MCU answers 20 us later
     const int64_t host_at_tx = send + (mcu_tx - truth.mcu(send));  // ~ (drift negligible here)
     const int64_t recv = host_at_tx + delays.next();
     m.addSyncExchange(send, mcu_rx, mcu_tx, recv);
@@ -64,11 +65,13 @@ TEST(ClockMapper, SyncExchangesRecoverOffsetAndDrift) {
   }
   ASSERT_EQ(m.source(), ClockSource::Sync);
   const int64_t now = host;
-  const double offset_error_ms = (static_cast<double>(*m.toMcu(now)) - static_cast<double>(truth.mcu(now))) * 1e-6;
+  const double offset_error_ms =
+      (static_cast<double>(*m.toMcu(now)) - static_cast<double>(truth.mcu(now))) * 1e-6;
   const double drift_error_ppm = (m.drift() - truth.drift) * 1e6;
   RecordProperty("offset_error_us", std::to_string(offset_error_ms * 1e3));
   RecordProperty("drift_error_ppm", std::to_string(drift_error_ppm));
-  std::printf("sync: offset error %.4f ms, drift error %.3f ppm\n", offset_error_ms, drift_error_ppm);
+  std::printf("sync: offset error %.4f ms, drift error %.3f ppm\n", offset_error_ms,
+              drift_error_ppm);
   EXPECT_LT(std::abs(offset_error_ms), 0.1);
   EXPECT_LT(std::abs(drift_error_ppm), 10.0);
 }
@@ -85,9 +88,11 @@ TEST(ClockMapper, ImuArrivalsAreTheFallback) {
   }
   ASSERT_EQ(m.source(), ClockSource::ImuArrival);
   const int64_t now = kHostStart + 60'000'000'000;
-  const double offset_error_ms = (static_cast<double>(*m.toMcu(now)) - static_cast<double>(truth.mcu(now))) * 1e-6;
+  const double offset_error_ms =
+      (static_cast<double>(*m.toMcu(now)) - static_cast<double>(truth.mcu(now))) * 1e-6;
   const double drift_error_ppm = (m.drift() - truth.drift) * 1e6;
-  std::printf("imu fallback: offset error %.4f ms, drift error %.3f ppm\n", offset_error_ms, drift_error_ppm);
+  std::printf("imu fallback: offset error %.4f ms, drift error %.3f ppm\n", offset_error_ms,
+              drift_error_ppm);
   EXPECT_LT(std::abs(offset_error_ms), 0.1);
   EXPECT_LT(std::abs(drift_error_ppm), 10.0);
 }
@@ -107,7 +112,8 @@ TEST(ClockMapper, SyncWinsOverImuUntilRepliesStop) {
   // The last reply is 2.6 s old (MCU time) > sync_timeout_s: back to IMU arrivals.
   EXPECT_EQ(m.source(), ClockSource::ImuArrival);
   const int64_t now = kHostStart + 4'000'000'000;
-  EXPECT_NEAR(static_cast<double>(*m.toMcu(now) - truth.mcu(now)), -4e6, 0.01e6);  // 5 ms late - 1 ms assumed
+  EXPECT_NEAR(static_cast<double>(*m.toMcu(now) - truth.mcu(now)), -4e6,
+              0.01e6);  // 5 ms late - 1 ms assumed
 }
 
 TEST(ClockMapper, McuRestartResetsTheFit) {

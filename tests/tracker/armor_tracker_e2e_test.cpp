@@ -1,9 +1,8 @@
 // The built armor_tracker binary end to end: a test-side simulator (Unix socket server for
 // frames, pty master for the MCU's serial side) feeds it IMU samples, a status message and
 // one synthetic frame with a red armor, then reads back its ack and aim command.
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <poll.h>
 #include <pty.h>
 #include <signal.h>
@@ -18,10 +17,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <thread>
-
-#include <opencv2/imgcodecs.hpp>
 
 #include "synthetic_armor.hpp"
 #include "tracker/drivers/sim_frame_stream.hpp"
@@ -38,7 +36,8 @@ namespace {
 constexpr int64_t kMcuMinusHostNs = 1'000'000'000'000;  // the fake MCU's clock: host + 1000 s
 
 int64_t hostNowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
 
@@ -48,10 +47,12 @@ void setCloexec(int fd) { ::fcntl(fd, F_SETFD, FD_CLOEXEC); }
 class FakeSimulator {
  public:
   FakeSimulator() {
-    dir_ = fs::temp_directory_path() / ("armor_tracker_e2e_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++));
+    dir_ = fs::temp_directory_path() /
+           ("armor_tracker_e2e_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++));
     fs::create_directories(dir_);
     char name[256];
-    if (::openpty(&master_, &slave_, name, nullptr, nullptr) != 0) throw std::runtime_error("openpty");
+    if (::openpty(&master_, &slave_, name, nullptr, nullptr) != 0)
+      throw std::runtime_error("openpty");
     pty_name_ = name;
     setCloexec(master_);
     setCloexec(slave_);
@@ -64,7 +65,8 @@ class FakeSimulator {
     addr.sun_family = AF_UNIX;
     const std::string path = socketPath();
     std::memcpy(addr.sun_path, path.c_str(), path.size() + 1);
-    if (::bind(listen_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 || ::listen(listen_, 1) != 0)
+    if (::bind(listen_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
+        ::listen(listen_, 1) != 0)
       throw std::runtime_error("bind/listen " + path);
   }
   ~FakeSimulator() {
@@ -113,7 +115,8 @@ class FakeSimulator {
   }
 
   void sendFrame(const cv::Mat& bgr, uint32_t seq, int64_t stamp_ns) {
-    ss::SimFrameHeader h{seq, static_cast<uint32_t>(bgr.cols), static_cast<uint32_t>(bgr.rows), stamp_ns};
+    ss::SimFrameHeader h{seq, static_cast<uint32_t>(bgr.cols), static_cast<uint32_t>(bgr.rows),
+                         stamp_ns};
     const auto head = ss::encodeHeader(h);
     writeAll(head.data(), head.size());
     writeAll(bgr.data, h.imageBytes());
@@ -229,8 +232,9 @@ proto::ImuSampleMessage levelSample(int64_t t_ns) {
 
 // One frame through the binary on the host clock; extra_args are appended to its command line.
 void runSyntheticArmorScenario(FakeSimulator& sim, const std::vector<std::string>& extra_args) {
-  std::vector<std::string> args{"--camera", "sim:" + sim.socketPath(), "--serial", sim.ptyName(), "--config",
-                                writeConfig(sim.dir()).string(), "--log-level", "debug"};
+  std::vector<std::string> args{
+      "--camera", "sim:" + sim.socketPath(),       "--serial",    sim.ptyName(),
+      "--config", writeConfig(sim.dir()).string(), "--log-level", "debug"};
   args.insert(args.end(), extra_args.begin(), extra_args.end());
   TrackerProcess proc(args, sim.dir() / "log.txt");
   ASSERT_TRUE(proc.started());
@@ -251,7 +255,8 @@ void runSyntheticArmorScenario(FakeSimulator& sim, const std::vector<std::string
   sim.sendSerial(status);
   // 0.5 s of 1 kHz IMU samples up to now (MCU clock).
   const int64_t host_now = hostNowNs();
-  for (int i = 0; i <= 500; ++i) sim.sendSerial(levelSample(host_now + kMcuMinusHostNs - 500'000'000 + int64_t{i} * 1'000'000));
+  for (int i = 0; i <= 500; ++i)
+    sim.sendSerial(levelSample(host_now + kMcuMinusHostNs - 500'000'000 + int64_t{i} * 1'000'000));
 
   const int64_t capture_host_ns = host_now - 100'000'000;  // captured 0.1 s ago
   sim.sendFrame(redArmorFrame(), 1, capture_host_ns);
@@ -290,9 +295,10 @@ TEST(ArmorTrackerBinary, RecordThenReplay) {
   ASSERT_TRUE(fs::exists(log.string() + ".frames"));
   fs::create_directories(sim.dir() / "frames");
   ASSERT_TRUE(cv::imwrite((sim.dir() / "frames" / "000000.png").string(), redArmorFrame()));
-  TrackerProcess replay({"--camera", "file:" + (sim.dir() / "frames" / "%06d.png").string(), "--replay",
-                         log.string(), "--config", writeConfig(sim.dir()).string(), "--log-level", "debug"},
-                        sim.dir() / "replay.txt");
+  TrackerProcess replay(
+      {"--camera", "file:" + (sim.dir() / "frames" / "%06d.png").string(), "--replay", log.string(),
+       "--config", writeConfig(sim.dir()).string(), "--log-level", "debug"},
+      sim.dir() / "replay.txt");
   ASSERT_TRUE(replay.started());
   EXPECT_EQ(replay.waitExit(10000), 0) << replay.log();
   const std::string out = replay.log();
@@ -303,13 +309,15 @@ TEST(ArmorTrackerBinary, RecordThenReplay) {
 
 TEST(ArmorTrackerBinary, McuFrameClockNeedsNoSyncExchange) {
   FakeSimulator sim;
-  TrackerProcess proc({"--camera", "sim:" + sim.socketPath(), "--serial", sim.ptyName(), "--config",
-                       writeConfig(sim.dir()).string(), "--set", "enemy_color=red", "--frame-clock", "mcu"},
-                      sim.dir() / "log.txt");
+  TrackerProcess proc(
+      {"--camera", "sim:" + sim.socketPath(), "--serial", sim.ptyName(), "--config",
+       writeConfig(sim.dir()).string(), "--set", "enemy_color=red", "--frame-clock", "mcu"},
+      sim.dir() / "log.txt");
   ASSERT_TRUE(proc.started());
   ASSERT_TRUE(sim.accept(5000)) << proc.log();
   // Simulated time: the frame and the IMU share the simulator's clock, starting at 1 s.
-  for (int i = 0; i <= 200; ++i) sim.sendSerial(levelSample(1'000'000'000 + int64_t{i} * 1'000'000));
+  for (int i = 0; i <= 200; ++i)
+    sim.sendSerial(levelSample(1'000'000'000 + int64_t{i} * 1'000'000));
   sim.sendFrame(redArmorFrame(), 7, 1'150'000'000);
   const auto ack = sim.receiveAck(10000);
   ASSERT_TRUE(ack) << proc.log();
@@ -324,7 +332,8 @@ TEST(ArmorTrackerBinary, McuFrameClockNeedsNoSyncExchange) {
 }
 
 TEST(ArmorTrackerBinary, BadCameraUriExitsTwoNamingIt) {
-  const fs::path log = fs::temp_directory_path() / ("armor_tracker_baduri_" + std::to_string(::getpid()) + ".txt");
+  const fs::path log =
+      fs::temp_directory_path() / ("armor_tracker_baduri_" + std::to_string(::getpid()) + ".txt");
   TrackerProcess proc({"--camera", "nosuch:thing0", "--serial", "/dev/null"}, log);
   ASSERT_TRUE(proc.started());
   EXPECT_EQ(proc.waitExit(5000), 2);
@@ -333,7 +342,8 @@ TEST(ArmorTrackerBinary, BadCameraUriExitsTwoNamingIt) {
 }
 
 TEST(ArmorTrackerBinary, BadConfigValueExitsTwoNamingTheKey) {
-  const fs::path log = fs::temp_directory_path() / ("armor_tracker_badcfg_" + std::to_string(::getpid()) + ".txt");
+  const fs::path log =
+      fs::temp_directory_path() / ("armor_tracker_badcfg_" + std::to_string(::getpid()) + ".txt");
   TrackerProcess proc({"--camera", "sim:/nonexistent.sock", "--set", "camera.fx=-1"}, log);
   ASSERT_TRUE(proc.started());
   EXPECT_EQ(proc.waitExit(5000), 2);

@@ -1,8 +1,7 @@
 // SerialPort against a pseudo-terminal pair: raw byte round trips both ways, and reopening
 // after the peer went away (the way a USB-UART disappears and comes back).
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <poll.h>
 #include <pty.h>
 #include <termios.h>
@@ -27,7 +26,8 @@ struct Pty {
   std::string name;
   Pty() {
     char buf[256];
-    if (::openpty(&master, &slave, buf, nullptr, nullptr) != 0) throw std::runtime_error("openpty failed");
+    if (::openpty(&master, &slave, buf, nullptr, nullptr) != 0)
+      throw std::runtime_error("openpty failed");
     name = buf;
     termios tio{};
     ::tcgetattr(slave, &tio);
@@ -93,7 +93,8 @@ TEST(SerialPort, RawRoundTripOverPty) {
 
 TEST(SerialPort, ReopensAfterThePeerCloses) {
   // A stable path (like a udev symlink) that points at whichever pty is current.
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("serial_test_" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("serial_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::filesystem::path link = dir / "tty";
   auto pty = std::make_unique<Pty>();
@@ -116,7 +117,8 @@ TEST(SerialPort, ReopensAfterThePeerCloses) {
   const std::filesystem::path tmp = dir / "tty.new";
   std::filesystem::create_symlink(pty->name, tmp);
   std::filesystem::rename(tmp, link);
-  for (int i = 0; i < 100 && !port.ensureOpen(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  for (int i = 0; i < 100 && !port.ensureOpen(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ASSERT_TRUE(port.isOpen());
   roundTrip(port, pty->master);
   std::filesystem::remove_all(dir);
@@ -131,7 +133,8 @@ TEST(SerialPort, MissingDeviceIsNotAnError) {
 }
 
 TEST(SerialPort, UnsupportedBaudIsRejected) {
-  EXPECT_THROW(SerialPort("/dev/null", SerialPortOptions{123456, 0.5}), tracker::drivers::DriverError);
+  EXPECT_THROW(SerialPort("/dev/null", SerialPortOptions{123456, 0.5}),
+               tracker::drivers::DriverError);
 }
 
 TEST(SerialPort, NotATtyDoesNotOpen) {

@@ -13,10 +13,11 @@ TEST(SimFrameStream, HeaderBytesAreTheDocumentedLayout) {
   h.stamp_ns = -2;  // a negative stamp must survive (two's complement)
   const auto b = encodeHeader(h);
   ASSERT_EQ(b.size(), 32u);
-  const uint8_t expected[32] = {'A', 'I', 'M', 'F', 1, 0, 0, 0,          // magic, version, reserved
-                                4,   3,   2,   1,   0x00, 0x05, 0, 0,    // seq, width
-                                0x00, 0x04, 0, 0, 0, 0, 0, 0,             // height, padding
-                                0xFE, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};  // stamp_ns
+  const uint8_t expected[32] = {
+      'A',  'I',  'M',  'F',  1,    0,    0,    0,      // magic, version, reserved
+      4,    3,    2,    1,    0x00, 0x05, 0,    0,      // seq, width
+      0x00, 0x04, 0,    0,    0,    0,    0,    0,      // height, padding
+      0xFE, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};  // stamp_ns
   for (size_t i = 0; i < 32; ++i) EXPECT_EQ(b[i], expected[i]) << "byte " << i;
   const auto back = decodeHeader(b.data());
   ASSERT_TRUE(back);

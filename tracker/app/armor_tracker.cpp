@@ -1,15 +1,15 @@
 // armor_tracker: the production tracker on the robot. Camera driver (by URI) + serial link
 // to the MCU -> tracker::TrackerFeeder -> tracker::Tracker -> aim commands on the serial link.
 // docs/deploy.md explains installation, calibration, camera SDK drivers and record/replay.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <sstream>
-
-#include <CLI/CLI.hpp>
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
 
 #include "tracker/drivers/camera_registry.hpp"
 #include "tracker/drivers/tracker_app.hpp"
@@ -43,7 +43,8 @@ void applyOverride(const std::string& item, tracker::TrackerConfig& config) {
   try {
     value = YAML::Load(item.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    throw tracker::ConfigError("--set", item.substr(0, eq), std::string("value is not YAML: ") + e.what());
+    throw tracker::ConfigError("--set", item.substr(0, eq),
+                               std::string("value is not YAML: ") + e.what());
   }
   std::vector<std::string> keys;
   std::stringstream path(item.substr(0, eq));
@@ -56,7 +57,8 @@ void applyOverride(const std::string& item, tracker::TrackerConfig& config) {
   tracker::applyTrackerConfig(value, "--set", config);
 }
 
-tracker::TrackerConfig loadConfig(const std::string& path, const std::vector<std::string>& overrides) {
+tracker::TrackerConfig loadConfig(const std::string& path,
+                                  const std::vector<std::string>& overrides) {
   tracker::TrackerConfig config;
   if (!path.empty()) {
     config = tracker::loadTrackerConfig(path);
@@ -82,7 +84,8 @@ std::string schemesHelp() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"armor_tracker: RoboMaster auto-aim tracker (camera + MCU serial link -> aim commands)"};
+  CLI::App app{
+      "armor_tracker: RoboMaster auto-aim tracker (camera + MCU serial link -> aim commands)"};
   AppOptions options;
   CameraOptions camera_options;
   std::string config_path, log_level = "info", frame_clock = "host";
@@ -90,16 +93,22 @@ int main(int argc, char** argv) {
   double exposure_ms = 0, gain = 0, fps = 0;
   int width = 0, height = 0;
 
-  app.add_option("--camera", options.camera_uri, "camera URI, SCHEME:TARGET (schemes below)")->required();
-  app.add_option("--serial", options.serial_path, "MCU serial port (tty path); without it commands are only logged");
+  app.add_option("--camera", options.camera_uri, "camera URI, SCHEME:TARGET (schemes below)")
+      ->required();
+  app.add_option("--serial", options.serial_path,
+                 "MCU serial port (tty path); without it commands are only logged");
   app.add_option("--baud", options.baud, "serial baud rate")->capture_default_str();
-  app.add_option("--config", config_path,
-                 "tracker config YAML (default: " + tracker::defaultTrackerConfigPath() + " when present)");
-  app.add_option("--set", overrides, "override one config key, KEY.PATH=VALUE (repeatable), e.g. enemy_color=blue");
+  app.add_option(
+      "--config", config_path,
+      "tracker config YAML (default: " + tracker::defaultTrackerConfigPath() + " when present)");
+  app.add_option("--set", overrides,
+                 "override one config key, KEY.PATH=VALUE (repeatable), e.g. enemy_color=blue");
   auto* exposure = app.add_option("--exposure-ms", exposure_ms, "camera exposure time, ms");
   auto* gain_opt = app.add_option("--gain", gain, "camera gain (driver units)");
-  auto* width_opt = app.add_option("--width", width, "camera frame width, px")->check(CLI::PositiveNumber);
-  auto* height_opt = app.add_option("--height", height, "camera frame height, px")->check(CLI::PositiveNumber);
+  auto* width_opt =
+      app.add_option("--width", width, "camera frame width, px")->check(CLI::PositiveNumber);
+  auto* height_opt =
+      app.add_option("--height", height, "camera frame height, px")->check(CLI::PositiveNumber);
   auto* fps_opt = app.add_option("--fps", fps, "camera frame rate, Hz")->check(CLI::PositiveNumber);
   app.add_option("--stamp-delay-ms", camera_options.stamp_delay_ms,
                  "subtracted from driver frame stamps to get mid-exposure, ms")
@@ -109,19 +118,23 @@ int main(int argc, char** argv) {
                  "(already the MCU's, e.g. a simulator stamping with its own clock)")
       ->check(CLI::IsMember({"host", "mcu"}))
       ->capture_default_str();
-  app.add_option("--sync-period-ms", options.sync_period_ms, "period of clock-sync requests to the MCU, ms")
+  app.add_option("--sync-period-ms", options.sync_period_ms,
+                 "period of clock-sync requests to the MCU, ms")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--imu-latency-ms", options.clock.imu_latency_ms,
-                 "assumed fastest IMU transport delay, for the clock fallback without sync replies, ms")
+  app.add_option(
+         "--imu-latency-ms", options.clock.imu_latency_ms,
+         "assumed fastest IMU transport delay, for the clock fallback without sync replies, ms")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--settle-ms", options.settle_ms,
                  "before each frame, read serial until it has been quiet this long, ms")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.add_option("--record", options.record_path, "write received serial bytes to LOG (and frame times to LOG.frames)");
-  app.add_option("--replay", options.replay_path, "replay a serial LOG against --camera file:VIDEO (offline)");
+  app.add_option("--record", options.record_path,
+                 "write received serial bytes to LOG (and frame times to LOG.frames)");
+  app.add_option("--replay", options.replay_path,
+                 "replay a serial LOG against --camera file:VIDEO (offline)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       ->capture_default_str();
@@ -172,8 +185,8 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
   spdlog::info("camera {}, serial {}, enemy {}, frame clock {}", camera->name(),
-               options.serial_path.empty() ? "(none)" : options.serial_path, tracker::toString(config.enemy_color),
-               frame_clock);
+               options.serial_path.empty() ? "(none)" : options.serial_path,
+               tracker::toString(config.enemy_color), frame_clock);
   try {
     const int status = options.replay_path.empty() ? runLive(options, config, *camera, g_stop)
                                                    : runReplay(options, config, *camera, g_stop);

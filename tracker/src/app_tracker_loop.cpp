@@ -1,29 +1,27 @@
-#include "tracker/drivers/tracker_app.hpp"
-
 #include <fcntl.h>
 #include <poll.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <thread>
 
-#include <spdlog/spdlog.h>
-
 #include "tracker/drivers/mcu_link.hpp"
 #include "tracker/drivers/serial_log.hpp"
 #include "tracker/drivers/serial_port.hpp"
+#include "tracker/drivers/tracker_app.hpp"
 #include "tracker/tracker_feeder.hpp"
 
 namespace tracker::drivers {
 
 namespace {
 
-constexpr int kPollMs = 20;              // loop cadence while idle: reconnects, sync requests, stop
+constexpr int kPollMs = 20;  // loop cadence while idle: reconnects, sync requests, stop
 constexpr uint64_t kSummaryEveryFrames = 1000;
 
 int64_t hostNowNs() {
@@ -117,7 +115,11 @@ class CameraPump {
 class FrameProcessor {
  public:
   FrameProcessor(const AppOptions& options, const TrackerConfig& config)
-      : options_(options), tracker_(config), feeder_(tracker_), mapper_(options.clock), link_(feeder_, mapper_) {}
+      : options_(options),
+        tracker_(config),
+        feeder_(tracker_),
+        mapper_(options.clock),
+        link_(feeder_, mapper_) {}
 
   McuLink& link() { return link_; }
   ClockMapper& mapper() { return mapper_; }
@@ -130,7 +132,9 @@ class FrameProcessor {
     int64_t t_capture = frame.stamp_ns, t_delivery = host_now_ns;
     if (options_.frame_clock == FrameClock::Host) {
       if (!mapper_.valid()) {
-        if (!waiting_logged_) spdlog::warn("frames skipped until the MCU clock is known (no IMU sample or sync reply yet)");
+        if (!waiting_logged_)
+          spdlog::warn(
+              "frames skipped until the MCU clock is known (no IMU sample or sync reply yet)");
         waiting_logged_ = true;
         return 0;
       }
@@ -151,11 +155,14 @@ class FrameProcessor {
   void summary() const {
     const McuLinkCounters& c = link_.counters();
     const protocol::DecoderCounters& d = link_.decoderCounters();
-    spdlog::info("{} frames, {} with detections; serial: {} imu, {} status, {} sync replies, {} aim sent; "
-                 "decoder {} ok, {} crc failures, {} garbage bytes; clock {} (offset {:.3f} ms, drift {:.2f} ppm)",
-                 frames_, frames_with_detections_, c.imu, c.status, c.sync_replies, c.aim_sent, d.frames_ok,
-                 d.crc8_failures + d.crc16_failures, d.garbage_bytes, toString(mapper_.source()),
-                 mapper_.valid() ? mapper_.offsetNsAt(last_host_now_ns_) * 1e-6 : 0.0, mapper_.drift() * 1e6);
+    spdlog::info(
+        "{} frames, {} with detections; serial: {} imu, {} status, {} sync replies, {} aim sent; "
+        "decoder {} ok, {} crc failures, {} garbage bytes; clock {} (offset {:.3f} ms, drift "
+        "{:.2f} ppm)",
+        frames_, frames_with_detections_, c.imu, c.status, c.sync_replies, c.aim_sent, d.frames_ok,
+        d.crc8_failures + d.crc16_failures, d.garbage_bytes, toString(mapper_.source()),
+        mapper_.valid() ? mapper_.offsetNsAt(last_host_now_ns_) * 1e-6 : 0.0,
+        mapper_.drift() * 1e6);
   }
 
  private:
@@ -163,16 +170,16 @@ class FrameProcessor {
     const CameraCalibration& cam = tracker_.config().camera;
     if (frame.bgr.cols != cam.width || frame.bgr.rows != cam.height || frame.bgr.type() != CV_8UC3)
       throw FrameSizeMismatch("camera frame is " + std::to_string(frame.bgr.cols) + "x" +
-                              std::to_string(frame.bgr.rows) + " but the config's calibration is for " +
-                              std::to_string(cam.width) + "x" + std::to_string(cam.height) +
-                              " (camera.width / camera.height)");
+                              std::to_string(frame.bgr.rows) +
+                              " but the config's calibration is for " + std::to_string(cam.width) +
+                              "x" + std::to_string(cam.height) + " (camera.width / camera.height)");
   }
 
   void logFrame(const CameraFrame& frame, const std::optional<AimCommand>& command) {
     const FrameDiagnostics& diag = tracker_.diagnostics();
     if (!diag.detections.empty()) ++frames_with_detections_;
-    spdlog::debug("frame {}: {} armors, {} targets, state {}, {}", frame.seq, diag.detections.size(),
-                  diag.targets.size(), toString(diag.state),
+    spdlog::debug("frame {}: {} armors, {} targets, state {}, {}", frame.seq,
+                  diag.detections.size(), diag.targets.size(), toString(diag.state),
                   command ? (command->fire ? "aim + fire" : "aim") : "no attitude yet");
     if (frames_ % kSummaryEveryFrames == 0) summary();
   }
@@ -192,8 +199,10 @@ class LiveLoop {
   LiveLoop(const AppOptions& options, const TrackerConfig& config, CameraDriver& camera)
       : options_(options), camera_(camera), processor_(options, config) {
     if (!options.serial_path.empty())
-      serial_ = std::make_unique<SerialPort>(options.serial_path, SerialPortOptions{options.baud, 0.5});
-    if (!options.record_path.empty()) recorder_ = std::make_unique<SerialLogWriter>(options.record_path);
+      serial_ =
+          std::make_unique<SerialPort>(options.serial_path, SerialPortOptions{options.baud, 0.5});
+    if (!options.record_path.empty())
+      recorder_ = std::make_unique<SerialLogWriter>(options.record_path);
   }
 
   int run(const std::atomic<bool>& stop) {
@@ -295,15 +304,16 @@ int runReplay(const AppOptions& options, const TrackerConfig& config, CameraDriv
   FrameProcessor processor(options, config);
   std::unique_ptr<SerialPort> serial;
   if (!options.serial_path.empty()) {
-    serial = std::make_unique<SerialPort>(options.serial_path, SerialPortOptions{options.baud, 0.5});
+    serial =
+        std::make_unique<SerialPort>(options.serial_path, SerialPortOptions{options.baud, 0.5});
     serial->ensureOpen();
   }
   SerialLogRecord record;
   bool have_record = log.next(record);
   const int64_t first_ns = have_record ? record.host_t_ns : 0;
   if (log.frames().empty())
-    spdlog::warn("--replay {}: no {}.frames; placing frames by the video's own times", options.replay_path,
-                 options.replay_path);
+    spdlog::warn("--replay {}: no {}.frames; placing frames by the video's own times",
+                 options.replay_path, options.replay_path);
   try {
     for (size_t i = 0; !stop; ++i) {
       CameraFrame frame;

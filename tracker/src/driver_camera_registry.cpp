@@ -1,9 +1,9 @@
-#include "tracker/drivers/camera_registry.hpp"
-
 #include <algorithm>
 #include <map>
 #include <mutex>
 #include <stdexcept>
+
+#include "tracker/drivers/camera_registry.hpp"
 
 namespace tracker::drivers {
 
@@ -15,7 +15,8 @@ struct Registry {
 };
 
 void addLocked(Registry& r, CameraScheme s) {
-  if (r.schemes.count(s.scheme)) throw std::logic_error("camera scheme '" + s.scheme + "' registered twice");
+  if (r.schemes.count(s.scheme))
+    throw std::logic_error("camera scheme '" + s.scheme + "' registered twice");
   r.schemes.emplace(s.scheme, std::move(s));
 }
 
@@ -24,10 +25,14 @@ void addLocked(Registry& r, CameraScheme s) {
 Registry& registry() {
   static Registry* r = [] {
     auto* reg = new Registry;
-    addLocked(*reg, {"v4l2", "v4l2:/dev/videoN   UVC/V4L2 camera through OpenCV (CAP_V4L2)", makeV4l2Camera});
-    addLocked(*reg, {"sim", "sim:SOCKET         the simulator's frame stream (Unix socket, lockstep)", makeSimCamera});
-    addLocked(*reg, {"file", "file:VIDEO         a recorded video, for offline replay with --replay LOG",
-                     makeFileCamera});
+    addLocked(*reg, {"v4l2", "v4l2:/dev/videoN   UVC/V4L2 camera through OpenCV (CAP_V4L2)",
+                     makeV4l2Camera});
+    addLocked(*reg,
+              {"sim", "sim:SOCKET         the simulator's frame stream (Unix socket, lockstep)",
+               makeSimCamera});
+    addLocked(*reg,
+              {"file", "file:VIDEO         a recorded video, for offline replay with --replay LOG",
+               makeFileCamera});
     return reg;
   }();
   return *r;
@@ -41,7 +46,8 @@ std::string knownSchemes(const Registry& r) {
 
 }  // namespace
 
-bool registerCameraScheme(const std::string& scheme, const std::string& usage, CameraFactory factory) {
+bool registerCameraScheme(const std::string& scheme, const std::string& usage,
+                          CameraFactory factory) {
   Registry& r = registry();
   std::lock_guard<std::mutex> lock(r.mutex);
   addLocked(r, {scheme, usage, std::move(factory)});
@@ -63,7 +69,8 @@ std::unique_ptr<CameraDriver> makeCamera(const std::string& uri, const CameraOpt
   {
     std::lock_guard<std::mutex> lock(r.mutex);
     if (colon == std::string::npos || colon == 0 || colon + 1 == uri.size())
-      throw DriverError("camera URI '" + uri + "': expected SCHEME:TARGET (schemes: " + knownSchemes(r) + ")");
+      throw DriverError("camera URI '" + uri +
+                        "': expected SCHEME:TARGET (schemes: " + knownSchemes(r) + ")");
     const auto it = r.schemes.find(uri.substr(0, colon));
     if (it == r.schemes.end())
       throw DriverError("camera URI '" + uri + "': unknown scheme '" + uri.substr(0, colon) +

@@ -1,8 +1,8 @@
-#include "tracker/drivers/clock_mapper.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
+
+#include "tracker/drivers/clock_mapper.hpp"
 
 namespace tracker::drivers {
 
@@ -12,20 +12,25 @@ constexpr int kSuspectsForReset = 50;
 
 const char* toString(ClockSource s) {
   switch (s) {
-    case ClockSource::None: return "none";
-    case ClockSource::Sync: return "sync";
-    case ClockSource::ImuArrival: return "imu-arrival";
+    case ClockSource::None:
+      return "none";
+    case ClockSource::Sync:
+      return "sync";
+    case ClockSource::ImuArrival:
+      return "imu-arrival";
   }
   return "?";
 }
 
 ClockMapper::ClockMapper(const ClockMapperParams& params) : params_(params) {}
 
-void ClockMapper::addSyncExchange(int64_t pc_send_ns, int64_t mcu_rx_ns, int64_t mcu_tx_ns, int64_t pc_recv_ns) {
+void ClockMapper::addSyncExchange(int64_t pc_send_ns, int64_t mcu_rx_ns, int64_t mcu_tx_ns,
+                                  int64_t pc_recv_ns) {
   const int64_t round_trip = (pc_recv_ns - pc_send_ns) - (mcu_tx_ns - mcu_rx_ns);
   if (pc_recv_ns < pc_send_ns || mcu_tx_ns < mcu_rx_ns || round_trip < 0) return;
   // The NTP estimate: exact when the two directions take equally long.
-  const double offset = 0.5 * (static_cast<double>(mcu_rx_ns - pc_send_ns) + static_cast<double>(mcu_tx_ns - pc_recv_ns));
+  const double offset = 0.5 * (static_cast<double>(mcu_rx_ns - pc_send_ns) +
+                               static_cast<double>(mcu_tx_ns - pc_recv_ns));
   const int64_t mid_host = pc_send_ns + (pc_recv_ns - pc_send_ns) / 2;
   add(sync_, {mid_host, offset, static_cast<double>(round_trip)}, false);
   have_sync_ = true;
@@ -44,12 +49,14 @@ void ClockMapper::addImuArrival(int64_t mcu_stamp_ns, int64_t host_arrival_ns) {
 void ClockMapper::add(SampleSet& set, const Sample& s, bool thin) {
   const Fit& fit = fitOf(set);
   if (fit.valid) {
-    const double predicted = fit.offset_ns + fit.drift * static_cast<double>(s.host_ns - fit.reference_host_ns);
+    const double predicted =
+        fit.offset_ns + fit.drift * static_cast<double>(s.host_ns - fit.reference_host_ns);
     // A sample that cannot be explained by a slow trip means the MCU clock jumped (restart):
     // late IMU samples only look older, slow exchanges have long round trips. Anything else
     // far off the fit is trusted once it persists.
     const bool far = std::abs(s.offset_ns - predicted) > params_.reset_jump_ms * 1e6;
-    const bool certain = far && (thin ? s.offset_ns > predicted : s.delay_ns < params_.reset_jump_ms * 1e6);
+    const bool certain =
+        far && (thin ? s.offset_ns > predicted : s.delay_ns < params_.reset_jump_ms * 1e6);
     set.suspects = far ? set.suspects + 1 : 0;
     if (certain || set.suspects >= kSuspectsForReset) {
       set.samples.clear();
@@ -58,7 +65,8 @@ void ClockMapper::add(SampleSet& set, const Sample& s, bool thin) {
     }
   }
   auto& q = set.samples;
-  if (thin && !q.empty() && s.host_ns - q.back().host_ns < std::llround(params_.imu_bucket_s * 1e9) &&
+  if (thin && !q.empty() &&
+      s.host_ns - q.back().host_ns < std::llround(params_.imu_bucket_s * 1e9) &&
       s.host_ns >= q.back().host_ns) {
     // Same bucket: keep whichever arrived fastest (the bucket keeps its start time's slot).
     if (s.delay_ns < q.back().delay_ns) q.back() = s;
@@ -85,7 +93,8 @@ const ClockMapper::Fit& ClockMapper::fitOf(const SampleSet& set) const {
   const double bin_ns = std::max(1.0, static_cast<double>(last - first) / bins);
   std::vector<const Sample*> best(bins, nullptr);
   for (const Sample& s : q) {
-    const int b = std::min(bins - 1, static_cast<int>(static_cast<double>(s.host_ns - first) / bin_ns));
+    const int b =
+        std::min(bins - 1, static_cast<int>(static_cast<double>(s.host_ns - first) / bin_ns));
     if (!best[b] || s.delay_ns < best[b]->delay_ns) best[b] = &s;
   }
   std::vector<const Sample*> picked;
@@ -94,11 +103,13 @@ const ClockMapper::Fit& ClockMapper::fitOf(const SampleSet& set) const {
 
   fit.valid = true;
   fit.reference_host_ns = picked.back()->host_ns;
-  const double span_s = static_cast<double>(picked.back()->host_ns - picked.front()->host_ns) * 1e-9;
+  const double span_s =
+      static_cast<double>(picked.back()->host_ns - picked.front()->host_ns) * 1e-9;
   if (picked.size() < 3 || span_s < params_.min_drift_span_s) {
     // Too short for a slope: the single best exchange's offset.
-    const Sample* top = *std::min_element(picked.begin(), picked.end(),
-                                          [](const Sample* a, const Sample* b) { return a->delay_ns < b->delay_ns; });
+    const Sample* top = *std::min_element(
+        picked.begin(), picked.end(),
+        [](const Sample* a, const Sample* b) { return a->delay_ns < b->delay_ns; });
     fit.reference_host_ns = top->host_ns;
     fit.offset_ns = top->offset_ns;
     set.fit = fit;
@@ -122,8 +133,9 @@ const ClockMapper::Fit& ClockMapper::fitOf(const SampleSet& set) const {
 }
 
 const ClockMapper::SampleSet* ClockMapper::active() const {
-  if (have_sync_ && (!have_imu_ || newest_sync_mcu_ns_ >= newest_imu_mcu_ns_ -
-                                                             std::llround(params_.sync_timeout_s * 1e9)))
+  if (have_sync_ &&
+      (!have_imu_ ||
+       newest_sync_mcu_ns_ >= newest_imu_mcu_ns_ - std::llround(params_.sync_timeout_s * 1e9)))
     return &sync_;
   if (have_imu_) return &imu_;
   return nullptr;

@@ -1,10 +1,10 @@
 // `file:VIDEO`: frames of a recorded video (or an OpenCV image-sequence pattern such as
 // frames/%06d.png), for offline replay. Stamps are the container's presentation times,
 // relative to the first frame; the replay loop places them on the recorded host clock.
-#include <cmath>
-
-#include <opencv2/videoio.hpp>
 #include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <opencv2/videoio.hpp>
 
 #include "tracker/drivers/camera_registry.hpp"
 
@@ -17,9 +17,11 @@ class FileCamera : public CameraDriver {
   explicit FileCamera(std::string path) : path_(std::move(path)) {}
 
   void open() override {
-    if (!capture_.open(path_)) throw DriverError("camera file:" + path_ + ": cannot open the video");
+    if (!capture_.open(path_))
+      throw DriverError("camera file:" + path_ + ": cannot open the video");
     fps_ = capture_.get(cv::CAP_PROP_FPS);
-    spdlog::info("camera {}: {} frames at {} fps", name(), capture_.get(cv::CAP_PROP_FRAME_COUNT), fps_);
+    spdlog::info("camera {}: {} frames at {} fps", name(), capture_.get(cv::CAP_PROP_FRAME_COUNT),
+                 fps_);
   }
 
   GrabStatus grab(CameraFrame& frame, int) override {

@@ -1,9 +1,8 @@
-#include "tracker/drivers/mcu_link.hpp"
+#include <spdlog/spdlog.h>
 
 #include <variant>
 
-#include <spdlog/spdlog.h>
-
+#include "tracker/drivers/mcu_link.hpp"
 #include "tracker/protocol/conversions.hpp"
 
 namespace tracker::drivers {
@@ -17,7 +16,8 @@ void McuLink::handle(const protocol::Frame& frame, int64_t host_arrival_ns) {
   const std::optional<protocol::Message> message = protocol::parseMessage(frame);
   if (!message) {
     ++counters_.unknown;
-    spdlog::debug("serial: ignored frame cmd_id 0x{:04x} ({} payload bytes)", frame.cmd_id, frame.payload.size());
+    spdlog::debug("serial: ignored frame cmd_id 0x{:04x} ({} payload bytes)", frame.cmd_id,
+                  frame.payload.size());
     return;
   }
   if (const auto* imu = std::get_if<protocol::ImuSampleMessage>(&*message)) {
@@ -28,7 +28,8 @@ void McuLink::handle(const protocol::Frame& frame, int64_t host_arrival_ns) {
     if (!newest_imu_ns_ || imu->t_ns > *newest_imu_ns_) newest_imu_ns_ = imu->t_ns;
   } else if (const auto* reply = std::get_if<protocol::SyncReplyMessage>(&*message)) {
     ++counters_.sync_replies;
-    mapper_.addSyncExchange(reply->pc_t_ns, reply->mcu_rx_t_ns, reply->mcu_tx_t_ns, host_arrival_ns);
+    mapper_.addSyncExchange(reply->pc_t_ns, reply->mcu_rx_t_ns, reply->mcu_tx_t_ns,
+                            host_arrival_ns);
   } else if (const auto* status = std::get_if<protocol::StatusMessage>(&*message)) {
     ++counters_.status;
     onStatus(*status);
@@ -41,8 +42,8 @@ void McuLink::handle(const protocol::Frame& frame, int64_t host_arrival_ns) {
 
 void McuLink::onStatus(const protocol::StatusMessage& status) {
   if (status.protocol_version != protocol::kProtocolVersion && !version_warned_) {
-    spdlog::warn("serial: the MCU speaks protocol version {}, this tracker {}", status.protocol_version,
-                 protocol::kProtocolVersion);
+    spdlog::warn("serial: the MCU speaks protocol version {}, this tracker {}",
+                 status.protocol_version, protocol::kProtocolVersion);
     version_warned_ = true;
   }
   if (our_color_ == status.our_color) return;

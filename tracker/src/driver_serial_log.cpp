@@ -1,9 +1,8 @@
-#include "tracker/drivers/serial_log.hpp"
-
 #include <cstring>
 #include <sstream>
 
 #include "tracker/drivers/camera_driver.hpp"
+#include "tracker/drivers/serial_log.hpp"
 
 namespace tracker::drivers {
 
@@ -26,7 +25,9 @@ uint64_t getLe(const unsigned char* b, int bytes) {
 }  // namespace
 
 SerialLogWriter::SerialLogWriter(const std::string& path)
-    : path_(path), bytes_(path, std::ios::binary | std::ios::trunc), frames_(path + ".frames", std::ios::trunc) {
+    : path_(path),
+      bytes_(path, std::ios::binary | std::ios::trunc),
+      frames_(path + ".frames", std::ios::trunc) {
   if (!bytes_ || !frames_) throw DriverError("--record " + path + ": cannot create the log files");
   bytes_.write(kSerialLogMagic, sizeof(kSerialLogMagic));
 }
@@ -43,7 +44,8 @@ void SerialLogWriter::writeFrame(const FrameLogEntry& e) {
   frames_.flush();
 }
 
-SerialLogReader::SerialLogReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+SerialLogReader::SerialLogReader(const std::string& path)
+    : path_(path), in_(path, std::ios::binary) {
   char magic[sizeof(kSerialLogMagic)] = {};
   if (!in_) throw DriverError("--replay " + path + ": cannot open the log");
   if (!in_.read(magic, sizeof(magic)) || std::memcmp(magic, kSerialLogMagic, sizeof(magic)) != 0)
@@ -65,13 +67,15 @@ bool SerialLogReader::next(SerialLogRecord& record) {
   unsigned char head[12];
   in_.read(reinterpret_cast<char*>(head), sizeof(head));
   if (in_.gcount() == 0) return false;
-  if (in_.gcount() != sizeof(head)) throw DriverError("--replay " + path_ + ": truncated record header");
+  if (in_.gcount() != sizeof(head))
+    throw DriverError("--replay " + path_ + ": truncated record header");
   record.host_t_ns = static_cast<int64_t>(getLe(head, 8));
   const uint32_t size = static_cast<uint32_t>(getLe(head + 8, 4));
   if (size > kMaxRecordBytes) throw DriverError("--replay " + path_ + ": corrupt record length");
   record.bytes.resize(size);
   in_.read(reinterpret_cast<char*>(record.bytes.data()), size);
-  if (static_cast<uint32_t>(in_.gcount()) != size) throw DriverError("--replay " + path_ + ": truncated record");
+  if (static_cast<uint32_t>(in_.gcount()) != size)
+    throw DriverError("--replay " + path_ + ": truncated record");
   return true;
 }
 

@@ -1,16 +1,14 @@
-#include "tracker/drivers/serial_port.hpp"
-
 #include <fcntl.h>
 #include <poll.h>
+#include <spdlog/spdlog.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 
-#include <spdlog/spdlog.h>
-
 #include "tracker/drivers/camera_driver.hpp"
+#include "tracker/drivers/serial_port.hpp"
 
 namespace tracker::drivers {
 
@@ -18,25 +16,42 @@ namespace {
 
 speed_t termiosSpeed(int baud) {
   switch (baud) {
-    case 9600: return B9600;
-    case 19200: return B19200;
-    case 38400: return B38400;
-    case 57600: return B57600;
-    case 115200: return B115200;
-    case 230400: return B230400;
-    case 460800: return B460800;
-    case 500000: return B500000;
-    case 576000: return B576000;
-    case 921600: return B921600;
-    case 1000000: return B1000000;
-    case 1152000: return B1152000;
-    case 1500000: return B1500000;
-    case 2000000: return B2000000;
-    case 3000000: return B3000000;
-    case 4000000: return B4000000;
+    case 9600:
+      return B9600;
+    case 19200:
+      return B19200;
+    case 38400:
+      return B38400;
+    case 57600:
+      return B57600;
+    case 115200:
+      return B115200;
+    case 230400:
+      return B230400;
+    case 460800:
+      return B460800;
+    case 500000:
+      return B500000;
+    case 576000:
+      return B576000;
+    case 921600:
+      return B921600;
+    case 1000000:
+      return B1000000;
+    case 1152000:
+      return B1152000;
+    case 1500000:
+      return B1500000;
+    case 2000000:
+      return B2000000;
+    case 3000000:
+      return B3000000;
+    case 4000000:
+      return B4000000;
     default:
-      throw DriverError("serial baud rate " + std::to_string(baud) +
-                        " is not supported (use 115200, 460800, 921600, 1000000, 2000000, 4000000, ...)");
+      throw DriverError(
+          "serial baud rate " + std::to_string(baud) +
+          " is not supported (use 115200, 460800, 921600, 1000000, 2000000, 4000000, ...)");
   }
 }
 
@@ -50,7 +65,8 @@ SerialPort::~SerialPort() { close(); }
 bool SerialPort::ensureOpen() {
   if (fd_ >= 0) return true;
   const auto now = std::chrono::steady_clock::now();
-  if (tried_ && now - last_try_ < std::chrono::duration<double>(options_.retry_interval_s)) return false;
+  if (tried_ && now - last_try_ < std::chrono::duration<double>(options_.retry_interval_s))
+    return false;
   tried_ = true;
   last_try_ = now;
   std::string error;
@@ -60,7 +76,8 @@ bool SerialPort::ensureOpen() {
     return true;
   }
   if (!failure_logged_) {
-    spdlog::warn("serial {}: cannot open ({}); retrying every {} s", path_, error, options_.retry_interval_s);
+    spdlog::warn("serial {}: cannot open ({}); retrying every {} s", path_, error,
+                 options_.retry_interval_s);
     failure_logged_ = true;
   }
   return false;
@@ -141,7 +158,8 @@ bool SerialPort::writeAll(const uint8_t* data, size_t size, int timeout_ms) {
 }
 
 void SerialPort::closeWithReason(const std::string& reason) {
-  spdlog::warn("serial {}: closed ({}); reopening every {} s", path_, reason, options_.retry_interval_s);
+  spdlog::warn("serial {}: closed ({}); reopening every {} s", path_, reason,
+               options_.retry_interval_s);
   failure_logged_ = true;  // the retry's failures are the same state: log them no more
   last_try_ = std::chrono::steady_clock::now();
   close();

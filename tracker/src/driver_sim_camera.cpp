@@ -1,6 +1,7 @@
 // `sim:SOCKET`: frames from the simulator over a Unix-domain stream socket, one ack per
 // frame (tracker/drivers/sim_frame_stream.hpp).
 #include <poll.h>
+#include <spdlog/spdlog.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <unistd.h>
@@ -9,8 +10,6 @@
 #include <chrono>
 #include <cstring>
 #include <thread>
-
-#include <spdlog/spdlog.h>
 
 #include "tracker/drivers/camera_registry.hpp"
 #include "tracker/drivers/sim_frame_stream.hpp"
@@ -35,7 +34,8 @@ class SimCamera : public CameraDriver {
 
   void open() override {
     // The simulator may still be starting: retry for a few seconds.
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(kConnectRetrySeconds);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(kConnectRetrySeconds);
     std::string last_error;
     while (true) {
       if (tryConnect(last_error)) {
@@ -45,8 +45,8 @@ class SimCamera : public CameraDriver {
       if (std::chrono::steady_clock::now() >= deadline) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
-    throw DriverError("camera " + name() + ": cannot connect within " + std::to_string(int(kConnectRetrySeconds)) +
-                      " s: " + last_error);
+    throw DriverError("camera " + name() + ": cannot connect within " +
+                      std::to_string(int(kConnectRetrySeconds)) + " s: " + last_error);
   }
 
   GrabStatus grab(CameraFrame& frame, int timeout_ms) override {
@@ -57,7 +57,8 @@ class SimCamera : public CameraDriver {
     if (!readExact(raw.data(), raw.size(), true)) return GrabStatus::EndOfStream;
     const std::optional<simstream::SimFrameHeader> header = simstream::decodeHeader(raw.data());
     if (!header)
-      throw DriverError("camera " + name() + ": bad frame header (magic/version/reserved or size out of range)");
+      throw DriverError("camera " + name() +
+                        ": bad frame header (magic/version/reserved or size out of range)");
     frame.bgr.create(static_cast<int>(header->height), static_cast<int>(header->width), CV_8UC3);
     if (!readExact(frame.bgr.data, header->imageBytes(), false)) return GrabStatus::EndOfStream;
     frame.stamp_ns = header->stamp_ns;
@@ -70,7 +71,8 @@ class SimCamera : public CameraDriver {
   std::string name() const override { return "sim:" + path_; }
 
   void frameHandled(const CameraFrame& frame, int commands_sent) override {
-    const auto ack = simstream::encodeAck({static_cast<uint32_t>(frame.seq), static_cast<uint32_t>(commands_sent)});
+    const auto ack = simstream::encodeAck(
+        {static_cast<uint32_t>(frame.seq), static_cast<uint32_t>(commands_sent)});
     size_t done = 0;
     while (done < ack.size()) {
       const ssize_t n = ::send(fd_, ack.data() + done, ack.size() - done, MSG_NOSIGNAL);
@@ -110,8 +112,10 @@ class SimCamera : public CameraDriver {
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) {
         if (n < 0) spdlog::warn("camera {}: read error: {}", name(), std::strerror(errno));
-        if (!at_frame_start || done > 0) spdlog::warn("camera {}: stream ended inside a frame", name());
-        else spdlog::info("camera {}: the simulator closed the stream", name());
+        if (!at_frame_start || done > 0)
+          spdlog::warn("camera {}: stream ended inside a frame", name());
+        else
+          spdlog::info("camera {}: the simulator closed the stream", name());
         return false;
       }
       done += static_cast<size_t>(n);

@@ -1,10 +1,10 @@
 // V4L2 (UVC) cameras through OpenCV's V4L2 backend.
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <cmath>
-#include <optional>
-
 #include <opencv2/videoio.hpp>
-#include <spdlog/spdlog.h>
+#include <optional>
 
 #include "tracker/drivers/camera_registry.hpp"
 
@@ -20,11 +20,13 @@ int64_t monotonicNowNs() {
 
 class V4l2Camera : public CameraDriver {
  public:
-  V4l2Camera(std::string device, const CameraOptions& options) : device_(std::move(device)), options_(options) {}
+  V4l2Camera(std::string device, const CameraOptions& options)
+      : device_(std::move(device)), options_(options) {}
 
   void open() override {
     if (!capture_.open(device_, cv::CAP_V4L2))
-      throw DriverError("camera v4l2:" + device_ + ": cannot open (does the device exist, is it busy?)");
+      throw DriverError("camera v4l2:" + device_ +
+                        ": cannot open (does the device exist, is it busy?)");
     if (options_.width) capture_.set(cv::CAP_PROP_FRAME_WIDTH, *options_.width);
     if (options_.height) capture_.set(cv::CAP_PROP_FRAME_HEIGHT, *options_.height);
     if (options_.fps) capture_.set(cv::CAP_PROP_FPS, *options_.fps);
@@ -66,8 +68,9 @@ class V4l2Camera : public CameraDriver {
     const bool plausible = ms > 0 && stamp_ns <= now_ns && now_ns - stamp_ns < 1'000'000'000;
     if (!driver_stamps_ || plausible != *driver_stamps_) {
       driver_stamps_ = plausible;
-      spdlog::info("camera {}: {}", name(), plausible ? "using the driver's frame timestamps"
-                                                       : "no usable driver timestamps, stamping on arrival");
+      spdlog::info("camera {}: {}", name(),
+                   plausible ? "using the driver's frame timestamps"
+                             : "no usable driver timestamps, stamping on arrival");
     }
     return plausible ? stamp_ns : now_ns;
   }
@@ -81,7 +84,8 @@ class V4l2Camera : public CameraDriver {
 
 }  // namespace
 
-std::unique_ptr<CameraDriver> makeV4l2Camera(const std::string& target, const CameraOptions& options) {
+std::unique_ptr<CameraDriver> makeV4l2Camera(const std::string& target,
+                                             const CameraOptions& options) {
   return std::make_unique<V4l2Camera>(target, options);
 }
 

@@ -5,11 +5,10 @@
 #pragma once
 
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
-
-#include <opencv2/core.hpp>
 
 namespace tracker::drivers {
 
@@ -32,9 +31,9 @@ struct CameraOptions {
 };
 
 struct CameraFrame {
-  cv::Mat bgr;            // CV_8UC3
-  int64_t stamp_ns = 0;   // mid-exposure, host monotonic clock (or the MCU's: --frame-clock mcu)
-  uint64_t seq = 0;       // the driver's frame counter
+  cv::Mat bgr;           // CV_8UC3
+  int64_t stamp_ns = 0;  // mid-exposure, host monotonic clock (or the MCU's: --frame-clock mcu)
+  uint64_t seq = 0;      // the driver's frame counter
 };
 
 enum class GrabStatus { Frame, Timeout, EndOfStream };

@@ -20,8 +20,8 @@
 
 namespace tracker::drivers {
 
-using CameraFactory =
-    std::function<std::unique_ptr<CameraDriver>(const std::string& target, const CameraOptions& options)>;
+using CameraFactory = std::function<std::unique_ptr<CameraDriver>(const std::string& target,
+                                                                  const CameraOptions& options)>;
 
 struct CameraScheme {
   std::string scheme;
@@ -30,7 +30,8 @@ struct CameraScheme {
 };
 
 // Adds a scheme; throws std::logic_error when it is taken. Returns true (for static init).
-bool registerCameraScheme(const std::string& scheme, const std::string& usage, CameraFactory factory);
+bool registerCameraScheme(const std::string& scheme, const std::string& usage,
+                          CameraFactory factory);
 
 // Every registered scheme, sorted by name.
 std::vector<CameraScheme> cameraSchemes();
@@ -40,14 +41,17 @@ std::vector<CameraScheme> cameraSchemes();
 std::unique_ptr<CameraDriver> makeCamera(const std::string& uri, const CameraOptions& options);
 
 // The built-in drivers' factories (each defined in its driver_*.cpp).
-std::unique_ptr<CameraDriver> makeV4l2Camera(const std::string& target, const CameraOptions& options);
-std::unique_ptr<CameraDriver> makeSimCamera(const std::string& target, const CameraOptions& options);
-std::unique_ptr<CameraDriver> makeFileCamera(const std::string& target, const CameraOptions& options);
+std::unique_ptr<CameraDriver> makeV4l2Camera(const std::string& target,
+                                             const CameraOptions& options);
+std::unique_ptr<CameraDriver> makeSimCamera(const std::string& target,
+                                            const CameraOptions& options);
+std::unique_ptr<CameraDriver> makeFileCamera(const std::string& target,
+                                             const CameraOptions& options);
 
 }  // namespace tracker::drivers
 
 #define TRACKER_CAMERA_CONCAT_INNER(a, b) a##b
 #define TRACKER_CAMERA_CONCAT(a, b) TRACKER_CAMERA_CONCAT_INNER(a, b)
-#define TRACKER_REGISTER_CAMERA(scheme, usage, factory)                          \
+#define TRACKER_REGISTER_CAMERA(scheme, usage, factory)                         \
   static const bool TRACKER_CAMERA_CONCAT(tracker_camera_registered_, scheme) = \
       ::tracker::drivers::registerCameraScheme(#scheme, usage, factory)

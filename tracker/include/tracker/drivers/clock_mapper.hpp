@@ -13,13 +13,13 @@
 namespace tracker::drivers {
 
 struct ClockMapperParams {
-  double window_s = 60.0;            // exchanges older than the newest minus this are dropped
-  int bins = 20;                     // the window is cut into this many bins for the fit
-  double min_drift_span_s = 2.0;     // fit a drift only over at least this span (else offset only)
-  double sync_timeout_s = 2.0;       // no sync reply for this long (IMU time): use IMU arrivals
-  double imu_latency_ms = 1.0;       // assumed transport delay of the fastest IMU sample
-  double imu_bucket_s = 0.05;        // IMU arrivals are thinned to the fastest one per bucket
-  double reset_jump_ms = 50.0;       // a sample this far off the fit means the MCU restarted
+  double window_s = 60.0;         // exchanges older than the newest minus this are dropped
+  int bins = 20;                  // the window is cut into this many bins for the fit
+  double min_drift_span_s = 2.0;  // fit a drift only over at least this span (else offset only)
+  double sync_timeout_s = 2.0;    // no sync reply for this long (IMU time): use IMU arrivals
+  double imu_latency_ms = 1.0;    // assumed transport delay of the fastest IMU sample
+  double imu_bucket_s = 0.05;     // IMU arrivals are thinned to the fastest one per bucket
+  double reset_jump_ms = 50.0;    // a sample this far off the fit means the MCU restarted
 };
 
 enum class ClockSource { None, Sync, ImuArrival };
@@ -31,7 +31,8 @@ class ClockMapper {
 
   // One exchange: PC sent at pc_send, MCU received at mcu_rx and answered at mcu_tx, PC
   // received at pc_recv. Ignored when the timestamps are inconsistent (negative round trip).
-  void addSyncExchange(int64_t pc_send_ns, int64_t mcu_rx_ns, int64_t mcu_tx_ns, int64_t pc_recv_ns);
+  void addSyncExchange(int64_t pc_send_ns, int64_t mcu_rx_ns, int64_t mcu_tx_ns,
+                       int64_t pc_recv_ns);
   // An IMU sample stamped mcu_stamp_ns that reached the host at host_arrival_ns.
   void addImuArrival(int64_t mcu_stamp_ns, int64_t host_arrival_ns);
 

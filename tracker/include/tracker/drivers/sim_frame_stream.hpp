@@ -63,7 +63,8 @@ inline std::array<uint8_t, kHeaderSize> encodeHeader(const SimFrameHeader& h) {
   return out;
 }
 
-// nullopt unless magic, version, reserved and padding fields match and 0 < width, height <= kMaxDimension.
+// nullopt unless magic, version, reserved and padding fields match and 0 < width, height <=
+// kMaxDimension.
 inline std::optional<SimFrameHeader> decodeHeader(const uint8_t* in) {
   if (detail::getLe(&in[0], 4) != kFrameMagic || detail::getLe(&in[4], 2) != kVersion ||
       detail::getLe(&in[6], 2) != 0 || detail::getLe(&in[20], 4) != 0)
