@@ -166,6 +166,7 @@ class Run {
       const std::string path = (std::filesystem::path(opt_.out_dir) / "video.mp4").string();
       video_.emplace(path, sc_.camera.fps, cv::Size(sc_.camera.width, sc_.camera.height));
     }
+    muzzle_site_ = mj_name2id(world_.model(), mjOBJ_SITE, mjcf::kMuzzleSite);
     gyro_sensor_ = sensorAddress(mjcf::kImuGyroSensor);
     accel_sensor_ = sensorAddress(mjcf::kImuAccelSensor);
     imu_every_ = std::max(1, static_cast<int>(std::lround(sc_.physics_rate / sc_.imu.rate)));
@@ -366,11 +367,12 @@ class Run {
     }
   }
 
-  // Our robot's motion carries the projectile along (chassis velocity at the muzzle).
+  // The projectile keeps the muzzle's own world velocity (our chassis moving, the gimbal
+  // slewing); the barrel speed adds to it.
   Eigen::Vector3d muzzleVelocity() const {
-    const PlanarState c = world_.chassisState();
-    const Eigen::Vector3d lever = world_.muzzlePose().position - Eigen::Vector3d(c.position.x(), c.position.y(), 0);
-    return Eigen::Vector3d(c.velocity.x(), c.velocity.y(), 0.0) + Eigen::Vector3d(0, 0, c.yaw_rate).cross(lever);
+    mjtNum v[6];  // angular then linear, world frame
+    mj_objectVelocity(world_.model(), world_.data(), mjOBJ_SITE, muzzle_site_, v, 0);
+    return Eigen::Vector3d(v[3], v[4], v[5]);
   }
 
   const Scenario& sc_;
@@ -392,7 +394,7 @@ class Run {
   std::optional<EglContext> egl_;
   std::optional<OffscreenRenderer> renderer_;
   std::optional<VideoWriter> video_;
-  int gyro_sensor_ = 0, accel_sensor_ = 0, imu_every_ = 1;
+  int gyro_sensor_ = 0, accel_sensor_ = 0, imu_every_ = 1, muzzle_site_ = -1;
 
   FrameTiming frame_;
   std::vector<double> subframe_times_;
@@ -424,21 +426,6 @@ const std::vector<std::string>& metricNames() {
       "track_pos_rms_mm", "detect_recall", "detect_precision", "keypoint_rms_px", "pnp_pos_rms_mm",
       "attitude_rms_deg", "time_to_kill_s"};
   return names;
-}
-
-tracker::TrackerConfig trackerConfigFor(const Scenario& scenario, const std::string& config_path) {
-  const std::string path = config_path.empty() ? tracker::defaultTrackerConfigPath() : config_path;
-  tracker::TrackerConfig config = tracker::loadTrackerConfig(path);
-  // What a calibration of the simulated robot would give: the camera model's K and
-  // distortion, the nominal camera mounting (not its error), the muzzle's place.
-  const CameraModel camera(scenario.camera);
-  config.camera = camera.calibration();
-  config.extrinsics.t_cb_m = scenario.camera.offset;
-  config.enemy_color = scenario.enemy.color;
-  config.ballistics.muzzle_speed = scenario.shooter.speed;
-  config.spinning_robot.armor_count = armorCount(scenario.enemy.type);
-  tracker::applyTrackerConfig(scenario.tracker, scenario.file, config, "tracker");
-  return config;
 }
 
 RunResult runScenario(const Scenario& scenario, const RunOptions& options) {

@@ -36,10 +36,6 @@ struct RunResult {
 // Names of every metric a run reports (what `expect:` may name).
 const std::vector<std::string>& metricNames();
 
-// The tracker configuration a scenario runs with: `config_path` (the default config when
-// empty), the simulated camera's calibration and mounting, then the scenario's overrides.
-tracker::TrackerConfig trackerConfigFor(const Scenario& scenario, const std::string& config_path);
-
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);
 
 nlohmann::json resultJson(const Scenario& scenario, const RunOptions& options, const RunResult& result);
