@@ -12,6 +12,8 @@
 #include "sim/result_file.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario_loader.hpp"
+#include "sim/sweep_command.hpp"
+#include "sim/tracker_setup.hpp"
 #include "tracker/strict_yaml.hpp"
 
 #include <unistd.h>
@@ -108,6 +110,47 @@ int main(int argc, char** argv) {
 
   app.add_subcommand("devices", "List the EGL devices rendering can use");
 
+  // Sweeps: docs/sweeps.md.
+  sim::SweepCommandArgs sweep_args;
+  CLI::App* sweep = app.add_subcommand("sweep", "Run a scenario over a grid of keys, variants and repeats");
+  sweep->add_option("scenario", sweep_args.base, "Base scenario YAML")->required();
+  sweep->add_option("--grid,--param", sweep_args.grid,
+                    "Swept key: key=v1,v2,... (YAML values) or key=lo:hi:step (repeatable; cartesian product)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sweep->add_option("--random", sweep_args.random, "Key drawn uniformly per sample: key=lo:hi (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sweep->add_option("--samples", sweep_args.samples, "Random samples per grid point (with --random)");
+  sweep->add_option("--repeats,--repeat", sweep_args.repeats, "Runs per point, each with its own seed")
+      ->capture_default_str();
+  sweep->add_option("--compare", sweep_args.compare,
+                    "Variants run on the same points and seeds: key=v1,v2 (repeatable; cartesian product)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sweep->add_option("--tracker", sweep_args.trackers, "Tracker links, each a variant: none, inproc, oracle")
+      ->delimiter(',')
+      ->capture_default_str();
+  sweep->add_flag("--oracle", sweep_args.oracle, "Add the oracle (ground-truth target) as a variant: the ceiling");
+  sweep->add_option("--set", sweep_args.sets, "Override a scenario key in every run (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sweep->add_option("--tracker-config", sweep_args.tracker_config, "Tracker config YAML for every run");
+  sweep->add_option("--out", sweep_args.out, "Sweep folder (resumes the sweep already there)")->required();
+  sweep->add_option("--jobs,-j", sweep_args.jobs, "Runs in parallel (0: one per core)")->capture_default_str();
+  sweep->add_option("--shard", sweep_args.shard, "Run only share K of N: K/N")->capture_default_str();
+  sweep->add_flag("--plot", sweep_args.plot, "Also draw the plots (tools/plot_sweep) into OUT/plots");
+  sweep->add_flag("--quiet", sweep_args.quiet, "No progress output");
+  sweep->add_option("--egl-device", sweep_args.egl_device, "EGL device index for every run (-1: first that works)")
+      ->capture_default_str();
+  sweep->add_flag("--video", sweep_args.video, "Each run also writes its video.mp4");
+
+  sim::MergeCommandArgs merge_args;
+  CLI::App* merge = app.add_subcommand("merge", "Combine sweep folders (shards) into results.csv and summary.json");
+  merge->add_option("dirs", merge_args.dirs, "Sweep folders of one sweep")->required();
+  merge->add_option("--out", merge_args.out, "Output folder (default: the first folder)");
+  merge->add_flag("--plot", merge_args.plot, "Also draw the plots (tools/plot_sweep) into OUT/plots");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -117,6 +160,8 @@ int main(int argc, char** argv) {
 
   try {
     if (run->parsed()) return runCommand(args);
+    if (sweep->parsed()) return sim::sweepCommand(sweep_args, "/proc/self/exe");
+    if (merge->parsed()) return sim::mergeCommand(merge_args);
     return devicesCommand();
   } catch (const tracker::ConfigError& e) {
     std::fprintf(stderr, "aimloop: %s\n", e.what());
