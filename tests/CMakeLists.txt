@@ -18,11 +18,19 @@ function(aimloop_add_tests area link_lib)
 endfunction()
 
 aimloop_add_tests(tracker tracker)
+aimloop_add_tests(protocol tracker)
 if(AIMLOOP_BUILD_SIM)
   aimloop_add_tests(sim aimloop_sim)
   aimloop_add_tests(scenario aimloop_sim)
 endif()
 
+# The wire protocol decoder's libFuzzer target (labels protocol, fuzz), where clang is
+# available; it brings its own sanitizers, so the sanitizer build skips it.
+if(NOT AIMLOOP_SANITIZE)
+  add_subdirectory(fuzz)
+endif()
+
+if(AIMLOOP_BUILD_BENCHMARKS)
 file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
 foreach(_src IN LISTS _benches)
   get_filename_component(_name ${_src} NAME_WE)
@@ -35,6 +43,7 @@ foreach(_src IN LISTS _benches)
   target_compile_definitions(${_name} PRIVATE AIMLOOP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     AIMLOOP_SHARED_DIR="${AIMLOOP_SHARED_DIR}")
 endforeach()
+endif()
 
 # Regression scenarios: each scenarios/regression/*.yaml is one ctest test (label scenario)
 # that runs the closed loop and passes when every `expect:` entry holds.
