@@ -35,10 +35,23 @@ struct RunArgs {
   int egl_device = -1;
 };
 
+constexpr const char* kExePrefix = "exe:";
+
 sim::TrackerKind parseTrackerKind(const std::string& name) {
   if (name == "none") return sim::TrackerKind::None;
   if (name == "oracle") return sim::TrackerKind::Oracle;
+  if (name.rfind(kExePrefix, 0) == 0) return sim::TrackerKind::Executable;
   return sim::TrackerKind::InProcess;
+}
+
+// --tracker: none, inproc, oracle or exe:PATH with PATH an executable file.
+std::string checkTrackerOption(const std::string& value) {
+  if (value == "none" || value == "inproc" || value == "oracle") return "";
+  if (value.rfind(kExePrefix, 0) != 0)
+    return "expected none, inproc, oracle or exe:PATH, got \"" + value + "\"";
+  const std::string path = value.substr(std::string(kExePrefix).size());
+  if (::access(path.c_str(), X_OK) != 0) return "exe:" + path + ": not an executable file";
+  return "";
 }
 
 // A device index that cannot exist is bad input; a device that exists but fails is not.
@@ -58,6 +71,10 @@ int runCommand(const RunArgs& args) {
   sim::RunOptions options;
   options.tracker = parseTrackerKind(args.tracker);
   options.tracker_config = sim::trackerConfigFor(scenario, args.tracker_config);
+  if (options.tracker == sim::TrackerKind::Executable) {
+    options.tracker_executable = args.tracker.substr(std::string(kExePrefix).size());
+    options.tracker_config_yaml = sim::trackerConfigYaml(scenario, args.tracker_config);
+  }
   options.out_dir = args.out;
   options.video = args.video;
   options.egl_device = args.egl_device;
@@ -94,8 +111,9 @@ int main(int argc, char** argv) {
   RunArgs args;
   CLI::App* run = app.add_subcommand("run", "Run one scenario and write OUT/result.json");
   run->add_option("scenario", args.scenario, "Scenario YAML file")->required();
-  run->add_option("--tracker", args.tracker, "Tracker link: none (open loop), inproc, oracle")
-      ->check(CLI::IsMember({"none", "inproc", "oracle"}))
+  run->add_option("--tracker", args.tracker,
+                  "Tracker link: none (open loop), inproc, oracle, exe:PATH (the tracker binary, lockstep)")
+      ->check(CLI::Validator(checkTrackerOption, "TRACKER"))
       ->capture_default_str();
   run->add_option("--tracker-config", args.tracker_config,
                   "Tracker config YAML (default: tracker/config/default.yaml)");

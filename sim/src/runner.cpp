@@ -145,7 +145,7 @@ class Run {
         opt_(options),
         world_(scenario),
         camera_(scenario.camera),
-        link_(makeTrackerLink(options.tracker, linkConfig(scenario, options), world_)),
+        link_(makeTrackerLink(options, linkConfig(scenario, options), world_, options.out_dir)),
         schedule_(scenario.camera, deriveSeed(scenario.seed, kFrameTimingStream)),
         imu_(scenario.imu, deriveSeed(scenario.seed, kImuStream)),
         shooter_(scenario.shooter, deriveSeed(scenario.seed, kShooterStream)),
@@ -312,7 +312,7 @@ class Run {
       const double compute = std::max(0.0, sc_.link.compute_latency_ms * 1e-3 +
                                                (sc_.link.compute_jitter_ms > 0 ? jitter(link_rng_) : 0.0));
       commands_.push_back({t + compute + sc_.link.command_latency_ms * 1e-3, *cmd});
-      addAimSample(t, *diag);
+      if (diag) addAimSample(t, *diag);
     }
     if (video_) {
       const auto start_video = SteadyClock::now();
@@ -416,6 +416,7 @@ const char* toString(TrackerKind k) {
     case TrackerKind::None: return "none";
     case TrackerKind::InProcess: return "inproc";
     case TrackerKind::Oracle: return "oracle";
+    case TrackerKind::Executable: return "exe";
   }
   return "?";
 }

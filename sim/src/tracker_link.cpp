@@ -1,7 +1,9 @@
 #include "sim/tracker_link.hpp"
 
+#include "sim/exe_tracker_link.hpp"
 #include "sim/oracle_target.hpp"
 #include "sim/runner.hpp"
+#include "sim/wire_round_trip.hpp"
 #include "tracker/tracker_feeder.hpp"
 
 namespace sim {
@@ -18,10 +20,12 @@ class NoTracker : public TrackerLink {
 class InProcessTracker : public TrackerLink {
  public:
   explicit InProcessTracker(const tracker::TrackerConfig& config) : tracker_(config), feeder_(tracker_) {}
-  void onImu(const tracker::ImuSample& sample) override { feeder_.pushImu(sample); }
+  void onImu(const tracker::ImuSample& sample) override { feeder_.pushImu(throughWire(sample)); }
   std::optional<tracker::AimCommand> onFrame(const cv::Mat& frame, int64_t t_capture_ns,
                                              int64_t t_delivery_ns) override {
-    return feeder_.pushFrame(frame, t_capture_ns, t_delivery_ns);
+    const std::optional<tracker::AimCommand> cmd = feeder_.pushFrame(frame, t_capture_ns, t_delivery_ns);
+    if (!cmd) return std::nullopt;
+    return throughWire(*cmd);
   }
   const tracker::FrameDiagnostics* diagnostics() const override { return &tracker_.diagnostics(); }
 
@@ -70,12 +74,20 @@ class OracleTracker : public TrackerLink {
 
 }  // namespace
 
-std::unique_ptr<TrackerLink> makeTrackerLink(TrackerKind kind, const tracker::TrackerConfig& config,
-                                             const World& world) {
-  switch (kind) {
+std::unique_ptr<TrackerLink> makeTrackerLink(const RunOptions& options, const tracker::TrackerConfig& config,
+                                             const World& world, const std::string& work_dir) {
+  switch (options.tracker) {
     case TrackerKind::None: return std::make_unique<NoTracker>();
     case TrackerKind::InProcess: return std::make_unique<InProcessTracker>(config);
     case TrackerKind::Oracle: return std::make_unique<OracleTracker>(config, world);
+    case TrackerKind::Executable: {
+      ExeLinkOptions exe;
+      exe.executable = options.tracker_executable;
+      exe.work_dir = work_dir;
+      exe.config = options.tracker_config_yaml;
+      exe.our_color = config.enemy_color == tracker::Color::Red ? tracker::Color::Blue : tracker::Color::Red;
+      return makeExeTrackerLink(exe);
+    }
   }
   return nullptr;
 }

@@ -16,7 +16,7 @@ TEST(SimFrameStream, HeaderBytesAreTheDocumentedLayout) {
   const uint8_t expected[32] = {
       'A',  'I',  'M',  'F',  1,    0,    0,    0,      // magic, version, reserved
       4,    3,    2,    1,    0x00, 0x05, 0,    0,      // seq, width
-      0x00, 0x04, 0,    0,    0,    0,    0,    0,      // height, padding
+      0x00, 0x04, 0,    0,    0,    0,    0,    0,      // height, serial_bytes
       0xFE, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};  // stamp_ns
   for (size_t i = 0; i < 32; ++i) EXPECT_EQ(b[i], expected[i]) << "byte " << i;
   const auto back = decodeHeader(b.data());
@@ -31,7 +31,7 @@ TEST(SimFrameStream, HeaderBytesAreTheDocumentedLayout) {
 TEST(SimFrameStream, CorruptHeadersAreRefused) {
   SimFrameHeader h{7, 640, 480, 123456789};
   const auto good = encodeHeader(h);
-  for (size_t byte : {0, 4, 6, 20}) {  // magic, version, reserved, padding
+  for (size_t byte : {0, 4, 6}) {  // magic, version, reserved
     auto bad = good;
     bad[byte] ^= 0x01;
     EXPECT_FALSE(decodeHeader(bad.data())) << "byte " << byte;

@@ -242,14 +242,20 @@ class LiveLoop {
     buffer_.clear();
     serial_->readAvailable(buffer_);  // on error it closed the port; still use what came
     if (buffer_.empty()) return;
+    serial_bytes_ += static_cast<uint32_t>(buffer_.size());
     const int64_t now = hostNowNs();
     if (recorder_) recorder_->writeBytes(now, buffer_.data(), buffer_.size());
     processor_.link().onBytes(buffer_.data(), buffer_.size(), now);
   }
 
-  // Lockstep rule: every byte written before the frame was sent is decoded before it. A pty
-  // moves bytes to the reader asynchronously, so wait settle_ms after the last byte.
-  void drainSerial() {
+  // Lockstep rule: every byte written before the frame was sent is decoded before it. When
+  // the peer says how many that is, read exactly up to it; otherwise (a pty moves bytes to
+  // the reader asynchronously) wait settle_ms after the last byte.
+  void drainSerial(const CameraFrame& frame) {
+    if (frame.serial_bytes_before) {
+      readSerialUntil(*frame.serial_bytes_before);
+      return;
+    }
     readSerial();
     const int settle_ms = static_cast<int>(std::ceil(options_.settle_ms));
     while (serialFd() >= 0 && settle_ms > 0) {
@@ -259,8 +265,18 @@ class LiveLoop {
     }
   }
 
+  void readSerialUntil(uint32_t total) {
+    constexpr int kTimeoutMs = 5000;
+    for (int waited = 0; serial_bytes_ != total && serialFd() >= 0 && waited < kTimeoutMs; waited += 10) {
+      pollfd p{serialFd(), POLLIN, 0};
+      if (::poll(&p, 1, 10) > 0) readSerial();
+    }
+    if (serial_bytes_ != total)
+      spdlog::warn("lockstep: {} serial bytes received before the frame, the simulator sent {}", serial_bytes_, total);
+  }
+
   void handle(const CameraFrame& frame) {
-    drainSerial();
+    drainSerial(frame);
     const int64_t now = hostNowNs();
     const int sent = processor_.process(frame, now, serial_.get());
     camera_.frameHandled(frame, sent);
@@ -283,6 +299,7 @@ class LiveLoop {
   std::unique_ptr<SerialLogWriter> recorder_;
   std::vector<uint8_t> buffer_;
   std::optional<int64_t> last_sync_ns_;
+  uint32_t serial_bytes_ = 0;  // received since start, mod 2^32
 };
 
 }  // namespace

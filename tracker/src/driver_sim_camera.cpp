@@ -63,6 +63,7 @@ class SimCamera : public CameraDriver {
     if (!readExact(frame.bgr.data, header->imageBytes(), false)) return GrabStatus::EndOfStream;
     frame.stamp_ns = header->stamp_ns;
     frame.seq = header->seq;
+    if (header->serial_bytes != 0) frame.serial_bytes_before = header->serial_bytes;
     return GrabStatus::Frame;
   }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "sim/expectations.hpp"
 #include "sim/scenario.hpp"
@@ -13,12 +14,14 @@
 
 namespace sim {
 
-enum class TrackerKind { None, InProcess, Oracle };
+enum class TrackerKind { None, InProcess, Oracle, Executable };
 const char* toString(TrackerKind k);
 
 struct RunOptions {
   TrackerKind tracker = TrackerKind::InProcess;
   tracker::TrackerConfig tracker_config;  // the scenario's `tracker:` section already applied
+  YAML::Node tracker_config_yaml;         // the same, as YAML, for an executable tracker
+  std::string tracker_executable;         // Executable: the binary to run
   std::string out_dir;                    // where video.mp4 goes (result.json is the caller's)
   bool video = false;
   int egl_device = -1;                    // -1: first working EGL device

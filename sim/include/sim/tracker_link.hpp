@@ -1,7 +1,7 @@
 // How the harness talks to a tracker: IMU samples and frames in (at their delivery times),
 // aim commands out. Implementations: none (open loop), inproc (the production Tracker fed
-// through the same TrackerFeeder the robot binary uses), oracle (ground truth into the
-// same aim code).
+// through the same TrackerFeeder and wire conversions the robot binary uses), oracle
+// (ground truth into the same aim code), exe (the binary itself: exe_tracker_link.hpp).
 #pragma once
 
 #include <memory>
@@ -16,7 +16,7 @@
 
 namespace sim {
 
-enum class TrackerKind;
+struct RunOptions;
 
 class TrackerLink {
  public:
@@ -32,7 +32,9 @@ class TrackerLink {
   virtual bool needsImages() const { return true; }
 };
 
-std::unique_ptr<TrackerLink> makeTrackerLink(TrackerKind kind, const tracker::TrackerConfig& config,
-                                             const World& world);
+// The link `options` ask for, running `config` (the oracle's latencies may differ from
+// options.tracker_config); `work_dir` holds an executable tracker's config and log.
+std::unique_ptr<TrackerLink> makeTrackerLink(const RunOptions& options, const tracker::TrackerConfig& config,
+                                             const World& world, const std::string& work_dir);
 
 }  // namespace sim

@@ -34,6 +34,9 @@ struct CameraFrame {
   cv::Mat bgr;           // CV_8UC3
   int64_t stamp_ns = 0;  // mid-exposure, host monotonic clock (or the MCU's: --frame-clock mcu)
   uint64_t seq = 0;      // the driver's frame counter
+  // Lockstep simulators only: serial bytes the peer wrote before this frame (mod 2^32), so
+  // the tracker can decode exactly those first.
+  std::optional<uint32_t> serial_bytes_before;
 };
 
 enum class GrabStatus { Frame, Timeout, EndOfStream };

@@ -5,7 +5,7 @@
 //   tracker -> simulator, after handling that frame: SimFrameAck (16 bytes). Every AimCommand
 //                                    it counts was written to serial and tcdrain'ed first.
 // Header byte layout (offsets): magic u32 @0, version u16 @4, reserved u16 @6 (0), seq u32 @8,
-// width u32 @12, height u32 @16, padding u32 @20 (0), stamp_ns i64 @24 -- the natural layout
+// width u32 @12, height u32 @16, serial_bytes u32 @20, stamp_ns i64 @24 -- the natural layout
 // of the C struct. Ack: magic u32 @0, seq u32 @4, commands_sent u32 @8, reserved u32 @12 (0).
 // All fields little-endian. Plain C++/POSIX: the simulator includes this header as is.
 #pragma once
@@ -30,6 +30,9 @@ struct SimFrameHeader {
   uint32_t width = 0;
   uint32_t height = 0;
   int64_t stamp_ns = 0;  // capture (mid-exposure) time, host clock
+  // Serial bytes the simulator wrote to the tracker before this frame, mod 2^32 (0: not
+  // counted); the tracker decodes exactly that many first (lockstep).
+  uint32_t serial_bytes = 0;
 
   size_t imageBytes() const { return static_cast<size_t>(width) * height * 3; }
 };
@@ -58,22 +61,23 @@ inline std::array<uint8_t, kHeaderSize> encodeHeader(const SimFrameHeader& h) {
   detail::putLe(&out[8], h.seq, 4);
   detail::putLe(&out[12], h.width, 4);
   detail::putLe(&out[16], h.height, 4);
-  detail::putLe(&out[20], 0, 4);  // padding: stamp_ns sits 8-byte aligned, as in a C struct
+  detail::putLe(&out[20], h.serial_bytes, 4);
   detail::putLe(&out[24], static_cast<uint64_t>(h.stamp_ns), 8);
   return out;
 }
 
-// nullopt unless magic, version, reserved and padding fields match and 0 < width, height <=
+// nullopt unless magic, version and reserved fields match and 0 < width, height <=
 // kMaxDimension.
 inline std::optional<SimFrameHeader> decodeHeader(const uint8_t* in) {
   if (detail::getLe(&in[0], 4) != kFrameMagic || detail::getLe(&in[4], 2) != kVersion ||
-      detail::getLe(&in[6], 2) != 0 || detail::getLe(&in[20], 4) != 0)
+      detail::getLe(&in[6], 2) != 0)
     return std::nullopt;
   SimFrameHeader h;
   h.seq = static_cast<uint32_t>(detail::getLe(&in[8], 4));
   h.width = static_cast<uint32_t>(detail::getLe(&in[12], 4));
   h.height = static_cast<uint32_t>(detail::getLe(&in[16], 4));
   h.stamp_ns = static_cast<int64_t>(detail::getLe(&in[24], 8));
+  h.serial_bytes = static_cast<uint32_t>(detail::getLe(&in[20], 4));
   if (h.width == 0 || h.height == 0 || h.width > kMaxDimension || h.height > kMaxDimension)
     return std::nullopt;
   return h;
