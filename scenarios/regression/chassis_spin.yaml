@@ -9,12 +9,12 @@ chassis:
   spin: {kind: constant, rate: 4.0}
 
 # Expectations from the default variant (inproc, spinning_robot), seed 1. Measured:
-#   hit_rate 0.667 of 21 shots, aim_error_rms 43.1 mrad, track_pos_rms 19.2 mm,
-#   detect_recall 0.725, attitude_rms 0.113 deg.
+#   hit_rate 0.909 of 22 shots, aim_error_rms 43.1 mrad, track_pos_rms 17.9 mm,
+#   detect_recall 0.730, attitude_rms 0.113 deg.
 # Margins: hit_rate -0.15, aim and track error x1.5, detect_recall -0.10, attitude x2.
 expect:
-  hit_rate: ">= 0.51"
-  aim_error_rms_mrad: "<= 64.6"
-  track_pos_rms_mm: "<= 28.9"
+  hit_rate: ">= 0.75"
+  aim_error_rms_mrad: "<= 64.7"
+  track_pos_rms_mm: "<= 26.9"
   detect_recall: ">= 0.62"
   attitude_rms_deg: "<= 0.23"

@@ -12,12 +12,12 @@ camera:
   clock_offset_ms: -3.0
 
 # Expectations from the default variant (inproc, spinning_robot), seed 1. Measured:
-#   hit_rate 0.294 of 17 shots, aim_error_rms 54.9 mrad, track_pos_rms 31.1 mm,
-#   detect_recall 0.742, attitude_rms 0.114 deg.
+#   hit_rate 0.556 of 18 shots, aim_error_rms 54.4 mrad, track_pos_rms 28.8 mm,
+#   detect_recall 0.750, attitude_rms 0.113 deg.
 # Margins: hit_rate -0.15, aim and track error x1.5, detect_recall -0.10, attitude x2.
 expect:
-  hit_rate: ">= 0.14"
-  aim_error_rms_mrad: "<= 82.4"
-  track_pos_rms_mm: "<= 46.7"
-  detect_recall: ">= 0.64"
+  hit_rate: ">= 0.40"
+  aim_error_rms_mrad: "<= 81.6"
+  track_pos_rms_mm: "<= 43.3"
+  detect_recall: ">= 0.65"
   attitude_rms_deg: "<= 0.23"

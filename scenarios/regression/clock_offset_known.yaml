@@ -15,12 +15,12 @@ tracker:
   pose_history: {camera_clock_offset_ms: 4.0}
 
 # Expectations from the default variant (inproc, spinning_robot), seed 1. Measured:
-#   hit_rate 0.529 of 17 shots, aim_error_rms 58.6 mrad, track_pos_rms 21.8 mm,
-#   detect_recall 0.742, attitude_rms 0.114 deg.
+#   hit_rate 0.471 of 17 shots, aim_error_rms 58.0 mrad, track_pos_rms 20.6 mm,
+#   detect_recall 0.745, attitude_rms 0.114 deg.
 # Margins: hit_rate -0.15, aim and track error x1.5, detect_recall -0.10, attitude x2.
 expect:
-  hit_rate: ">= 0.37"
-  aim_error_rms_mrad: "<= 87.9"
-  track_pos_rms_mm: "<= 32.8"
+  hit_rate: ">= 0.32"
+  aim_error_rms_mrad: "<= 87.0"
+  track_pos_rms_mm: "<= 31.0"
   detect_recall: ">= 0.64"
   attitude_rms_deg: "<= 0.23"

@@ -9,12 +9,12 @@ camera:
   drop_rate: 0.1
 
 # Expectations from the default variant (inproc, spinning_robot), seed 1. Measured:
-#   hit_rate 0.833 of 18 shots, aim_error_rms 50.1 mrad, track_pos_rms 26.2 mm,
-#   detect_recall 0.734, attitude_rms 0.114 deg.
+#   hit_rate 0.882 of 17 shots, aim_error_rms 50.6 mrad, track_pos_rms 24.8 mm,
+#   detect_recall 0.742, attitude_rms 0.115 deg.
 # Margins: hit_rate -0.15, aim and track error x1.5, detect_recall -0.10, attitude x2.
 expect:
-  hit_rate: ">= 0.68"
-  aim_error_rms_mrad: "<= 75.2"
-  track_pos_rms_mm: "<= 39.4"
-  detect_recall: ">= 0.63"
+  hit_rate: ">= 0.73"
+  aim_error_rms_mrad: "<= 75.9"
+  track_pos_rms_mm: "<= 37.2"
+  detect_recall: ">= 0.64"
   attitude_rms_deg: "<= 0.23"

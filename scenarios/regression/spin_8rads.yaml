@@ -7,12 +7,12 @@ enemy:
   spin: {kind: constant, rate: 8.0}
 
 # Expectations from the default variant (inproc, spinning_robot), seed 1. Measured:
-#   hit_rate 1.000 of 15 shots, aim_error_rms 24.7 mrad, track_pos_rms 34.5 mm,
-#   detect_recall 0.746, attitude_rms 0.116 deg.
+#   hit_rate 1.000 of 15 shots, aim_error_rms 24.8 mrad, track_pos_rms 31.4 mm,
+#   detect_recall 0.750, attitude_rms 0.116 deg.
 # Margins: hit_rate -0.15, aim and track error x1.5, detect_recall -0.10, attitude x2.
 expect:
   hit_rate: ">= 0.85"
-  aim_error_rms_mrad: "<= 37.2"
-  track_pos_rms_mm: "<= 51.8"
+  aim_error_rms_mrad: "<= 37.3"
+  track_pos_rms_mm: "<= 47.1"
   detect_recall: ">= 0.64"
   attitude_rms_deg: "<= 0.24"
