@@ -47,3 +47,20 @@ if(AIMLOOP_BUILD_TESTS)
   find_package(benchmark REQUIRED)
   add_subdirectory(tests)
 endif()
+
+# Packaging: `cpack -G DEB` in the build folder makes armor-tracker_<version>_<arch>.deb with
+# the tracker component only (binary, default config, protocol doc): what goes on the robot,
+# with no MuJoCo or EGL dependency (shlibdeps computes the rest from the binary).
+# Packaging installs what the build made; it never starts a build of its own.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY TRUE)
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME aimloop)
+set(CPACK_PACKAGE_CONTACT "aimloop developers <aimloop@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "RoboMaster armor tracker (detection, PnP, EKF, aim)")
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_ALL tracker)
+set(CPACK_DEBIAN_TRACKER_PACKAGE_NAME armor-tracker)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION misc)
+include(CPack)

@@ -1,4 +1,5 @@
 # The simulation harness: MuJoCo world, EGL renderer, sensor and firmware models, runner, CLI.
+include(GNUInstallDirs)
 file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(aimloop_sim STATIC ${SIM_SOURCES})
 target_include_directories(aimloop_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -10,4 +11,5 @@ file(GLOB SIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cp
 if(SIM_APP_SOURCES)
   add_executable(aimloop ${SIM_APP_SOURCES})
   target_link_libraries(aimloop PRIVATE aimloop_sim CLI11::CLI11)
+  install(TARGETS aimloop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT sim)
 endif()

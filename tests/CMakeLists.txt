@@ -56,3 +56,7 @@ if(AIMLOOP_BUILD_SIM)
     set_tests_properties(scenario.${_name} PROPERTIES LABELS scenario TIMEOUT 600)
   endforeach()
 endif()
+
+# The robot's .deb: tracker side only, no simulator dependencies.
+add_test(NAME packaging.deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_deb.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(packaging.deb PROPERTIES LABELS "protocol;packaging" TIMEOUT 300)

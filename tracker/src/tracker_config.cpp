@@ -1,6 +1,7 @@
 #include "tracker/tracker_config.hpp"
 
 #include <cmath>
+#include <fstream>
 
 #include "tracker/strict_yaml.hpp"
 
@@ -191,6 +192,10 @@ TrackerConfig loadTrackerConfig(const std::string& path) {
   return config;
 }
 
-std::string defaultTrackerConfigPath() { return TRACKER_DEFAULT_CONFIG; }
+std::string defaultTrackerConfigPath() {
+  // A build tree uses the repository's file; an installed tracker (the .deb) its own copy.
+  if (std::ifstream(TRACKER_DEFAULT_CONFIG).good()) return TRACKER_DEFAULT_CONFIG;
+  return TRACKER_INSTALLED_CONFIG;
+}
 
 }  // namespace tracker

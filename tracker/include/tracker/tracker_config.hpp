@@ -52,7 +52,8 @@ void applyTrackerConfig(const YAML::Node& node, const std::string& file, Tracker
 // Loads a whole config file over the built-in defaults.
 TrackerConfig loadTrackerConfig(const std::string& path);
 
-// The repository's tracker/config/default.yaml (compiled-in path, for tools and tests).
+// The repository's tracker/config/default.yaml when it exists (build trees, tools, tests),
+// else the installed copy (share/armor_tracker/default.yaml under the install prefix).
 std::string defaultTrackerConfigPath();
 
 }  // namespace tracker
