@@ -20,6 +20,7 @@
 #include <thread>
 
 #include <gmock/gmock.h>
+#include "../support/run_command.hpp"
 #include <gtest/gtest.h>
 
 #include "sim/sweep_spec.hpp"
@@ -38,21 +39,8 @@ const std::string kSweepArgs = " --grid enemy.spin.rate=0,6 --grid 'enemy.positi
                                " --compare tracker.estimator=armor_cv,spinning_robot --oracle --quiet";
 constexpr int kRuns = 12;
 
-struct Outcome {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Outcome runCommand(const std::string& command) {
-  Outcome o;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return o;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), pipe)) o.output += buf.data();
-  const int raw = ::pclose(pipe);
-  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return o;
-}
+using test_support::Outcome;
+using test_support::runCommand;
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

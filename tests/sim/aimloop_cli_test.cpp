@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "../support/run_command.hpp"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -12,21 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Outcome runCommand(const std::string& command) {
-  Outcome o;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return o;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), pipe)) o.output += buf.data();
-  const int raw = ::pclose(pipe);
-  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return o;
-}
+using test_support::Outcome;
+using test_support::runCommand;
 
 std::string aimloop() { return std::string(AIMLOOP_BIN_DIR) + "/aimloop"; }
 
