@@ -21,7 +21,10 @@ aimloop_add_tests(tracker tracker)
 aimloop_add_tests(protocol tracker)
 if(AIMLOOP_BUILD_SIM)
   aimloop_add_tests(sim aimloop_sim)
-  aimloop_add_tests(scenario aimloop_sim)
+  # Closed-loop runs are too slow under sanitizers; the sanitizer build leaves them out.
+  if(NOT AIMLOOP_SANITIZE)
+    aimloop_add_tests(scenario aimloop_sim)
+  endif()
 endif()
 
 # The wire protocol decoder's libFuzzer target (labels protocol, fuzz), where clang is
@@ -47,7 +50,7 @@ endif()
 
 # Regression scenarios: each scenarios/regression/*.yaml is one ctest test (label scenario)
 # that runs the closed loop and passes when every `expect:` entry holds.
-if(AIMLOOP_BUILD_SIM)
+if(AIMLOOP_BUILD_SIM AND NOT AIMLOOP_SANITIZE)
   file(GLOB _scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/regression/*.yaml)
   foreach(_scenario IN LISTS _scenarios)
     get_filename_component(_name ${_scenario} NAME_WE)
