@@ -1,6 +1,7 @@
 // aimloop: the harness CLI. Exit status: 0 all expectations hold, 1 one failed,
 // 2 bad input (scenario, config or command line), 3 the run itself failed.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -31,6 +32,8 @@ struct RunArgs {
   std::string out = "out/run";
   std::vector<std::string> sets;
   bool video = false;
+  bool video_on_fail = false;
+  std::string video_window;
   bool quiet = false;
   int egl_device = -1;
 };
@@ -64,6 +67,20 @@ void checkEglDeviceIndex(int index) {
                                    ", got " + std::to_string(index) + " (see `aimloop devices`)");
 }
 
+// --video-window T0:T1 (simulated seconds).
+void parseVideoWindow(const std::string& text, sim::RunOptions& options) {
+  if (text.empty()) return;
+  const auto colon = text.find(':');
+  char* end0 = nullptr;
+  char* end1 = nullptr;
+  const std::string a = text.substr(0, colon), b = colon == std::string::npos ? "" : text.substr(colon + 1);
+  const double t0 = std::strtod(a.c_str(), &end0), t1 = std::strtod(b.c_str(), &end1);
+  if (colon == std::string::npos || a.empty() || b.empty() || *end0 || *end1 || !(t0 >= 0) || !(t1 > t0))
+    throw tracker::ConfigError("--video-window", "", "expected T0:T1 with 0 <= T0 < T1 (seconds), got \"" + text + "\"");
+  options.video_from = t0;
+  options.video_to = t1;
+}
+
 int runCommand(const RunArgs& args) {
   checkEglDeviceIndex(args.egl_device);
   const sim::Scenario scenario = sim::loadScenario(args.scenario, args.sets);
@@ -77,6 +94,8 @@ int runCommand(const RunArgs& args) {
   }
   options.out_dir = args.out;
   options.video = args.video;
+  options.video_on_fail = args.video_on_fail;
+  parseVideoWindow(args.video_window, options);
   options.egl_device = args.egl_device;
   options.progress = !args.quiet && ::isatty(STDERR_FILENO);
 
@@ -122,6 +141,9 @@ int main(int argc, char** argv) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run->add_flag("--video", args.video, "Also write OUT/video.mp4 with overlays");
+  run->add_flag("--video-on-fail", args.video_on_fail,
+                "Write OUT/video.mp4 but keep it only when an expectation fails (CI artifacts)");
+  run->add_option("--video-window", args.video_window, "Only this span of simulated time in the video, T0:T1 s");
   run->add_option("--egl-device", args.egl_device, "EGL device index (-1: first that works)")
       ->capture_default_str();
   run->add_flag("--quiet", args.quiet, "No progress line and no summary");

@@ -158,11 +158,11 @@ class Run {
         camera_rng_(deriveSeed(scenario.seed, kCameraNoiseStream)),
         link_rng_(deriveSeed(scenario.seed, kLinkStream)),
         progress_(options.progress) {
-    if (link_->needsImages() || opt_.video) {
+    if (link_->needsImages() || opt_.video || opt_.video_on_fail) {
       egl_.emplace(opt_.egl_device);
       renderer_.emplace(world_, *egl_);
     }
-    if (opt_.video) {
+    if (opt_.video || opt_.video_on_fail) {
       const std::string path = (std::filesystem::path(opt_.out_dir) / "video.mp4").string();
       video_.emplace(path, sc_.camera.fps, cv::Size(sc_.camera.width, sc_.camera.height));
     }
@@ -210,6 +210,7 @@ class Run {
     result.expectations = checkExpectations(sc_.expect, result.metrics);
     result.passed = std::all_of(result.expectations.begin(), result.expectations.end(),
                                 [](const ExpectationResult& e) { return e.passed; });
+    if (video_ && opt_.video_on_fail && !opt_.video && result.passed) discardVideo();
     return result;
   }
 
@@ -314,13 +315,19 @@ class Run {
       commands_.push_back({t + compute + sc_.link.command_latency_ms * 1e-3, *cmd});
       if (diag) addAimSample(t, *diag);
     }
-    if (video_) {
+    if (video_ && t >= opt_.video_from && t <= opt_.video_to) {
       const auto start_video = SteadyClock::now();
       HudInfo hud{t, static_cast<int>(projectiles_.outcomes().size()), hits(), toString(opt_.tracker)};
       overlay_.draw(f.image, f.truth, diag, hud);
       video_->write(f.image);
       video_ms_.push_back(msSince(start_video));
     }
+  }
+
+  void discardVideo() {
+    const std::string path = video_->path();
+    video_.reset();
+    std::filesystem::remove(path);
   }
 
   // Aim error now: the barrel against the ideal ballistic direction to the aimed plate.

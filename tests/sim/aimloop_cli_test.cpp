@@ -54,6 +54,7 @@ TEST_F(CliTest, BadInputExitsWithStatus2AndNamesTheProblem) {
       {"missing file", nullptr, "/nonexistent/x.yaml", "/nonexistent/x.yaml"},
       {"bogus EGL device", "duration: 0.1\n", "--egl-device 99", "--egl-device"},
       {"bad tracker option", "duration: 0.1\n", "--tracker magic", "--tracker"},
+      {"bad video window", "duration: 0.1\n", "--video-window 2:1", "--video-window"},
   };
   for (const BadInput& c : cases) {
     std::string cmd = aimloop() + " run";
@@ -84,6 +85,21 @@ TEST_F(CliTest, OpenLoopRunWritesResultAndPlayableVideo) {
                                    "stream=nb_read_frames,width,height -of csv=p=0 " + (out / "video.mp4").string());
   ASSERT_EQ(probe.status, 0) << probe.output;
   EXPECT_NE(probe.output.find("320,256,30"), std::string::npos) << probe.output;
+}
+
+TEST_F(CliTest, VideoOnFailKeepsTheVideoOnlyForFailingRunsAndHonoursTheWindow) {
+  const std::string base = "extends: " + std::string(AIMLOOP_SOURCE_DIR) +
+                           "/scenarios/smoke.yaml\nduration: 0.3\ncamera: {width: 320, height: 256}\n";
+  const std::string passing = write("pass.yaml", base);
+  const std::string failing = write("fail.yaml", base + "expect: {frames: \">= 1000\"}\n");
+  const std::string flags = " --tracker none --quiet --video-on-fail --video-window 0.1:0.2 --out ";
+  EXPECT_EQ(runCommand(aimloop() + " run " + passing + flags + (dir_ / "pass").string()).status, 0);
+  EXPECT_FALSE(fs::exists(dir_ / "pass" / "video.mp4"));
+  EXPECT_EQ(runCommand(aimloop() + " run " + failing + flags + (dir_ / "fail").string()).status, 1);
+  const Outcome probe = runCommand("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                                   "stream=nb_read_frames -of csv=p=0 " + (dir_ / "fail" / "video.mp4").string());
+  ASSERT_EQ(probe.status, 0) << probe.output;
+  EXPECT_EQ(std::stoi(probe.output), 10);  // frames delivered in [0.1, 0.2] s at 100 Hz
 }
 
 }  // namespace

@@ -24,6 +24,8 @@ struct RunOptions {
   std::string tracker_executable;         // Executable: the binary to run
   std::string out_dir;                    // where video.mp4 goes (result.json is the caller's)
   bool video = false;
+  bool video_on_fail = false;             // keep video.mp4 only when an expectation fails
+  double video_from = 0.0, video_to = 1e9; // s: the span of simulated time the video covers
   int egl_device = -1;                    // -1: first working EGL device
   bool progress = false;                  // a progress line on stderr
 };

@@ -13,6 +13,7 @@ class VideoWriter {
   VideoWriter(const std::string& path, double fps, cv::Size size);
   void write(const cv::Mat& bgr);
   int framesWritten() const { return frames_; }
+  const std::string& path() const { return path_; }
 
  private:
   std::string path_;
