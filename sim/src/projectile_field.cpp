@@ -25,14 +25,12 @@ ProjectileField::ProjectileField(const World& world, double drag_k, double max_f
     if (p.body_id >= 0) plate_of_body_[p.body_id] = p.id;
 }
 
-void ProjectileField::launch(double t, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
-                             int aimed_plate) {
+void ProjectileField::launch(double t, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
   Flying f;
   f.state.position = position;
   f.state.velocity = velocity;
   f.outcome.id = next_id_++;
   f.outcome.t_exit = t;
-  f.outcome.aimed_plate = aimed_plate;
   flying_.push_back(f);
 }
 
@@ -83,12 +81,6 @@ void ProjectileField::step(double t, double dt, const std::vector<ArmorPlateStat
     }
   }
   flying_.swap(still);
-}
-
-std::vector<Eigen::Vector3d> ProjectileField::positions() const {
-  std::vector<Eigen::Vector3d> out;
-  for (const Flying& f : flying_) out.push_back(f.state.position);
-  return out;
 }
 
 }  // namespace sim

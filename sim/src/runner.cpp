@@ -370,7 +370,7 @@ class Run {
     for (const Shot& shot : shooter_.takeExited(t)) {
       const Pose muzzle = world_.muzzlePose();
       const Eigen::Vector3d dir = shotDirection(muzzle.R, shot);
-      projectiles_.launch(t, muzzle.position, dir * shot.speed + muzzleVelocity(), -1);
+      projectiles_.launch(t, muzzle.position, dir * shot.speed + muzzleVelocity());
     }
   }
 

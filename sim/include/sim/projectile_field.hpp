@@ -19,20 +19,17 @@ struct ShotOutcome {
   int plate = -1;                // armor id when hit
   double incidence_rad = 0.0;    // angle between the path and the plate's inward normal
   double closest_approach = 1e9; // m, to the nearest plate centre over the flight
-  int aimed_plate = -1;          // the plate the aim was meant for (-1: unknown)
 };
 
 class ProjectileField {
  public:
   ProjectileField(const World& world, double drag_k, double max_flight_s = 2.0);
 
-  void launch(double t, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity, int aimed_plate);
+  void launch(double t, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity);
   // Advances every projectile by dt from time t; finished flights move to outcomes.
   void step(double t, double dt, const std::vector<ArmorPlateState>& plates);
 
   const std::vector<ShotOutcome>& outcomes() const { return outcomes_; }
-  // Projectile positions in flight (for the video).
-  std::vector<Eigen::Vector3d> positions() const;
   std::size_t inFlight() const { return flying_.size(); }
 
  private:
