@@ -186,9 +186,10 @@ class Run {
       applyCommands(t);
       driveGimbal(t);
       fire(t);
-      projectiles_.step(t, world_.timestep(), world_.armorPlates());
+      if (projectiles_.inFlight() > 0) projectiles_.step(t, world_.timestep(), world_.armorPlates());
       world_.step();
-      progress_.update(world_.time(), sc_.duration, static_cast<int>(projectiles_.outcomes().size()), hits());
+      if (opt_.progress)
+        progress_.update(world_.time(), sc_.duration, static_cast<int>(projectiles_.outcomes().size()), hits());
     }
     progress_.finish();
     const double wall = std::chrono::duration<double>(SteadyClock::now() - wall_start).count();
