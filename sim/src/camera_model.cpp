@@ -1,5 +1,7 @@
 #include "sim/camera_model.hpp"
 
+#include "sim/splitmix64.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -47,12 +49,6 @@ cv::Point2d undistortNormalized(const cv::Point2d& distorted, const std::array<d
 // Read noise is drawn by inverse-CDF lookup: 16 random bits pick one of 65536 equiprobable
 // quantiles of N(0, 1) (tails reach 4.3 sigma); one 64-bit draw gives four samples.
 constexpr int kNoiseTableBits = 16;
-
-uint64_t splitmix64(uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 const std::vector<float>& unitGaussianQuantiles() {
   static const std::vector<float> table = [] {
@@ -202,7 +198,7 @@ cv::Mat CameraModel::quantize(const cv::Mat& sensor, float scale, std::mt19937_6
     if (sigma > 0.f) {
       float* nz = noise.ptr<float>();
       for (int i = 0; i < n; i += 4) {
-        uint64_t bits = splitmix64(frame_seed + (++counter) * 0x9E3779B97F4A7C15ull);
+        uint64_t bits = splitmix64Mix(frame_seed + (++counter) * kGoldenGamma);
         for (int k = 0; k < 4; ++k, bits >>= 16) nz[i + k] = quantiles[bits & 0xFFFF] * sigma;
       }
       noise_chunk = noise.colRange(0, n);

@@ -1,5 +1,7 @@
 #include "sim/sweep_spec.hpp"
 
+#include "sim/splitmix64.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -137,13 +139,6 @@ bool expandRange(const std::string& item, const std::string& option, std::vector
     out.push_back(decimals >= 0 ? withoutTrailingZeros(fmt::format("{:.{}f}", v, decimals)) : fmt::format("{}", v));
   }
   return true;
-}
-
-uint64_t splitmix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
 }
 
 void checkDistinctKeys(const SweepDefinition& d) {

@@ -1,5 +1,7 @@
 #include "sim/world.hpp"
 
+#include "sim/splitmix64.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -13,10 +15,7 @@
 namespace sim {
 
 uint64_t deriveSeed(uint64_t scenario_seed, uint64_t stream) {
-  uint64_t z = scenario_seed ^ (stream * 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+  return splitmix64Mix(scenario_seed ^ (stream * kGoldenGamma));
 }
 
 namespace {
