@@ -8,6 +8,8 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 
 #include "sim/egl_context.hpp"
 #include "sim/result_file.hpp"
@@ -124,6 +126,10 @@ int devicesCommand() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The in-process tracker logs through spdlog as the robot binary does; in the harness only
+  // its warnings matter, and they go to stderr.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("tracker"));
+  spdlog::set_level(spdlog::level::warn);
   CLI::App app{"aimloop: simulation-in-the-loop harness for the RoboMaster armor tracker"};
   app.require_subcommand(1);
 

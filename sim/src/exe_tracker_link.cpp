@@ -16,17 +16,14 @@
 #include <termios.h>
 #include <unistd.h>
 
-#include "sim/wire_round_trip.hpp"
+#include "sim/serial_tracker_link.hpp"
+#include "tracker/drivers/diagnostics_wire.hpp"
 #include "tracker/drivers/sim_frame_stream.hpp"
-#include "tracker/protocol/conversions.hpp"
-#include "tracker/protocol/frame_codec.hpp"
-#include "tracker/protocol/messages.hpp"
 
 namespace sim {
 
 namespace {
 
-namespace proto = tracker::protocol;
 namespace stream = tracker::simstream;
 
 std::string errnoText(const std::string& what) { return what + ": " + std::strerror(errno); }
@@ -42,9 +39,10 @@ std::string logTail(const std::string& path, int lines) {
   return out;
 }
 
-class ExeTracker : public TrackerLink {
+class ExeTracker : public SerialTrackerLink {
  public:
-  explicit ExeTracker(const ExeLinkOptions& options) : opt_(options) {
+  ExeTracker(const ExeLinkOptions& options, const Scenario& scenario, uint64_t seed)
+      : SerialTrackerLink(scenario, seed), opt_(options) {
     log_path_ = opt_.work_dir + "/tracker.log";
     config_path_ = opt_.work_dir + "/tracker_config.yaml";
     socket_path_ = "/tmp/aimloop-" + std::to_string(::getpid()) + "-" + std::to_string(++instances_) + ".sock";
@@ -53,38 +51,47 @@ class ExeTracker : public TrackerLink {
     listenSocket();
     spawn();
     acceptTracker();
-    sendStatus();
+    start(opt_.our_color);
   }
 
   ~ExeTracker() override { shutdown(); }
 
-  void onImu(const tracker::ImuSample& sample) override {
-    writeAll(master_, proto::encode(toImuSampleMessage(sample), seq_++), "serial");
+ private:
+  void toTracker(const std::vector<uint8_t>& bytes, int64_t host_ns) override {
+    writeAll(master_, bytes, "serial");
+    arrivals_.push_back({serial_bytes_, host_ns});
   }
 
-  std::optional<tracker::AimCommand> onFrame(const cv::Mat& frame, int64_t t_capture_ns, int64_t) override {
+  FrameReply exchangeFrame(const cv::Mat& frame, int64_t stamp_host_ns, int64_t host_now_ns) override {
     stream::SimFrameHeader header;
     header.seq = ++frame_seq_;
     header.width = static_cast<uint32_t>(frame.cols);
     header.height = static_cast<uint32_t>(frame.rows);
-    header.stamp_ns = t_capture_ns;
-    // Never 0 (which means "not counted"): the status message always precedes frames.
+    header.stamp_ns = stamp_host_ns;
+    header.host_now_ns = host_now_ns;
     header.serial_bytes = serial_bytes_;
-    const auto bytes = stream::encodeHeader(header);
-    writeAll(socket_, std::vector<uint8_t>(bytes.begin(), bytes.end()), "frame stream");
+    header.arrivals = static_cast<uint32_t>(arrivals_.size());
+    std::vector<uint8_t> bytes;
+    const auto head = stream::encodeHeader(header);
+    bytes.insert(bytes.end(), head.begin(), head.end());
+    for (const stream::SerialArrival& a : arrivals_) {
+      const auto record = stream::encodeArrival(a);
+      bytes.insert(bytes.end(), record.begin(), record.end());
+    }
+    arrivals_.clear();
+    writeAll(socket_, bytes, "frame stream");
     const cv::Mat continuous = frame.isContinuous() ? frame : frame.clone();
     writeAll(socket_, continuous.data, continuous.total() * continuous.elemSize(), "frame stream");
 
     const stream::SimFrameAck ack = readAck();
     if (ack.seq != header.seq) fail("tracker acked frame " + std::to_string(ack.seq) + ", expected " +
                                     std::to_string(header.seq));
-    if (ack.commands_sent == 0) return std::nullopt;
-    return readCommand();
+    FrameReply reply;
+    if (ack.diagnostics_bytes > 0) reply.diagnostics = readDiagnostics(ack.diagnostics_bytes);
+    reply.serial = readSerialUpTo(ack.serial_bytes);
+    return reply;
   }
 
-  const tracker::FrameDiagnostics* diagnostics() const override { return nullptr; }
-
- private:
   void writeConfig() {
     std::ofstream out(config_path_);
     YAML::Emitter emitter;
@@ -120,8 +127,8 @@ class ExeTracker : public TrackerLink {
 
   void spawn() {
     const std::vector<std::string> args = {opt_.executable, "--camera", "sim:" + socket_path_, "--serial",
-                                           slave_path_,     "--config", config_path_,           "--frame-clock",
-                                           "mcu",           "--log-level", "info"};
+                                           slave_path_,     "--config", config_path_,           "--log-level",
+                                           "info"};
     pid_ = ::fork();
     if (pid_ < 0) throw std::runtime_error(errnoText("fork"));
     if (pid_ == 0) {
@@ -156,13 +163,6 @@ class ExeTracker : public TrackerLink {
     if (socket_ < 0) fail(errnoText("accept"));
   }
 
-  void sendStatus() {
-    proto::StatusMessage status;
-    status.our_color = opt_.our_color == tracker::Color::Red ? proto::TeamColor::Red : proto::TeamColor::Blue;
-    status.mode = proto::RobotMode::AutoAim;
-    writeAll(master_, proto::encode(status, seq_++), "serial");
-  }
-
   stream::SimFrameAck readAck() {
     uint8_t buf[stream::kAckSize];
     readAll(socket_, buf, sizeof(buf), "frame ack");
@@ -171,17 +171,28 @@ class ExeTracker : public TrackerLink {
     return *ack;
   }
 
-  tracker::AimCommand readCommand() {
-    for (;;) {
-      while (auto frame = decoder_.pop()) {
-        if (auto m = proto::parseAimCommand(*frame)) return fromWire(*m);
-      }
-      waitReadable(master_, "aim command");
+  tracker::FrameDiagnostics readDiagnostics(uint32_t size) {
+    std::vector<uint8_t> bytes(size);
+    readAll(socket_, bytes.data(), bytes.size(), "frame diagnostics");
+    try {
+      return tracker::drivers::decodeDiagnostics(bytes.data(), bytes.size());
+    } catch (const tracker::drivers::DiagnosticsDecodeError& e) {
+      fail(std::string("frame ") + std::to_string(frame_seq_) + ": " + e.what());
+    }
+  }
+
+  // Everything the tracker wrote to serial until its running count reached `total`.
+  std::vector<uint8_t> readSerialUpTo(uint32_t total) {
+    std::vector<uint8_t> bytes;
+    while (serial_received_ != total) {
+      waitReadable(master_, "serial bytes");
       uint8_t buf[512];
       const ssize_t n = ::read(master_, buf, sizeof(buf));
       if (n <= 0) fail(errnoText("serial read"));
-      decoder_.push(buf, static_cast<size_t>(n));
+      bytes.insert(bytes.end(), buf, buf + n);
+      serial_received_ += static_cast<uint32_t>(n);
     }
+    return bytes;
   }
 
   void readAll(int fd, uint8_t* out, size_t size, const char* what) {
@@ -253,15 +264,17 @@ class ExeTracker : public TrackerLink {
   pid_t pid_ = -1;
   uint8_t seq_ = 0;
   uint32_t frame_seq_ = 0;
-  uint32_t serial_bytes_ = 0;  // written to the pty, mod 2^32
-  proto::FrameDecoder decoder_;
+  uint32_t serial_bytes_ = 0;     // written to the pty, mod 2^32
+  uint32_t serial_received_ = 0;  // read from it, mod 2^32
+  std::vector<stream::SerialArrival> arrivals_;  // since the last frame
   static inline int instances_ = 0;
 };
 
 }  // namespace
 
-std::unique_ptr<TrackerLink> makeExeTrackerLink(const ExeLinkOptions& options) {
-  return std::make_unique<ExeTracker>(options);
+std::unique_ptr<TrackerLink> makeExeTrackerLink(const ExeLinkOptions& options, const Scenario& scenario,
+                                                uint64_t seed) {
+  return std::make_unique<ExeTracker>(options, scenario, seed);
 }
 
 }  // namespace sim

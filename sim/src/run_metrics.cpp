@@ -136,6 +136,10 @@ void RunMetrics::addAimSample(double t, const Eigen::Vector3d& aim_point_world, 
   aim_error_mrad_.push_back(angle * 1e3);
 }
 
+void RunMetrics::addClockError(int64_t error_ns) {
+  clock_error_max_ns_ = std::max(clock_error_max_ns_.value_or(0), std::abs(error_ns));
+}
+
 nlohmann::json RunMetrics::toJson(double sim_seconds, const std::vector<ShotOutcome>& outcomes) const {
   int hits = 0;
   nlohmann::json time_to_kill = nullptr;
@@ -159,6 +163,8 @@ nlohmann::json RunMetrics::toJson(double sim_seconds, const std::vector<ShotOutc
       {"keypoint_rms_px", rms(keypoint_sq_px_, 1.0)},
       {"pnp_pos_rms_mm", rms(pnp_sq_m_, 1e3)},
       {"attitude_rms_deg", rms(attitude_sq_deg_, 1.0)},
+      {"clock_map_error_max_us",
+       clock_error_max_ns_ ? nlohmann::json(*clock_error_max_ns_ * 1e-3) : nlohmann::json(nullptr)},
       {"time_to_kill_s", time_to_kill},
   };
 }

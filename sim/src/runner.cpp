@@ -145,7 +145,7 @@ class Run {
         opt_(options),
         world_(scenario),
         camera_(scenario.camera),
-        link_(makeTrackerLink(options, linkConfig(scenario, options), world_, options.out_dir)),
+        link_(makeTrackerLink(scenario, options, linkConfig(scenario, options), world_, options.out_dir)),
         schedule_(scenario.camera, deriveSeed(scenario.seed, kFrameTimingStream)),
         imu_(scenario.imu, deriveSeed(scenario.seed, kImuStream)),
         shooter_(scenario.shooter, deriveSeed(scenario.seed, kShooterStream)),
@@ -246,7 +246,7 @@ class Run {
 
   void deliverImu(double t) {
     while (!imu_queue_.empty() && imu_queue_.front().delivery <= t + 1e-9) {
-      link_->onImu(imu_queue_.front().sample);
+      link_->onImu(imu_queue_.front().sample, toNs(t));
       imu_queue_.pop_front();
     }
   }
@@ -309,6 +309,7 @@ class Run {
       stage_ms_[3].push_back(diag->timing_ms.aim);
     }
     metrics_.addFrame(f.truth, diag, f.own, link_->needsImages());
+    if (diag && link_->needsImages()) metrics_.addClockError(diag->t_capture_ns - f.timing.camera_stamp_ns);
     if (cmd) {
       std::normal_distribution<double> jitter(0.0, sc_.link.compute_jitter_ms * 1e-3);
       const double compute = std::max(0.0, sc_.link.compute_latency_ms * 1e-3 +
@@ -433,7 +434,7 @@ const std::vector<std::string>& metricNames() {
   static const std::vector<std::string> names = {
       "frames", "sim_seconds", "shots", "hits", "hit_rate", "aim_error_rms_mrad", "aim_error_p95_mrad",
       "track_pos_rms_mm", "detect_recall", "detect_precision", "keypoint_rms_px", "pnp_pos_rms_mm",
-      "attitude_rms_deg", "time_to_kill_s"};
+      "attitude_rms_deg", "clock_map_error_max_us", "time_to_kill_s"};
   return names;
 }
 

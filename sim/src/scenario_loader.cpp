@@ -145,6 +145,12 @@ void readLink(StrictReader& r, LinkSpec& l) {
   r.read("compute_latency_ms", l.compute_latency_ms, kMilliseconds, "ms");
   r.read("compute_jitter_ms", l.compute_jitter_ms, kMilliseconds, "ms");
   r.read("command_latency_ms", l.command_latency_ms, kMilliseconds, "ms");
+  r.read("serial_jitter_ms", l.serial_jitter_ms, kMilliseconds, "ms");
+}
+
+void readHostClock(StrictReader& r, HostClockSpec& c) {
+  r.read("offset_ms", c.offset_ms, Range::closed(-1e9, 1e9), "ms");
+  r.read("drift_ppm", c.drift_ppm, Range::closed(-1000, 1000), "ppm");
 }
 
 void readExpectations(StrictReader& r, std::vector<Expectation>& out) {
@@ -170,6 +176,7 @@ Scenario readScenarioKeys(const YAML::Node& root, const std::string& file) {
   r.readSection("imu", [&](StrictReader& s) { readImu(s, sc.imu); });
   r.readSection("shooter", [&](StrictReader& s) { readShooter(s, sc.shooter); });
   r.readSection("link", [&](StrictReader& s) { readLink(s, sc.link); });
+  r.readSection("host_clock", [&](StrictReader& s) { readHostClock(s, sc.host_clock); });
   if (auto t = r.take("tracker")) {
     if (!t->node().IsNull() && !t->node().IsMap())
       t->fail("expected a mapping of tracker config keys, got " + tracker::describeNode(t->node()));

@@ -3,35 +3,49 @@
 #include "sim/exe_tracker_link.hpp"
 #include "sim/oracle_target.hpp"
 #include "sim/runner.hpp"
-#include "sim/wire_round_trip.hpp"
-#include "tracker/tracker_feeder.hpp"
+#include "sim/serial_tracker_link.hpp"
+#include "tracker/drivers/frame_processor.hpp"
 
 namespace sim {
 
 namespace {
 
+constexpr uint64_t kSerialStream = 0x73657269;  // "seri": clock-sync jitter
+
 class NoTracker : public TrackerLink {
  public:
-  void onImu(const tracker::ImuSample&) override {}
+  void onImu(const tracker::ImuSample&, int64_t) override {}
   std::optional<tracker::AimCommand> onFrame(const cv::Mat&, int64_t, int64_t) override { return std::nullopt; }
   const tracker::FrameDiagnostics* diagnostics() const override { return nullptr; }
 };
 
-class InProcessTracker : public TrackerLink {
+// armor_tracker's frame loop in this process: the same FrameProcessor, bytes and clock.
+class InProcessTracker : public SerialTrackerLink {
  public:
-  explicit InProcessTracker(const tracker::TrackerConfig& config) : tracker_(config), feeder_(tracker_) {}
-  void onImu(const tracker::ImuSample& sample) override { feeder_.pushImu(throughWire(sample)); }
-  std::optional<tracker::AimCommand> onFrame(const cv::Mat& frame, int64_t t_capture_ns,
-                                             int64_t t_delivery_ns) override {
-    const std::optional<tracker::AimCommand> cmd = feeder_.pushFrame(frame, t_capture_ns, t_delivery_ns);
-    if (!cmd) return std::nullopt;
-    return throughWire(*cmd);
+  InProcessTracker(const Scenario& scenario, uint64_t seed, const tracker::TrackerConfig& config,
+                   tracker::Color our_color)
+      : SerialTrackerLink(scenario, seed), processor_(tracker::drivers::FrameProcessorParams{}, config) {
+    start(our_color);
   }
-  const tracker::FrameDiagnostics* diagnostics() const override { return &tracker_.diagnostics(); }
 
  private:
-  tracker::Tracker tracker_;
-  tracker::TrackerFeeder feeder_;
+  void toTracker(const std::vector<uint8_t>& bytes, int64_t host_ns) override {
+    processor_.onBytes(bytes.data(), bytes.size(), host_ns);
+  }
+
+  FrameReply exchangeFrame(const cv::Mat& frame, int64_t stamp_host_ns, int64_t host_now_ns) override {
+    FrameReply reply;
+    reply.serial = processor_.syncRequestIfDue(host_now_ns);
+    tracker::drivers::CameraFrame camera_frame;
+    camera_frame.bgr = frame;
+    camera_frame.stamp_ns = stamp_host_ns;
+    const tracker::drivers::FrameAnswer answer = processor_.process(camera_frame, host_now_ns);
+    reply.serial.insert(reply.serial.end(), answer.serial.begin(), answer.serial.end());
+    if (answer.processed) reply.diagnostics = processor_.diagnostics();
+    return reply;
+  }
+
+  tracker::drivers::FrameProcessor processor_;
 };
 
 // Perfect knowledge: the true target and the true gimbal attitude at delivery time, fed to
@@ -43,7 +57,7 @@ class OracleTracker : public TrackerLink {
         target_(world),
         aim_(config.aim, config.ballistics),
         lead_(config.aim.processing_latency + config.aim.command_latency) {}
-  void onImu(const tracker::ImuSample&) override {}
+  void onImu(const tracker::ImuSample&, int64_t) override {}
   bool needsImages() const override { return false; }
   const tracker::FrameDiagnostics* diagnostics() const override { return &diag_; }
 
@@ -74,19 +88,23 @@ class OracleTracker : public TrackerLink {
 
 }  // namespace
 
-std::unique_ptr<TrackerLink> makeTrackerLink(const RunOptions& options, const tracker::TrackerConfig& config,
-                                             const World& world, const std::string& work_dir) {
+std::unique_ptr<TrackerLink> makeTrackerLink(const Scenario& scenario, const RunOptions& options,
+                                             const tracker::TrackerConfig& config, const World& world,
+                                             const std::string& work_dir) {
+  const uint64_t seed = deriveSeed(scenario.seed, kSerialStream);
+  const tracker::Color our_color =
+      config.enemy_color == tracker::Color::Red ? tracker::Color::Blue : tracker::Color::Red;
   switch (options.tracker) {
     case TrackerKind::None: return std::make_unique<NoTracker>();
-    case TrackerKind::InProcess: return std::make_unique<InProcessTracker>(config);
+    case TrackerKind::InProcess: return std::make_unique<InProcessTracker>(scenario, seed, config, our_color);
     case TrackerKind::Oracle: return std::make_unique<OracleTracker>(config, world);
     case TrackerKind::Executable: {
       ExeLinkOptions exe;
       exe.executable = options.tracker_executable;
       exe.work_dir = work_dir;
       exe.config = options.tracker_config_yaml;
-      exe.our_color = config.enemy_color == tracker::Color::Red ? tracker::Color::Blue : tracker::Color::Red;
-      return makeExeTrackerLink(exe);
+      exe.our_color = our_color;
+      return makeExeTrackerLink(exe, scenario, seed);
     }
   }
   return nullptr;

@@ -1,5 +1,6 @@
 // The same tracker binary in the loop: `--tracker exe:armor_tracker` (lockstep subprocess,
-// real wire protocol over a pty) must play out exactly like `--tracker inproc`.
+// real wire protocol over a pty, the simulated host clock) must play out exactly like
+// `--tracker inproc` (the binary's frame loop in process).
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -29,13 +30,14 @@ nlohmann::json runScenario(const std::string& scenario, const std::string& track
   return nlohmann::json::parse(in, nullptr, false);
 }
 
-// Everything the loop itself decides: frames, shots, hits and each shot's flight. (The
-// vision metrics need the tracker's internal diagnostics, which a subprocess keeps.)
+// Every metric, bit for bit -- the vision ones come from the diagnostics the binary sends
+// back with each ack -- and each shot's flight.
 void expectSameLoop(const nlohmann::json& inproc, const nlohmann::json& exe) {
-  for (const char* key : {"frames", "sim_seconds", "shots", "hits", "hit_rate", "time_to_kill_s"})
-    EXPECT_EQ(inproc["metrics"][key], exe["metrics"][key]) << key;
+  EXPECT_EQ(inproc["metrics"], exe["metrics"]);
   EXPECT_EQ(inproc["shots"], exe["shots"]);
   EXPECT_GT(inproc["metrics"]["shots"].get<int>(), 0);
+  for (const char* key : {"detect_recall", "keypoint_rms_px", "pnp_pos_rms_mm", "clock_map_error_max_us"})
+    EXPECT_TRUE(exe["metrics"][key].is_number()) << key;
 }
 
 class ExeParityTest : public ::testing::Test {
@@ -60,6 +62,17 @@ TEST_F(ExeParityTest, ArmorCvOnATranslatingTargetPlaysOutIdentically) {
   const std::string exe = "exe:" + kBin + "/armor_tracker";
   const std::string set = "--set duration=1.5 --set tracker.estimator=armor_cv";
   expectSameLoop(runScenario(scenario, "inproc", dir_ / "inproc", set), runScenario(scenario, exe, dir_ / "exe", set));
+}
+
+// A host clock 123 s ahead and 150 ppm slow, over a jittery link: both find the same
+// mapping from the same sync exchanges.
+TEST_F(ExeParityTest, ClockDriftScenarioPlaysOutIdentically) {
+  const std::string scenario = kScenarios + "regression/clock_drift.yaml";
+  const std::string exe = "exe:" + kBin + "/armor_tracker";
+  const std::string set = "--set duration=2.5";
+  const nlohmann::json inproc = runScenario(scenario, "inproc", dir_ / "inproc", set);
+  expectSameLoop(inproc, runScenario(scenario, exe, dir_ / "exe", set));
+  EXPECT_LT(inproc["metrics"]["clock_map_error_max_us"].get<double>(), 1000.0);
 }
 
 TEST_F(ExeParityTest, ATrackerThatDiesFailsTheRunWithItsExitStatus) {

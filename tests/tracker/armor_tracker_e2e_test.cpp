@@ -1,6 +1,7 @@
-// The built armor_tracker binary end to end: a test-side simulator (Unix socket server for
-// frames, pty master for the MCU's serial side) feeds it IMU samples, a status message and
-// one synthetic frame with a red armor, then reads back its ack and aim command.
+// The built armor_tracker binary end to end: a test-side lockstep simulator (Unix socket
+// server for frames, pty master for the MCU's serial side, and the host clock it plays)
+// feeds it IMU samples, a status message and synthetic frames with a red armor, then reads
+// back its ack, diagnostics, sync requests and aim commands.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
@@ -22,6 +23,7 @@
 #include <thread>
 
 #include "synthetic_armor.hpp"
+#include "tracker/drivers/diagnostics_wire.hpp"
 #include "tracker/drivers/sim_frame_stream.hpp"
 #include "tracker/protocol/messages.hpp"
 
@@ -34,12 +36,6 @@ namespace ss = tracker::simstream;
 namespace {
 
 constexpr int64_t kMcuMinusHostNs = 1'000'000'000'000;  // the fake MCU's clock: host + 1000 s
-
-int64_t hostNowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 void setCloexec(int fd) { ::fcntl(fd, F_SETFD, FD_CLOEXEC); }
 
@@ -92,10 +88,14 @@ class FakeSimulator {
     stream_ = -1;
   }
 
+  // One message to the binary's serial port, arriving at host_arrival_ns on the host clock
+  // this simulator plays (said with the next frame).
   template <typename M>
-  void sendSerial(const M& message) {
+  void sendSerial(const M& message, int64_t host_arrival_ns) {
     const std::vector<uint8_t> bytes = proto::encode(message, tx_seq_++);
     ASSERT_EQ(::write(master_, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+    serial_sent_ += static_cast<uint32_t>(bytes.size());
+    arrivals_.push_back({serial_sent_, host_arrival_ns});
   }
 
   // Waits (up to timeout_ms) for the next serial message the binary sent that `parse` accepts.
@@ -114,28 +114,52 @@ class FakeSimulator {
     return std::nullopt;
   }
 
-  void sendFrame(const cv::Mat& bgr, uint32_t seq, int64_t stamp_ns) {
-    ss::SimFrameHeader h{seq, static_cast<uint32_t>(bgr.cols), static_cast<uint32_t>(bgr.rows),
-                         stamp_ns};
+  // A frame captured at stamp_ns and delivered at host_now_ns (host clock), after every
+  // serial message sent so far.
+  void sendFrame(const cv::Mat& bgr, uint32_t seq, int64_t stamp_ns, int64_t host_now_ns) {
+    ss::SimFrameHeader h;
+    h.seq = seq;
+    h.width = static_cast<uint32_t>(bgr.cols);
+    h.height = static_cast<uint32_t>(bgr.rows);
+    h.stamp_ns = stamp_ns;
+    h.host_now_ns = host_now_ns;
+    h.serial_bytes = serial_sent_;
+    h.arrivals = static_cast<uint32_t>(arrivals_.size());
     const auto head = ss::encodeHeader(h);
     writeAll(head.data(), head.size());
+    for (const ss::SerialArrival& a : arrivals_) {
+      const auto record = ss::encodeArrival(a);
+      writeAll(record.data(), record.size());
+    }
+    arrivals_.clear();
     writeAll(bgr.data, h.imageBytes());
   }
 
-  std::optional<ss::SimFrameAck> receiveAck(int timeout_ms) {
+  // The ack and the diagnostics after it.
+  std::optional<ss::SimFrameAck> receiveAck(int timeout_ms, std::vector<uint8_t>* diagnostics = nullptr) {
     uint8_t buf[ss::kAckSize];
-    size_t got = 0;
-    while (got < sizeof(buf)) {
-      pollfd p{stream_, POLLIN, 0};
-      if (::poll(&p, 1, timeout_ms) <= 0) return std::nullopt;
-      const ssize_t n = ::read(stream_, buf + got, sizeof(buf) - got);
-      if (n <= 0) return std::nullopt;
-      got += static_cast<size_t>(n);
-    }
-    return ss::decodeAck(buf);
+    if (!readStream(buf, sizeof(buf), timeout_ms)) return std::nullopt;
+    const std::optional<ss::SimFrameAck> ack = ss::decodeAck(buf);
+    if (!ack) return ack;
+    std::vector<uint8_t> diag(ack->diagnostics_bytes);
+    if (!readStream(diag.data(), diag.size(), timeout_ms)) return std::nullopt;
+    if (diagnostics) *diagnostics = std::move(diag);
+    return ack;
   }
 
  private:
+  bool readStream(uint8_t* out, size_t size, int timeout_ms) {
+    size_t got = 0;
+    while (got < size) {
+      pollfd p{stream_, POLLIN, 0};
+      if (::poll(&p, 1, timeout_ms) <= 0) return false;
+      const ssize_t n = ::read(stream_, out + got, size - got);
+      if (n <= 0) return false;
+      got += static_cast<size_t>(n);
+    }
+    return true;
+  }
+
   void writeAll(const uint8_t* data, size_t size) {
     size_t done = 0;
     while (done < size) {
@@ -151,6 +175,8 @@ class FakeSimulator {
   std::string pty_name_;
   proto::FrameDecoder decoder_;
   uint8_t tx_seq_ = 0;
+  uint32_t serial_sent_ = 0;
+  std::vector<ss::SerialArrival> arrivals_;
 };
 
 // armor_tracker as a child process, its stdout+stderr in a file.
@@ -230,7 +256,14 @@ proto::ImuSampleMessage levelSample(int64_t t_ns) {
 
 }  // namespace
 
-// One frame through the binary on the host clock; extra_args are appended to its command line.
+constexpr int64_t kHostStartNs = 5'000'000'000;  // the simulated host clock at MCU time - 1000 s
+constexpr int64_t kSerialLatencyNs = 1'000'000;  // the binary assumes 1 ms for its IMU fallback
+
+int64_t hostOf(int64_t mcu_ns) { return mcu_ns - kMcuMinusHostNs; }
+
+// One frame through the binary on the host clock the simulator plays: 0.5 s of IMU samples
+// (arriving 1 ms after their stamps) and the status, then a frame. Without a sync reply yet
+// the binary maps frames with the IMU arrivals. extra_args go on its command line.
 void runSyntheticArmorScenario(FakeSimulator& sim, const std::vector<std::string>& extra_args) {
   std::vector<std::string> args{
       "--camera", "sim:" + sim.socketPath(),       "--serial",    sim.ptyName(),
@@ -240,42 +273,46 @@ void runSyntheticArmorScenario(FakeSimulator& sim, const std::vector<std::string
   ASSERT_TRUE(proc.started());
   ASSERT_TRUE(sim.accept(5000)) << proc.log();
 
-  // The binary asks for the MCU's time (10 Hz); the fake MCU answers at once, three times
-  // (the binary keeps the exchange with the shortest round trip).
-  for (int exchange = 0; exchange < 3; ++exchange) {
-    const auto request = sim.receiveSerial(&proto::parseSyncRequest, 5000);
-    ASSERT_TRUE(request) << proc.log();
-    const int64_t mcu_now = hostNowNs() + kMcuMinusHostNs;
-    sim.sendSerial(proto::SyncReplyMessage{request->pc_t_ns, mcu_now, mcu_now});
-  }
-
+  const int64_t mcu_start = kHostStartNs + kMcuMinusHostNs;
   proto::StatusMessage status;
   status.our_color = proto::TeamColor::Blue;
   status.mode = proto::RobotMode::AutoAim;
-  sim.sendSerial(status);
-  // 0.5 s of 1 kHz IMU samples up to now (MCU clock).
-  const int64_t host_now = hostNowNs();
-  for (int i = 0; i <= 500; ++i)
-    sim.sendSerial(levelSample(host_now + kMcuMinusHostNs - 500'000'000 + int64_t{i} * 1'000'000));
-
-  const int64_t capture_host_ns = host_now - 100'000'000;  // captured 0.1 s ago
-  sim.sendFrame(redArmorFrame(), 1, capture_host_ns);
-  const auto ack = sim.receiveAck(10000);
+  sim.sendSerial(status, hostOf(mcu_start));
+  for (int i = 0; i <= 500; ++i) {
+    const int64_t stamp = mcu_start + int64_t{i} * 1'000'000;
+    sim.sendSerial(levelSample(stamp), hostOf(stamp) + kSerialLatencyNs);
+  }
+  const int64_t host_now = hostOf(mcu_start + 500'000'000) + kSerialLatencyNs;
+  const int64_t capture_host_ns = host_now - 4'000'000;
+  sim.sendFrame(redArmorFrame(), 1, capture_host_ns, host_now);
+  std::vector<uint8_t> diag_bytes;
+  const auto ack = sim.receiveAck(10000, &diag_bytes);
   ASSERT_TRUE(ack) << proc.log();
   EXPECT_EQ(ack->seq, 1u);
-  EXPECT_EQ(ack->commands_sent, 1u) << proc.log();
 
+  // Written before the ack: a sync request stamped "now", then the aim command.
+  const auto request = sim.receiveSerial(&proto::parseSyncRequest, 2000);
+  ASSERT_TRUE(request) << proc.log();
+  EXPECT_EQ(request->pc_t_ns, host_now);
   const auto aim = sim.receiveSerial(&proto::parseAimCommand, 2000);
   ASSERT_TRUE(aim) << proc.log();
+  EXPECT_EQ(ack->serial_bytes, (9 + proto::SyncRequestMessage::kPayloadSize) +
+                                   (9 + proto::AimCommandMessage::kPayloadSize));
   // A first sighting of an enemy armor: the track is being confirmed.
   EXPECT_EQ(aim->state, proto::TrackStateCode::Detecting) << proc.log();
-  // The command refers to the capture instant on the MCU clock (via the sync exchange; its
-  // error is at most half the round trip through the pty).
-  const double t_ref_error_ms = (aim->t_ref_ns - (capture_host_ns + kMcuMinusHostNs)) * 1e-6;
-  std::printf("t_ref error %.3f ms\n", t_ref_error_ms);
-  EXPECT_LT(std::abs(t_ref_error_ms), 5.0);
+  // The command refers to the capture instant on the MCU clock; the arrival fallback is exact
+  // here (the samples took the 1 ms it assumes).
+  EXPECT_NEAR(static_cast<double>(aim->t_ref_ns - (capture_host_ns + kMcuMinusHostNs)), 0.0, 1000.0);
   EXPECT_NEAR(aim->pitch_est, 0.0, 0.01);  // the gimbal is level
   EXPECT_NEAR(aim->yaw_est, 0.0, 0.01);    // yaw 0 where the attitude filter started
+
+  // The diagnostics say the same: one red armor found and solved at about 3 m.
+  const tracker::FrameDiagnostics diag = tracker::drivers::decodeDiagnostics(diag_bytes.data(), diag_bytes.size());
+  EXPECT_EQ(diag.t_capture_ns, aim->t_ref_ns);
+  ASSERT_EQ(diag.detections.size(), 1u);
+  ASSERT_EQ(diag.targets.size(), 1u);
+  EXPECT_NEAR(diag.targets[0].pose.position_c.z(), 3.0, 0.05);
+  EXPECT_EQ(diag.state, tracker::TrackState::Detecting);
 
   sim.closeStream();  // the simulator is done: the binary exits 0
   EXPECT_EQ(proc.waitExit(5000), 0) << proc.log();
@@ -286,8 +323,8 @@ TEST(ArmorTrackerBinary, AimsAtASyntheticArmorThroughSocketAndPty) {
   runSyntheticArmorScenario(sim, {});
 }
 
-// --record writes the serial bytes and frame times; replaying them against the same frame
-// (as an image sequence) gives the same decision offline.
+// --record writes the serial bytes (at the host times the simulator gave) and frame times;
+// replaying them against the same frame (as an image sequence) gives the same decision.
 TEST(ArmorTrackerBinary, RecordThenReplay) {
   FakeSimulator sim;
   const fs::path log = sim.dir() / "serial.log";
@@ -307,28 +344,48 @@ TEST(ArmorTrackerBinary, RecordThenReplay) {
   EXPECT_NE(out.find("1 aim sent"), std::string::npos) << out;
 }
 
-TEST(ArmorTrackerBinary, McuFrameClockNeedsNoSyncExchange) {
+// The sync exchange on the simulated clock: the MCU's clock is the host's plus 1000 s, minus
+// the binary's IMU fallback 0.2 ms off (it assumes 0.8 ms of latency where there is 1 ms); once the reply (symmetric 0.3 ms each way) arrives, the
+// binary maps frames with the exchange instead of the IMU arrivals.
+TEST(ArmorTrackerBinary, SyncReplyOnTheSimulatedClockSetsTheMapping) {
   FakeSimulator sim;
-  TrackerProcess proc(
-      {"--camera", "sim:" + sim.socketPath(), "--serial", sim.ptyName(), "--config",
-       writeConfig(sim.dir()).string(), "--set", "enemy_color=red", "--frame-clock", "mcu"},
-      sim.dir() / "log.txt");
+  TrackerProcess proc({"--camera", "sim:" + sim.socketPath(), "--serial", sim.ptyName(), "--config",
+                       writeConfig(sim.dir()).string(), "--set", "enemy_color=red", "--imu-latency-ms", "0.8"},
+                      sim.dir() / "log.txt");
   ASSERT_TRUE(proc.started());
   ASSERT_TRUE(sim.accept(5000)) << proc.log();
-  // Simulated time: the frame and the IMU share the simulator's clock, starting at 1 s.
-  for (int i = 0; i <= 200; ++i)
-    sim.sendSerial(levelSample(1'000'000'000 + int64_t{i} * 1'000'000));
-  sim.sendFrame(redArmorFrame(), 7, 1'150'000'000);
-  const auto ack = sim.receiveAck(10000);
+  const int64_t mcu_start = kHostStartNs + kMcuMinusHostNs;
+  for (int i = 0; i <= 200; ++i) {
+    const int64_t stamp = mcu_start + int64_t{i} * 1'000'000;
+    sim.sendSerial(levelSample(stamp), hostOf(stamp) + kSerialLatencyNs);
+  }
+  int64_t host_now = hostOf(mcu_start + 200'000'000) + kSerialLatencyNs;
+  sim.sendFrame(redArmorFrame(), 1, host_now - 4'000'000, host_now);
+  auto ack = sim.receiveAck(10000);
   ASSERT_TRUE(ack) << proc.log();
-  EXPECT_EQ(ack->seq, 7u);
-  EXPECT_EQ(ack->commands_sent, 1u) << proc.log();
-  const auto aim = sim.receiveSerial(&proto::parseAimCommand, 2000);
+  const auto request = sim.receiveSerial(&proto::parseSyncRequest, 2000);
+  ASSERT_TRUE(request) << proc.log();
+  auto aim = sim.receiveSerial(&proto::parseAimCommand, 2000);
   ASSERT_TRUE(aim) << proc.log();
-  EXPECT_EQ(aim->t_ref_ns, 1'150'000'000);  // the capture stamp, unchanged
-  EXPECT_EQ(aim->state, proto::TrackStateCode::Detecting);
+  // IMU fallback: it assumed 0.8 ms where the samples took 1 ms, so it is 0.2 ms off.
+  EXPECT_NEAR(static_cast<double>(aim->t_ref_ns - (host_now - 4'000'000 + kMcuMinusHostNs)), -200'000.0, 1000.0);
+
+  const int64_t mcu_rx = request->pc_t_ns + kMcuMinusHostNs + 300'000;
+  sim.sendSerial(proto::SyncReplyMessage{request->pc_t_ns, mcu_rx, mcu_rx}, request->pc_t_ns + 600'000);
+  for (int i = 201; i <= 210; ++i) {  // the attitude must cover the next capture
+    const int64_t stamp = mcu_start + int64_t{i} * 1'000'000;
+    sim.sendSerial(levelSample(stamp), hostOf(stamp) + kSerialLatencyNs);
+  }
+  host_now += 10'000'000;
+  sim.sendFrame(redArmorFrame(), 2, host_now - 4'000'000, host_now);
+  ack = sim.receiveAck(10000);
+  ASSERT_TRUE(ack) << proc.log();
+  aim = sim.receiveSerial(&proto::parseAimCommand, 2000);
+  ASSERT_TRUE(aim) << proc.log();
+  EXPECT_NEAR(static_cast<double>(aim->t_ref_ns - (host_now - 4'000'000 + kMcuMinusHostNs)), 0.0, 1000.0);
   sim.closeStream();
   EXPECT_EQ(proc.waitExit(5000), 0) << proc.log();
+  EXPECT_NE(proc.log().find("clock sync"), std::string::npos) << proc.log();
 }
 
 TEST(ArmorTrackerBinary, BadCameraUriExitsTwoNamingIt) {
@@ -358,7 +415,8 @@ TEST(ArmorTrackerBinary, SigtermExitsZero) {
                       sim.dir() / "log.txt");
   ASSERT_TRUE(proc.started());
   ASSERT_TRUE(sim.accept(5000)) << proc.log();
-  ASSERT_TRUE(sim.receiveSerial(&proto::parseSyncRequest, 5000)) << proc.log();  // it is running
+  sim.sendFrame(redArmorFrame(), 1, kHostStartNs, kHostStartNs);
+  ASSERT_TRUE(sim.receiveAck(5000)) << proc.log();  // it is running
   proc.signal(SIGTERM);
   EXPECT_EQ(proc.waitExit(5000), 0) << proc.log();
   EXPECT_NE(proc.log().find("stopping on signal"), std::string::npos) << proc.log();

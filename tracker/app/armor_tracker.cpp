@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
       "armor_tracker: RoboMaster auto-aim tracker (camera + MCU serial link -> aim commands)"};
   AppOptions options;
   CameraOptions camera_options;
-  std::string config_path, log_level = "info", frame_clock = "host";
+  std::string config_path, log_level = "info";
   std::vector<std::string> overrides;
   double exposure_ms = 0, gain = 0, fps = 0;
   int width = 0, height = 0;
@@ -113,22 +113,13 @@ int main(int argc, char** argv) {
   app.add_option("--stamp-delay-ms", camera_options.stamp_delay_ms,
                  "subtracted from driver frame stamps to get mid-exposure, ms")
       ->capture_default_str();
-  app.add_option("--frame-clock", frame_clock,
-                 "clock of camera stamps: host (mapped to the MCU clock by sync exchanges) or mcu "
-                 "(already the MCU's, e.g. a simulator stamping with its own clock)")
-      ->check(CLI::IsMember({"host", "mcu"}))
-      ->capture_default_str();
-  app.add_option("--sync-period-ms", options.sync_period_ms,
+  app.add_option("--sync-period-ms", options.processing.sync_period_ms,
                  "period of clock-sync requests to the MCU, ms")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option(
-         "--imu-latency-ms", options.clock.imu_latency_ms,
+         "--imu-latency-ms", options.processing.clock.imu_latency_ms,
          "assumed fastest IMU transport delay, for the clock fallback without sync replies, ms")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  app.add_option("--settle-ms", options.settle_ms,
-                 "before each frame, read serial until it has been quiet this long, ms")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--record", options.record_path,
@@ -158,7 +149,6 @@ int main(int argc, char** argv) {
   if (*width_opt) camera_options.width = width;
   if (*height_opt) camera_options.height = height;
   if (*fps_opt) camera_options.fps = fps;
-  options.frame_clock = frame_clock == "mcu" ? FrameClock::Mcu : FrameClock::Host;
 
   const bool file_camera = options.camera_uri.rfind("file:", 0) == 0;
   if (file_camera != !options.replay_path.empty()) {
@@ -184,9 +174,10 @@ int main(int argc, char** argv) {
     spdlog::error("{}", e.what());
     return kExitBadInput;
   }
-  spdlog::info("camera {}, serial {}, enemy {}, frame clock {}", camera->name(),
+  spdlog::info("camera {}{}, serial {}, enemy {}", camera->name(),
+               camera->lockstep() ? " (lockstep: the simulator plays the host clock)" : "",
                options.serial_path.empty() ? "(none)" : options.serial_path,
-               tracker::toString(config.enemy_color), frame_clock);
+               tracker::toString(config.enemy_color));
   try {
     const int status = options.replay_path.empty() ? runLive(options, config, *camera, g_stop)
                                                    : runReplay(options, config, *camera, g_stop);

@@ -22,19 +22,12 @@ namespace tracker::drivers {
 namespace {
 
 constexpr int kPollMs = 20;  // loop cadence while idle: reconnects, sync requests, stop
-constexpr uint64_t kSummaryEveryFrames = 1000;
 
 int64_t hostNowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
-
-// A frame the config's calibration does not describe: PnP would be silently wrong.
-class FrameSizeMismatch : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Grabs frames on its own thread so a blocking grab never delays reading the serial port
 // (sync replies and IMU arrivals are stamped when they are read). Keeps only the newest
@@ -111,93 +104,10 @@ class CameraPump {
   std::atomic<uint64_t> dropped_{0};
 };
 
-// Everything between a frame (host clock) and the serial port: shared by live and replay.
-class FrameProcessor {
- public:
-  FrameProcessor(const AppOptions& options, const TrackerConfig& config)
-      : options_(options),
-        tracker_(config),
-        feeder_(tracker_),
-        mapper_(options.clock),
-        link_(feeder_, mapper_) {}
-
-  McuLink& link() { return link_; }
-  ClockMapper& mapper() { return mapper_; }
-
-  // Returns the AimCommand frames written for it (0 or 1).
-  int process(const CameraFrame& frame, int64_t host_now_ns, SerialPort* serial) {
-    checkSize(frame);
-    ++frames_;
-    last_host_now_ns_ = host_now_ns;
-    int64_t t_capture = frame.stamp_ns, t_delivery = host_now_ns;
-    if (options_.frame_clock == FrameClock::Host) {
-      if (!mapper_.valid()) {
-        if (!waiting_logged_)
-          spdlog::warn(
-              "frames skipped until the MCU clock is known (no IMU sample or sync reply yet)");
-        waiting_logged_ = true;
-        return 0;
-      }
-      t_capture = *mapper_.toMcu(frame.stamp_ns);
-      t_delivery = *mapper_.toMcu(host_now_ns);
-    } else {
-      // Lockstep on the MCU clock: everything received so far was sent before the frame.
-      t_delivery = std::max(frame.stamp_ns, link_.newestImuNs().value_or(frame.stamp_ns));
-    }
-    const std::optional<AimCommand> command = feeder_.pushFrame(frame.bgr, t_capture, t_delivery);
-    logFrame(frame, command);
-    if (!command) return 0;
-    const std::vector<uint8_t> bytes = link_.encodeAim(*command);
-    if (!serial || !serial->isOpen()) return 0;
-    return serial->writeAll(bytes.data(), bytes.size()) ? 1 : 0;
-  }
-
-  void summary() const {
-    const McuLinkCounters& c = link_.counters();
-    const protocol::DecoderCounters& d = link_.decoderCounters();
-    spdlog::info(
-        "{} frames, {} with detections; serial: {} imu, {} status, {} sync replies, {} aim sent; "
-        "decoder {} ok, {} crc failures, {} garbage bytes; clock {} (offset {:.3f} ms, drift "
-        "{:.2f} ppm)",
-        frames_, frames_with_detections_, c.imu, c.status, c.sync_replies, c.aim_sent, d.frames_ok,
-        d.crc8_failures + d.crc16_failures, d.garbage_bytes, toString(mapper_.source()),
-        mapper_.valid() ? mapper_.offsetNsAt(last_host_now_ns_) * 1e-6 : 0.0,
-        mapper_.drift() * 1e6);
-  }
-
- private:
-  void checkSize(const CameraFrame& frame) const {
-    const CameraCalibration& cam = tracker_.config().camera;
-    if (frame.bgr.cols != cam.width || frame.bgr.rows != cam.height || frame.bgr.type() != CV_8UC3)
-      throw FrameSizeMismatch("camera frame is " + std::to_string(frame.bgr.cols) + "x" +
-                              std::to_string(frame.bgr.rows) +
-                              " but the config's calibration is for " + std::to_string(cam.width) +
-                              "x" + std::to_string(cam.height) + " (camera.width / camera.height)");
-  }
-
-  void logFrame(const CameraFrame& frame, const std::optional<AimCommand>& command) {
-    const FrameDiagnostics& diag = tracker_.diagnostics();
-    if (!diag.detections.empty()) ++frames_with_detections_;
-    spdlog::debug("frame {}: {} armors, {} targets, state {}, {}", frame.seq,
-                  diag.detections.size(), diag.targets.size(), toString(diag.state),
-                  command ? (command->fire ? "aim + fire" : "aim") : "no attitude yet");
-    if (frames_ % kSummaryEveryFrames == 0) summary();
-  }
-
-  const AppOptions& options_;
-  Tracker tracker_;
-  TrackerFeeder feeder_;
-  ClockMapper mapper_;
-  McuLink link_;
-  uint64_t frames_ = 0, frames_with_detections_ = 0;
-  int64_t last_host_now_ns_ = 0;
-  bool waiting_logged_ = false;
-};
-
 class LiveLoop {
  public:
   LiveLoop(const AppOptions& options, const TrackerConfig& config, CameraDriver& camera)
-      : options_(options), camera_(camera), processor_(options, config) {
+      : camera_(camera), processor_(options.processing, config) {
     if (!options.serial_path.empty())
       serial_ =
           std::make_unique<SerialPort>(options.serial_path, SerialPortOptions{options.baud, 0.5});
@@ -210,10 +120,14 @@ class LiveLoop {
     CameraPump pump(camera_);
     while (!stop) {
       if (serial_) serial_->ensureOpen();
-      maybeSendSync();
+      // A lockstep simulator plays the clock: serial bytes are buffered as they come (so
+      // the port never fills up) but handed on, and sync requests sent, only with its
+      // frames, at the times it gives.
+      const bool lockstep = camera_.lockstep();
+      if (!lockstep) write(processor_.syncRequestIfDue(hostNowNs()));
       pollfd fds[2] = {{pump.wakeFd(), POLLIN, 0}, {serialFd(), POLLIN, 0}};
       ::poll(fds, 2, kPollMs);
-      if (fds[1].revents) readSerial();
+      if (fds[1].revents) lockstep ? static_cast<void>(pullSerial()) : readSerial();
       if (fds[0].revents) pump.clearWake();
       CameraFrame frame;
       while (pump.take(frame)) handle(frame);
@@ -237,69 +151,77 @@ class LiveLoop {
  private:
   int serialFd() const { return serial_ && serial_->isOpen() ? serial_->fd() : -1; }
 
+  // Appends what the port has now to unread_; false when nothing came.
+  bool pullSerial() {
+    if (!serial_ || !serial_->isOpen()) return false;
+    const size_t before = unread_.size();
+    serial_->readAvailable(unread_);  // on error it closed the port; still use what came
+    serial_bytes_read_ += static_cast<uint32_t>(unread_.size() - before);
+    return unread_.size() > before;
+  }
+
   void readSerial() {
-    if (!serial_ || !serial_->isOpen()) return;
-    buffer_.clear();
-    serial_->readAvailable(buffer_);  // on error it closed the port; still use what came
-    if (buffer_.empty()) return;
-    serial_bytes_ += static_cast<uint32_t>(buffer_.size());
-    const int64_t now = hostNowNs();
-    if (recorder_) recorder_->writeBytes(now, buffer_.data(), buffer_.size());
-    processor_.link().onBytes(buffer_.data(), buffer_.size(), now);
+    if (pullSerial()) deliver(unread_.size(), hostNowNs());
   }
 
-  // Lockstep rule: every byte written before the frame was sent is decoded before it. When
-  // the peer says how many that is, read exactly up to it; otherwise (a pty moves bytes to
-  // the reader asynchronously) wait settle_ms after the last byte.
-  void drainSerial(const CameraFrame& frame) {
-    if (frame.serial_bytes_before) {
-      readSerialUntil(*frame.serial_bytes_before);
-      return;
-    }
-    readSerial();
-    const int settle_ms = static_cast<int>(std::ceil(options_.settle_ms));
-    while (serialFd() >= 0 && settle_ms > 0) {
-      pollfd p{serialFd(), POLLIN, 0};
-      if (::poll(&p, 1, settle_ms) <= 0) break;
-      readSerial();
-    }
+  // Hands the first `count` unread bytes to the processor as read at host_ns.
+  void deliver(size_t count, int64_t host_ns) {
+    count = std::min(count, unread_.size());
+    if (count == 0) return;
+    if (recorder_) recorder_->writeBytes(host_ns, unread_.data(), count);
+    processor_.onBytes(unread_.data(), count, host_ns);
+    unread_.erase(unread_.begin(), unread_.begin() + static_cast<std::ptrdiff_t>(count));
   }
 
-  void readSerialUntil(uint32_t total) {
+  // Lockstep rule: every byte the simulator wrote before the frame is decoded before it,
+  // each chunk at the host time the simulator says it arrived.
+  void readLockstepSerial(const LockstepClock& clock) {
     constexpr int kTimeoutMs = 5000;
-    for (int waited = 0; serial_bytes_ != total && serialFd() >= 0 && waited < kTimeoutMs; waited += 10) {
+    for (int waited = 0; serial_bytes_read_ != clock.serial_bytes && serialFd() >= 0 && waited < kTimeoutMs;
+         waited += 10) {
       pollfd p{serialFd(), POLLIN, 0};
-      if (::poll(&p, 1, 10) > 0) readSerial();
+      if (::poll(&p, 1, 10) > 0) pullSerial();
     }
-    if (serial_bytes_ != total)
-      spdlog::warn("lockstep: {} serial bytes received before the frame, the simulator sent {}", serial_bytes_, total);
+    if (serial_bytes_read_ != clock.serial_bytes)
+      spdlog::warn("lockstep: {} serial bytes received before the frame, the simulator sent {}",
+                   serial_bytes_read_, clock.serial_bytes);
+    for (const SerialArrival& a : clock.arrivals) {
+      deliver(static_cast<uint32_t>(a.bytes_end - serial_bytes_delivered_), a.host_ns);
+      serial_bytes_delivered_ = a.bytes_end;
+    }
+    deliver(unread_.size(), clock.host_now_ns);  // anything the arrivals did not cover
+    serial_bytes_delivered_ = serial_bytes_read_;
   }
 
   void handle(const CameraFrame& frame) {
-    drainSerial(frame);
-    const int64_t now = hostNowNs();
-    const int sent = processor_.process(frame, now, serial_.get());
-    camera_.frameHandled(frame, sent);
+    int64_t now = 0;
+    if (frame.lockstep) {
+      readLockstepSerial(*frame.lockstep);
+      now = frame.lockstep->host_now_ns;
+      write(processor_.syncRequestIfDue(now));
+    } else {
+      readSerial();
+      now = hostNowNs();
+    }
+    const FrameAnswer answer = processor_.process(frame, now);
+    write(answer.serial);
+    camera_.frameHandled(frame, {serial_bytes_written_, answer.processed ? &processor_.diagnostics() : nullptr});
     if (recorder_) recorder_->writeFrame({frame.seq, frame.stamp_ns, now});
   }
 
-  void maybeSendSync() {
-    if (options_.frame_clock != FrameClock::Host || !serial_ || !serial_->isOpen()) return;
-    const int64_t now = hostNowNs();
-    if (last_sync_ns_ && now - *last_sync_ns_ < std::llround(options_.sync_period_ms * 1e6)) return;
-    last_sync_ns_ = now;
-    const std::vector<uint8_t> bytes = processor_.link().encodeSyncRequest(hostNowNs());
-    serial_->writeAll(bytes.data(), bytes.size());
+  void write(const std::vector<uint8_t>& bytes) {
+    if (bytes.empty() || !serial_ || !serial_->isOpen()) return;
+    if (serial_->writeAll(bytes.data(), bytes.size())) serial_bytes_written_ += static_cast<uint32_t>(bytes.size());
   }
 
-  const AppOptions& options_;
   CameraDriver& camera_;
   FrameProcessor processor_;
   std::unique_ptr<SerialPort> serial_;
   std::unique_ptr<SerialLogWriter> recorder_;
-  std::vector<uint8_t> buffer_;
-  std::optional<int64_t> last_sync_ns_;
-  uint32_t serial_bytes_ = 0;  // received since start, mod 2^32
+  std::vector<uint8_t> unread_;            // read from the port, not yet handed on
+  uint32_t serial_bytes_read_ = 0;         // since start, mod 2^32
+  uint32_t serial_bytes_delivered_ = 0;    // of those, handed to the processor
+  uint32_t serial_bytes_written_ = 0;      // since start, mod 2^32
 };
 
 }  // namespace
@@ -318,7 +240,7 @@ int runLive(const AppOptions& options, const TrackerConfig& config, CameraDriver
 int runReplay(const AppOptions& options, const TrackerConfig& config, CameraDriver& camera,
               const std::atomic<bool>& stop) {
   SerialLogReader log(options.replay_path);
-  FrameProcessor processor(options, config);
+  FrameProcessor processor(options.processing, config);
   std::unique_ptr<SerialPort> serial;
   if (!options.serial_path.empty()) {
     serial =
@@ -344,10 +266,11 @@ int runReplay(const AppOptions& options, const TrackerConfig& config, CameraDriv
         handled_ns = log.frames()[i].handled_ns;
       }
       while (have_record && record.host_t_ns <= handled_ns) {
-        processor.link().onBytes(record.bytes.data(), record.bytes.size(), record.host_t_ns);
+        processor.onBytes(record.bytes.data(), record.bytes.size(), record.host_t_ns);
         have_record = log.next(record);
       }
-      processor.process(frame, handled_ns, serial.get());
+      const FrameAnswer answer = processor.process(frame, handled_ns);
+      if (!answer.serial.empty() && serial && serial->isOpen()) serial->writeAll(answer.serial.data(), answer.serial.size());
     }
   } catch (const FrameSizeMismatch& e) {
     spdlog::error("{}", e.what());

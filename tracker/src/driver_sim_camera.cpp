@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "tracker/drivers/camera_registry.hpp"
+#include "tracker/drivers/diagnostics_wire.hpp"
 #include "tracker/drivers/sim_frame_stream.hpp"
 
 namespace tracker::drivers {
@@ -59,11 +60,23 @@ class SimCamera : public CameraDriver {
     if (!header)
       throw DriverError("camera " + name() +
                         ": bad frame header (magic/version/reserved or size out of range)");
+    LockstepClock clock;
+    clock.host_now_ns = header->host_now_ns;
+    clock.serial_bytes = header->serial_bytes;
+    for (uint32_t i = 0; i < header->arrivals; ++i) {
+      std::array<uint8_t, simstream::kArrivalSize> record{};
+      if (!readExact(record.data(), record.size(), false)) return GrabStatus::EndOfStream;
+      const std::optional<simstream::SerialArrival> arrival = simstream::decodeArrival(record.data());
+      if (!arrival)
+        throw DriverError("camera " + name() + ": frame " + std::to_string(header->seq) + ", serial arrival " +
+                          std::to_string(i) + ": reserved word not 0");
+      clock.arrivals.push_back({arrival->bytes_end, arrival->host_ns});
+    }
     frame.bgr.create(static_cast<int>(header->height), static_cast<int>(header->width), CV_8UC3);
     if (!readExact(frame.bgr.data, header->imageBytes(), false)) return GrabStatus::EndOfStream;
     frame.stamp_ns = header->stamp_ns;
     frame.seq = header->seq;
-    if (header->serial_bytes != 0) frame.serial_bytes_before = header->serial_bytes;
+    frame.lockstep = std::move(clock);
     return GrabStatus::Frame;
   }
 
@@ -71,12 +84,18 @@ class SimCamera : public CameraDriver {
 
   std::string name() const override { return "sim:" + path_; }
 
-  void frameHandled(const CameraFrame& frame, int commands_sent) override {
-    const auto ack = simstream::encodeAck(
-        {static_cast<uint32_t>(frame.seq), static_cast<uint32_t>(commands_sent)});
+  bool lockstep() const override { return true; }
+
+  void frameHandled(const CameraFrame& frame, const FrameOutcome& outcome) override {
+    const std::vector<uint8_t> diagnostics =
+        outcome.diagnostics ? encodeDiagnostics(*outcome.diagnostics) : std::vector<uint8_t>{};
+    const auto ack = simstream::encodeAck({static_cast<uint32_t>(frame.seq), outcome.serial_bytes_written,
+                                           static_cast<uint32_t>(diagnostics.size())});
+    std::vector<uint8_t> reply(ack.begin(), ack.end());
+    reply.insert(reply.end(), diagnostics.begin(), diagnostics.end());
     size_t done = 0;
-    while (done < ack.size()) {
-      const ssize_t n = ::send(fd_, ack.data() + done, ack.size() - done, MSG_NOSIGNAL);
+    while (done < reply.size()) {
+      const ssize_t n = ::send(fd_, reply.data() + done, reply.size() - done, MSG_NOSIGNAL);
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) {
         spdlog::warn("camera {}: cannot send ack: {}", name(), std::strerror(errno));

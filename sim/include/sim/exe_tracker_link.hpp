@@ -1,8 +1,9 @@
 // `--tracker exe:PATH`: the real tracker binary as a subprocess, in lockstep on simulated
-// time (in the manner of PX4 SITL). IMU samples and aim commands travel over a pty in the
-// wire protocol (tracker/PROTOCOL.md); frames go over a Unix socket (the `sim:` camera
-// stream, tracker/include/tracker/drivers/sim_frame_stream.hpp), and the harness waits for
-// each frame's ack before simulated time moves on.
+// time (in the manner of PX4 SITL). IMU samples, sync exchanges and aim commands travel
+// over a pty in the wire protocol (tracker/PROTOCOL.md); frames go over a Unix socket (the
+// `sim:` camera stream, tracker/include/tracker/drivers/sim_frame_stream.hpp) with the
+// simulated host clock and the serial arrival times, and the harness waits for each
+// frame's ack (and the tracker's diagnostics) before simulated time moves on.
 #pragma once
 
 #include <memory>
@@ -22,6 +23,8 @@ struct ExeLinkOptions {
   double timeout_s = 10.0;  // a tracker silent this long fails the run
 };
 
-std::unique_ptr<TrackerLink> makeExeTrackerLink(const ExeLinkOptions& options);
+// `seed` drives the simulated serial link's jitter (SerialTrackerLink).
+std::unique_ptr<TrackerLink> makeExeTrackerLink(const ExeLinkOptions& options, const Scenario& scenario,
+                                                uint64_t seed);
 
 }  // namespace sim

@@ -37,6 +37,10 @@ class RunMetrics {
   void addAimSample(double t, const Eigen::Vector3d& aim_point_world, const Eigen::Vector3d& barrel_world,
                     const OwnTruth& own, const PlatesAt& plates_at);
 
+  // A processed frame's capture time as the tracker got it (mapped onto the MCU clock)
+  // minus the camera stamp a perfect clock mapping gives, ns.
+  void addClockError(int64_t error_ns);
+
   nlohmann::json toJson(double sim_seconds, const std::vector<ShotOutcome>& outcomes) const;
 
  private:
@@ -47,6 +51,7 @@ class RunMetrics {
   tracker::Color enemy_color_;
   int frames_ = 0;
   int visible_armors_ = 0, matched_armors_ = 0, enemy_detections_ = 0, true_detections_ = 0;
+  std::optional<int64_t> clock_error_max_ns_;
   std::vector<double> keypoint_sq_px_, pnp_sq_m_, track_sq_m_, attitude_sq_deg_, aim_error_mrad_;
 };
 

@@ -85,7 +85,7 @@ struct CameraSpec {
   double read_noise = 2.0;          // DN (8-bit), Gaussian std
   std::array<double, 5> distortion{0, 0, 0, 0, 0};  // k1, k2, p1, p2, k3
   double latency_ms = 3.0;          // readout + transfer, exposure middle to delivery
-  double clock_offset_ms = 0.0;     // camera clock minus IMU clock (unknown to the tracker)
+  double clock_offset_ms = 0.0;     // stamp error: camera stamp minus true mid-exposure (unknown to the tracker)
   double jitter_ms = 0.0;           // std of delivery jitter
   double drop_rate = 0.0;           // fraction of frames dropped
   Eigen::Vector3d offset{0.08, 0.0, 0.05};  // m: camera position on the pitch link (b-frame)
@@ -118,6 +118,14 @@ struct LinkSpec {
   double compute_latency_ms = 2.0;  // frame delivery to aim command sent
   double compute_jitter_ms = 0.0;   // std of a seeded Gaussian added to it (clamped >= 0)
   double command_latency_ms = 1.0;  // serial PC -> MCU
+  double serial_jitter_ms = 0.1;    // sigma of a seeded half-normal delay added to each clock-sync message
+};
+
+// The PC's monotonic clock against the MCU's (= simulated time, which stamps the IMU):
+// host = mcu * (1 + drift) + offset. The tracker must find this from the serial link.
+struct HostClockSpec {
+  double offset_ms = 2500.0;  // host minus MCU at MCU time 0
+  double drift_ppm = 20.0;    // host clock rate error
 };
 
 // One `expect:` entry, e.g. hit_rate: ">= 0.8".
@@ -140,6 +148,7 @@ struct Scenario {
   ImuSpec imu;
   ShooterSpec shooter;
   LinkSpec link;
+  HostClockSpec host_clock;
   YAML::Node tracker;        // overrides of tracker config keys, validated by the tracker's loader
   std::vector<Expectation> expect;
 };

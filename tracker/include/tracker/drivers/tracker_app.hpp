@@ -1,32 +1,24 @@
-// armor_tracker's main loops: live (camera driver + serial port) and offline replay
-// (file camera + serial log). Both feed the tracker through TrackerFeeder with frames
-// mapped onto the MCU clock.
+// armor_tracker's main loops: live (camera driver + serial port, on the host's clock or, with
+// a lockstep simulator, on the clock it plays) and offline replay (file camera + serial
+// log). Both run the same FrameProcessor.
 #pragma once
 
 #include <atomic>
 #include <string>
 
 #include "tracker/drivers/camera_driver.hpp"
-#include "tracker/drivers/clock_mapper.hpp"
+#include "tracker/drivers/frame_processor.hpp"
 #include "tracker/tracker_config.hpp"
 
 namespace tracker::drivers {
-
-// Which clock camera stamps are on. Host: the host's monotonic clock, mapped to the MCU's
-// with ClockMapper (the robot). Mcu: already the MCU's (a simulator that stamps frames with
-// its own clock); then a frame is delivered after every IMU sample received before it.
-enum class FrameClock { Host, Mcu };
 
 struct AppOptions {
   std::string camera_uri;
   std::string serial_path;  // empty: no serial port (commands are only logged)
   int baud = 921600;
-  FrameClock frame_clock = FrameClock::Host;
-  double sync_period_ms = 100.0;  // SyncRequest period
-  double settle_ms = 1.0;         // lockstep drain: wait this long after the last byte for more
-  std::string record_path;        // --record LOG
-  std::string replay_path;        // --replay LOG
-  ClockMapperParams clock;
+  FrameProcessorParams processing;
+  std::string record_path;  // --record LOG
+  std::string replay_path;  // --replay LOG
 };
 
 // Exit statuses of armor_tracker.
