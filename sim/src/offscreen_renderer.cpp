@@ -11,7 +11,7 @@
 
 namespace sim {
 namespace {
-constexpr int kMaxGeoms = 200;  // the scene has a few dozen
+constexpr int kMaxGeoms = 1000;  // the scene has a few dozen; the rest is room for decoration
 }  // namespace
 
 OffscreenRenderer::OffscreenRenderer(const mjModel* model, const EglContext& context, const char* camera_name)
@@ -58,16 +58,29 @@ OffscreenRenderer::~OffscreenRenderer() {
   mjv_freeScene(&scene_);
 }
 
-void OffscreenRenderer::render(mjData* data, cv::Mat& out) {
+void OffscreenRenderer::render(mjData* data, cv::Mat& out) { draw(data, camera_, {width_, height_}, nullptr, out); }
+
+void OffscreenRenderer::renderView(mjData* data, const mjvCamera& camera, cv::Size size, const SceneHook& hook,
+                                   cv::Mat& out) {
+  if (size.width < 1 || size.height < 1 || size.width > width_ || size.height > height_) {
+    throw std::invalid_argument(fmt::format("renderer: view {}x{} does not fit the {}x{} offscreen buffer",
+                                            size.width, size.height, width_, height_));
+  }
+  mjvCamera view = camera;  // mjv_updateScene takes it non-const (it may clamp a free camera)
+  draw(data, view, size, hook ? &hook : nullptr, out);
+}
+
+void OffscreenRenderer::draw(mjData* data, mjvCamera& camera, cv::Size size, const SceneHook* hook, cv::Mat& out) {
   context_.makeCurrent();
-  mjv_updateScene(model_, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  mjv_updateScene(model_, data, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
+  if (hook) (*hook)(scene_);
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
-  const mjrRect viewport{0, 0, width_, height_};
+  const mjrRect viewport{0, 0, size.width, size.height};
   mjr_render(viewport, &scene_, &gl_);
   mjr_readPixels(rgb_.data(), nullptr, viewport, &gl_);
   // OpenGL rows run bottom-up in RGB; OpenCV wants top-down BGR.
-  const cv::Mat gl_rows(height_, width_, CV_8UC3, rgb_.data());
-  out.create(height_, width_, CV_8UC3);
+  const cv::Mat gl_rows(size.height, size.width, CV_8UC3, rgb_.data());
+  out.create(size.height, size.width, CV_8UC3);
   cv::flip(gl_rows, out, 0);
   cv::cvtColor(out, out, cv::COLOR_RGB2BGR);
 }

@@ -66,10 +66,29 @@ bool ProjectileField::traceSegment(Flying& f, const Eigen::Vector3d& from, const
   return true;
 }
 
+std::vector<ProjectileTrack> ProjectileField::tracks() const {
+  std::vector<ProjectileTrack> out;
+  out.reserve(flying_.size());
+  for (const Flying& f : flying_) {
+    ProjectileTrack track;
+    track.id = f.outcome.id;
+    track.position = f.state.position;
+    for (int k = f.trail_count; k >= 1; --k)
+      track.trail.push_back(f.trail[(f.trail_head - k + kTrailLength) % kTrailLength]);
+    out.push_back(std::move(track));
+  }
+  return out;
+}
+
 void ProjectileField::step(double t, double dt, const std::vector<ArmorPlateState>& plates) {
   std::vector<Flying> still;
   for (Flying& f : flying_) {
     const Eigen::Vector3d from = f.state.position;
+    if (f.steps++ % kTrailEvery == 0) {
+      f.trail[f.trail_head] = from;
+      f.trail_head = (f.trail_head + 1) % kTrailLength;
+      f.trail_count = std::min(f.trail_count + 1, kTrailLength);
+    }
     f.state = stepProjectile(f.state, drag_k_, dt);
     const bool ended = traceSegment(f, from, f.state.position, plates) || f.state.position.z() < 0.0 ||
                        t + dt - f.outcome.t_exit > max_flight_s_;

@@ -2,6 +2,7 @@
 // its path segment is ray-tested against the arena and the enemy (never our own robot).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
@@ -21,6 +22,13 @@ struct ShotOutcome {
   double closest_approach = 1e9; // m, to the nearest plate centre over the flight
 };
 
+// A projectile in flight as the video shows it: where it is and where it recently was.
+struct ProjectileTrack {
+  int id = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> trail;  // earlier positions, oldest first, every kTrailEvery steps
+};
+
 class ProjectileField {
  public:
   ProjectileField(const World& world, double drag_k, double max_flight_s = 2.0);
@@ -31,11 +39,20 @@ class ProjectileField {
 
   const std::vector<ShotOutcome>& outcomes() const { return outcomes_; }
   std::size_t inFlight() const { return flying_.size(); }
+  // Projectiles in flight with their recent positions (for drawing tracers; not for physics).
+  std::vector<ProjectileTrack> tracks() const;
+
+  // Trail history: one sample every kTrailEvery steps, the last kTrailLength samples.
+  static constexpr int kTrailEvery = 3;
+  static constexpr int kTrailLength = 16;
 
  private:
   struct Flying {
     ProjectileState state;
     ShotOutcome outcome;
+    // Ring buffer of recent positions: trail[(trail_head - 1 - k) mod length] is the k-th latest.
+    std::array<Eigen::Vector3d, kTrailLength> trail;
+    int trail_head = 0, trail_count = 0, steps = 0;
   };
   // Returns true when the flight ended on this segment.
   bool traceSegment(Flying& f, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
