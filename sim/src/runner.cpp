@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "sim/camera_model.hpp"
+#include "sim/chase_view.hpp"
 #include "sim/egl_context.hpp"
 #include "sim/frame_schedule.hpp"
 #include "sim/gimbal_firmware.hpp"
@@ -23,6 +24,7 @@
 #include "sim/robot_mjcf.hpp"
 #include "sim/run_metrics.hpp"
 #include "sim/shooter.hpp"
+#include "sim/side_by_side.hpp"
 #include "sim/tracker_link.hpp"
 #include "sim/video_overlay.hpp"
 #include "sim/video_writer.hpp"
@@ -164,7 +166,10 @@ class Run {
     }
     if (opt_.video || opt_.video_on_fail) {
       const std::string path = (std::filesystem::path(opt_.out_dir) / "video.mp4").string();
-      video_.emplace(path, sc_.camera.fps, cv::Size(sc_.camera.width, sc_.camera.height));
+      // Gimbal camera (with overlays) on the left, the chase camera on the right.
+      const cv::Size camera_size(sc_.camera.width, sc_.camera.height);
+      chase_.emplace(world_, ChaseView::fitting(camera_size));
+      video_.emplace(path, sc_.camera.fps, sideBySideSize(camera_size, chase_->size()));
     }
     muzzle_site_ = mj_name2id(world_.model(), mjOBJ_SITE, mjcf::kMuzzleSite);
     gyro_sensor_ = sensorAddress(mjcf::kImuGyroSensor);
@@ -202,6 +207,7 @@ class Run {
                      {"camera_model_ms_median", median(expose_ms_)},
                      {"ground_truth_ms_median", median(truth_ms_)},
                      {"video_ms_median", median(video_ms_)},
+                     {"chase_render_ms_median", median(chase_ms_)},
                      {"tracker_ms_median", median(tracker_ms_)},
                      {"tracker_stage_ms_median",
                       {{"detect", median(stage_ms_[0])}, {"pnp", median(stage_ms_[1])},
@@ -320,7 +326,11 @@ class Run {
       const auto start_video = SteadyClock::now();
       HudInfo hud{t, static_cast<int>(projectiles_.outcomes().size()), hits(), toString(opt_.tracker)};
       overlay_.draw(f.image, f.truth, diag, hud);
-      video_->write(f.image);
+      const auto start_chase = SteadyClock::now();
+      chase_->render(world_, projectiles_, *renderer_, chase_image_);
+      chase_ms_.push_back(msSince(start_chase));
+      composeSideBySide(f.image, "gimbal camera", chase_image_, "chase camera", video_frame_);
+      video_->write(video_frame_);
       video_ms_.push_back(msSince(start_video));
     }
   }
@@ -402,6 +412,8 @@ class Run {
   std::optional<EglContext> egl_;
   std::optional<OffscreenRenderer> renderer_;
   std::optional<VideoWriter> video_;
+  std::optional<ChaseView> chase_;
+  cv::Mat chase_image_, video_frame_;
   int gyro_sensor_ = 0, accel_sensor_ = 0, imu_every_ = 1, muzzle_site_ = -1;
 
   FrameTiming frame_;
@@ -414,7 +426,7 @@ class Run {
   std::deque<PendingFrame> pending_;
   std::deque<TimedImu> imu_queue_;
   std::deque<TimedCommand> commands_;
-  std::vector<double> render_ms_, expose_ms_, truth_ms_, video_ms_, tracker_ms_, stage_ms_[4];
+  std::vector<double> render_ms_, expose_ms_, truth_ms_, video_ms_, chase_ms_, tracker_ms_, stage_ms_[4];
 };
 
 }  // namespace

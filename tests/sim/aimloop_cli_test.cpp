@@ -84,7 +84,37 @@ TEST_F(CliTest, OpenLoopRunWritesResultAndPlayableVideo) {
   const Outcome probe = runCommand("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
                                    "stream=nb_read_frames,width,height -of csv=p=0 " + (out / "video.mp4").string());
   ASSERT_EQ(probe.status, 0) << probe.output;
-  EXPECT_NE(probe.output.find("320,256,30"), std::string::npos) << probe.output;
+  // Gimbal camera (320x256) and chase camera (320x256) side by side.
+  EXPECT_NE(probe.output.find("640,256,30"), std::string::npos) << probe.output;
+}
+
+TEST_F(CliTest, VideoShowsTheChaseCameraBesideTheGimbalCameraAndLeavesMetricsAlone) {
+  // Closed loop with the oracle (it shoots within the first second), with and without video.
+  const std::string scenario = write("shots.yaml", "extends: " + std::string(AIMLOOP_SOURCE_DIR) +
+                                                       "/scenarios/smoke.yaml\nduration: 1.0\n"
+                                                       "camera: {width: 256, height: 200}\n");
+  const std::string flags = " --tracker oracle --quiet --out ";
+  const Outcome plain = runCommand(aimloop() + " run " + scenario + flags + (dir_ / "plain").string());
+  const Outcome video = runCommand(aimloop() + " run " + scenario + " --video" + flags + (dir_ / "video").string());
+  ASSERT_LE(plain.status, 1) << plain.output;
+  ASSERT_EQ(video.status, plain.status) << video.output;
+  const nlohmann::json a = nlohmann::json::parse(std::ifstream(dir_ / "plain" / "result.json"));
+  const nlohmann::json b = nlohmann::json::parse(std::ifstream(dir_ / "video" / "result.json"));
+  EXPECT_GT(a["metrics"]["shots"].get<int>(), 0);  // so tracers and hits were drawn
+  EXPECT_EQ(a["metrics"], b["metrics"]);
+  EXPECT_EQ(a["shots"], b["shots"]);
+  EXPECT_FALSE(fs::exists(dir_ / "plain" / "video.mp4"));
+  EXPECT_EQ(a["timing"]["chase_render_ms_median"].get<double>(), 0.0);
+  EXPECT_GT(b["timing"]["chase_render_ms_median"].get<double>(), 0.0);
+
+  const Outcome probe = runCommand("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                                   "stream=nb_read_frames,width,height -of csv=p=0 " +
+                                   (dir_ / "video" / "video.mp4").string());
+  ASSERT_EQ(probe.status, 0) << probe.output;
+  // 256 + 256 wide (the chase view is the camera size, width a multiple of 4), one video
+  // frame per delivered camera frame.
+  const std::string expected = "512,200," + std::to_string(b["metrics"]["frames"].get<int>());
+  EXPECT_NE(probe.output.find(expected), std::string::npos) << probe.output << " expected " << expected;
 }
 
 TEST_F(CliTest, VideoOnFailKeepsTheVideoOnlyForFailingRunsAndHonoursTheWindow) {
