@@ -7,8 +7,10 @@
 #include <opencv2/core.hpp>
 
 #include "sim/camera_model.hpp"
+#include "sim/chase_view.hpp"
 #include "sim/egl_context.hpp"
 #include "sim/offscreen_renderer.hpp"
+#include "sim/projectile_field.hpp"
 #include "sim/world.hpp"
 
 namespace {
@@ -40,6 +42,30 @@ void BM_RenderReadback(benchmark::State& state) {
   state.SetLabel(context().glRenderer());
 }
 BENCHMARK(BM_RenderReadback)->Args({640, 512})->Args({1280, 1024})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The video's chase camera at the camera's size: free camera framing both robots, plus the
+// tracer geoms of a few projectiles in flight (relaunched as they land), render + readback.
+void BM_ChaseView(benchmark::State& state) {
+  const sim::Scenario s = sceneAt(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  sim::World world(s);
+  sim::OffscreenRenderer renderer(world, context());
+  const sim::ChaseView chase(world, sim::ChaseView::fitting({renderer.width(), renderer.height()}));
+  sim::ProjectileField field(world, s.shooter.drag_k);
+  cv::Mat frame;
+  int step = 0;
+  for (auto _ : state) {
+    if (step++ % 20 == 0 && field.inFlight() < 5) {
+      const sim::Pose muzzle = world.muzzlePose();
+      field.launch(world.time(), muzzle.position, 23.0 * muzzle.R.col(0));
+    }
+    field.step(world.time(), world.timestep(), world.armorPlates());
+    world.step();
+    chase.render(world, field, renderer, frame);
+    benchmark::DoNotOptimize(frame.data);
+  }
+  state.SetLabel(context().glRenderer());
+}
+BENCHMARK(BM_ChaseView)->Args({640, 512})->Args({1280, 1024})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The camera model alone on a rendered frame: exposure/gain, read noise, and optionally
 // lens distortion (arg 2) and motion-blur sub-frames (arg 3).
