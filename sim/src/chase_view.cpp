@@ -30,6 +30,7 @@ constexpr float kBlueBody[4] = {0.3f, 0.4f, 0.68f, 1.0f};
 constexpr double kFrameFraction = 0.9;    // key points stay inside 90 % of the half-image
 constexpr double kDistanceStep = 0.05;    // m, pull-back step while framing
 constexpr int kMaxPullBackSteps = 400;
+constexpr int kTrailStride = 4;  // trail samples per drawn segment
 
 // Points that must be in frame: a box around each robot (floor to top, +-radius sideways).
 void robotKeyPoints(const Eigen::Vector2d& xy, double radius, double top, std::vector<Eigen::Vector3d>& out) {
@@ -175,8 +176,12 @@ void ChaseView::decorate(mjvScene& scene, const World& world, const ProjectileFi
   }
   // Projectiles in flight: a trail of capsules through the recent positions, then the head.
   for (const ProjectileTrack& track : projectiles.tracks()) {
-    for (std::size_t i = 0; i < track.trail.size(); ++i) {
-      const Eigen::Vector3d& to = i + 1 < track.trail.size() ? track.trail[i + 1] : track.position;
+    // A flight's path is nearly straight over the trail (sag ~3 mm), so a few segments
+    // through every kTrailStride-th sample do; each geom is a draw call on llvmpipe.
+    const int n = static_cast<int>(track.trail.size());
+    for (int i = 0; i < n; i += kTrailStride) {
+      const int next = i + kTrailStride;
+      const Eigen::Vector3d& to = next < n ? track.trail[next] : track.position;
       addSegment(scene, track.trail[i], to, kTrailRadius, kTracerRgba);
     }
     const mjtNum size[3] = {kHeadRadius, kHeadRadius, kHeadRadius};
