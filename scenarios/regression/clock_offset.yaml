@@ -1,4 +1,4 @@
-# The camera clock runs 3 ms behind the IMU clock and the tracker does not know it, so
+# The camera stamps frames 3 ms early (before mid-exposure) and the tracker does not know it, so
 # every frame is looked up 3 ms too early in the pose history. Infantry at 4 m spinning at
 # 5 rad/s and strafing, so that the gimbal must turn and a timing error shows as aim error.
 extends: ../base.yaml
@@ -11,13 +11,17 @@ enemy:
 camera:
   clock_offset_ms: -3.0
 
-# Expectations from the default variant (inproc, spinning_robot), seed 1. Measured:
-#   hit_rate 0.556 of 18 shots, aim_error_rms 54.4 mrad, track_pos_rms 28.8 mm,
-#   detect_recall 0.750, attitude_rms 0.113 deg.
-# Margins: hit_rate -0.15, aim and track error x1.5, detect_recall -0.10, attitude x2.
+# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.53 0.41 0.37 0.36 0.41 of 17/17/19/14/17 shots
+#   aim_error_rms 58.0 68.1 59.8 76.6 56.4 mrad; track_pos_rms 39.9 59.3 29.6 123.3 32.6 mm
+#   detect_recall min 0.740; attitude_rms max 0.211 deg; clock_map_error max 86.5 us
+# Bounds: the worst seed with margins (hit_rate -0.10, aim and track error x1.25, detect_recall
+# -0.05, attitude and clock error x1.5): a change to the loop that
+# only perturbs it (as a seed does) passes; one that degrades it fails.
 expect:
-  hit_rate: ">= 0.40"
-  aim_error_rms_mrad: "<= 81.6"
-  track_pos_rms_mm: "<= 43.3"
-  detect_recall: ">= 0.65"
-  attitude_rms_deg: "<= 0.23"
+  hit_rate: ">= 0.25"
+  aim_error_rms_mrad: "<= 95.8"
+  track_pos_rms_mm: "<= 154.2"
+  detect_recall: ">= 0.69"
+  attitude_rms_deg: "<= 0.32"
+  clock_map_error_max_us: "<= 130"

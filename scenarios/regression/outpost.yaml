@@ -7,14 +7,18 @@ enemy:
   position: [5.0, 0.0]
   spin: {kind: constant, rate: 2.5133}   # 0.8*pi rad/s
 
-# Expectations from the default variant (inproc, spinning_robot), seed 1. Measured:
-#   hit_rate 0.400 of 5 shots, aim_error_rms 41.4 mrad, track_pos_rms 654.7 mm,
-#   detect_recall 0.818, attitude_rms 0.113 deg.
-# Margins: hit_rate -0.25 (few shots), aim and track error x1.5, detect_recall -0.10, attitude x2, shots x0.5.
+# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.71 0.40 0.60 0.50 0.29 of 7/5/5/4/7 shots
+#   aim_error_rms 37.4 94.9 53.6 88.7 50.8 mrad; track_pos_rms 636.3 317.3 425.1 585.1 699.5 mm
+#   detect_recall min 0.798; attitude_rms max 0.210 deg; clock_map_error max 86.6 us
+# Bounds: the worst seed with margins (hit_rate -0.10, aim and track error x1.25, detect_recall
+# -0.05, attitude and clock error x1.5, shots x0.5): a change to the loop that
+# only perturbs it (as a seed does) passes; one that degrades it fails.
 expect:
-  hit_rate: ">= 0.15"
+  hit_rate: ">= 0.18"
   shots: ">= 2"
-  aim_error_rms_mrad: "<= 62.1"
-  track_pos_rms_mm: "<= 982.1"
-  detect_recall: ">= 0.71"
-  attitude_rms_deg: "<= 0.23"
+  aim_error_rms_mrad: "<= 118.6"
+  track_pos_rms_mm: "<= 874.4"
+  detect_recall: ">= 0.74"
+  attitude_rms_deg: "<= 0.32"
+  clock_map_error_max_us: "<= 130"

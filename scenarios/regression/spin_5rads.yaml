@@ -6,13 +6,17 @@ enemy:
   position: [4.0, 0.0]
   spin: {kind: constant, rate: 5.0}
 
-# Expectations from the default variant (inproc, spinning_robot), seed 1. Measured:
-#   hit_rate 0.895 of 19 shots, aim_error_rms 49.4 mrad, track_pos_rms 24.0 mm,
-#   detect_recall 0.743, attitude_rms 0.114 deg.
-# Margins: hit_rate -0.15, aim and track error x1.5, detect_recall -0.10, attitude x2.
+# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
+#   hit_rate 1.00 1.00 0.82 1.00 1.00 of 17/17/17/17/17 shots
+#   aim_error_rms 49.9 51.0 36.7 50.8 50.1 mrad; track_pos_rms 20.0 23.5 19.2 19.0 19.4 mm
+#   detect_recall min 0.738; attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+# Bounds: the worst seed with margins (hit_rate -0.10, aim and track error x1.25, detect_recall
+# -0.05, attitude and clock error x1.5): a change to the loop that
+# only perturbs it (as a seed does) passes; one that degrades it fails.
 expect:
-  hit_rate: ">= 0.74"
-  aim_error_rms_mrad: "<= 74.2"
-  track_pos_rms_mm: "<= 36.0"
-  detect_recall: ">= 0.64"
-  attitude_rms_deg: "<= 0.23"
+  hit_rate: ">= 0.72"
+  aim_error_rms_mrad: "<= 63.8"
+  track_pos_rms_mm: "<= 29.4"
+  detect_recall: ">= 0.68"
+  attitude_rms_deg: "<= 0.32"
+  clock_map_error_max_us: "<= 130"

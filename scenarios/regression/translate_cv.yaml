@@ -9,13 +9,17 @@ enemy:
     kind: constant_velocity
     velocity: [0.0, 0.8]   # m/s
 
-# Expectations from the default variant (inproc, spinning_robot), seed 1. Measured:
-#   hit_rate 0.962 of 26 shots, aim_error_rms 37.2 mrad, track_pos_rms 20.7 mm,
-#   detect_recall 0.535, attitude_rms 0.112 deg.
-# Margins: hit_rate -0.15, aim and track error x1.5, detect_recall -0.10, attitude x2.
+# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.96 0.96 0.96 0.96 1.00 of 25/27/26/27/26 shots
+#   aim_error_rms 51.3 35.7 37.7 34.6 36.9 mrad; track_pos_rms 27.6 22.3 20.2 16.6 25.0 mm
+#   detect_recall min 0.530; attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+# Bounds: the worst seed with margins (hit_rate -0.10, aim and track error x1.25, detect_recall
+# -0.05, attitude and clock error x1.5): a change to the loop that
+# only perturbs it (as a seed does) passes; one that degrades it fails.
 expect:
-  hit_rate: ">= 0.81"
-  aim_error_rms_mrad: "<= 55.8"
-  track_pos_rms_mm: "<= 31.0"
-  detect_recall: ">= 0.43"
-  attitude_rms_deg: "<= 0.23"
+  hit_rate: ">= 0.86"
+  aim_error_rms_mrad: "<= 64.2"
+  track_pos_rms_mm: "<= 34.5"
+  detect_recall: ">= 0.48"
+  attitude_rms_deg: "<= 0.32"
+  clock_map_error_max_us: "<= 130"

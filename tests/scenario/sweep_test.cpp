@@ -243,8 +243,16 @@ TEST_F(SweepCommandTest, ResultsHaveOneRowPerRunWithValuesVariantSeedAndMetrics)
   const std::string summary = readFile(reference_ / "summary.json");
   EXPECT_THAT(summary, HasSubstr("\"runs_done\": 12"));
   EXPECT_THAT(readFile(reference_ / "index.html"), HasSubstr("<table>"));
-  // Every run had shots: the tiny base is seen by its small camera.
-  EXPECT_THAT(reference_csv_, ::testing::Not(HasSubstr(",50,0.5,0,0,")));
+  // Every oracle run had shots: the tiny base is seen by its small camera and in reach. (A
+  // real tracker may not settle within its 0.5 s.)
+  std::istringstream rows(reference_csv_);
+  int oracle_rows = 0;
+  for (std::string row; std::getline(rows, row);) {
+    if (row.find(",oracle,spinning_robot,") == std::string::npos) continue;
+    ++oracle_rows;
+    EXPECT_THAT(row, ::testing::Not(HasSubstr(",50,0.5,0,0,")));
+  }
+  EXPECT_EQ(oracle_rows, kRuns / 3);
 }
 
 TEST_F(SweepCommandTest, ShardsMergedEqualTheWholeSweepByteForByte) {
