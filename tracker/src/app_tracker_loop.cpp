@@ -5,17 +5,13 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <thread>
 
-#include "tracker/drivers/mcu_link.hpp"
 #include "tracker/drivers/serial_log.hpp"
 #include "tracker/drivers/serial_port.hpp"
 #include "tracker/drivers/tracker_app.hpp"
-#include "tracker/tracker_feeder.hpp"
 
 namespace tracker::drivers {
 
@@ -127,7 +123,12 @@ class LiveLoop {
       if (!lockstep) write(processor_.syncRequestIfDue(hostNowNs()));
       pollfd fds[2] = {{pump.wakeFd(), POLLIN, 0}, {serialFd(), POLLIN, 0}};
       ::poll(fds, 2, kPollMs);
-      if (fds[1].revents) lockstep ? static_cast<void>(pullSerial()) : readSerial();
+      if (fds[1].revents) {
+        if (lockstep)
+          pullSerial();
+        else
+          readSerial();
+      }
       if (fds[0].revents) pump.clearWake();
       CameraFrame frame;
       while (pump.take(frame)) handle(frame);
