@@ -39,30 +39,24 @@ void robotKeyPoints(const Eigen::Vector2d& xy, double radius, double top, std::v
       for (const double z : {0.0, top}) out.emplace_back(xy.x() + dx, xy.y() + dy, z);
 }
 
-bool addGeom(mjvScene& scene, int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9],
-             const float rgba[4]) {
-  if (scene.ngeom >= scene.maxgeom) return false;
-  mjvGeom* g = scene.geoms + scene.ngeom;
+// The next free geom of the scene, initialised as a self-lit decoration; null when full.
+mjvGeom* addDecoration(mjvScene& scene, int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9],
+                       const float rgba[4]) {
+  if (scene.ngeom >= scene.maxgeom) return nullptr;
+  mjvGeom* g = scene.geoms + scene.ngeom++;
   mjv_initGeom(g, type, size, pos, mat, rgba);
   g->category = mjCAT_DECOR;
   g->emission = 1.0f;
   g->specular = 0.0f;
   g->reflectance = 0.0f;
-  ++scene.ngeom;
-  return true;
+  return g;
 }
 
 void addSegment(mjvScene& scene, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius,
                 const float rgba[4]) {
-  if ((b - a).norm() < 1e-6 || scene.ngeom >= scene.maxgeom) return;
-  mjvGeom* g = scene.geoms + scene.ngeom;
-  mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba);
-  mjv_makeConnector(g, mjGEOM_CAPSULE, radius, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
-  g->category = mjCAT_DECOR;
-  g->emission = 1.0f;
-  g->specular = 0.0f;
-  g->reflectance = 0.0f;
-  ++scene.ngeom;
+  if ((b - a).norm() < 1e-6) return;
+  if (mjvGeom* g = addDecoration(scene, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, rgba))
+    mjv_makeConnector(g, mjGEOM_CAPSULE, radius, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
 }
 
 }  // namespace
@@ -185,7 +179,7 @@ void ChaseView::decorate(mjvScene& scene, const World& world, const ProjectileFi
       addSegment(scene, track.trail[i], to, kTrailRadius, kTracerRgba);
     }
     const mjtNum size[3] = {kHeadRadius, kHeadRadius, kHeadRadius};
-    addGeom(scene, mjGEOM_SPHERE, size, track.position.data(), nullptr, kTracerRgba);
+    addDecoration(scene, mjGEOM_SPHERE, size, track.position.data(), nullptr, kTracerRgba);
   }
 
   // Hits of the last kFlashSeconds: a bright panel just in front of the plate that was hit.
@@ -204,7 +198,7 @@ void ChaseView::decorate(mjvScene& scene, const World& world, const ProjectileFi
     mjtNum mat[9];  // row-major, plate frame -> world
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) mat[3 * r + c] = plate->R(r, c);
-    addGeom(scene, mjGEOM_BOX, size, center.data(), mat, kFlashRgba);
+    addDecoration(scene, mjGEOM_BOX, size, center.data(), mat, kFlashRgba);
   }
 }
 
