@@ -84,12 +84,23 @@ void stepBoth(World& world, ProjectileField& field, int steps) {
   }
 }
 
-TEST(ChaseView, FramesBothRobotsWhereItsPoseProjectsThem) {
+// A small scene with its renderer, chase view and (empty) projectile field.
+class ChaseViewScene : public ::testing::Test {
+ protected:
+  void launchFromMuzzle() {
+    const Pose muzzle = world.muzzlePose();
+    field.launch(world.time(), muzzle.position, 23.0 * muzzle.R.col(0));
+  }
+
   const Scenario s = smallScene();
-  World world(s);
-  OffscreenRenderer renderer(world, context());
-  const ChaseView chase(world, kViewSize);
-  const ProjectileField none(world, s.shooter.drag_k);
+  World world{s};
+  OffscreenRenderer renderer{world, context()};
+  const ChaseView chase{world, kViewSize};
+  ProjectileField field{world, s.shooter.drag_k};
+};
+
+TEST_F(ChaseViewScene, FramesBothRobotsWhereItsPoseProjectsThem) {
+  const ProjectileField& none = field;
   const ChaseCameraPose pose = chase.pose(world);
   cv::Mat full;
   chase.render(world, none, renderer, full);
@@ -136,14 +147,8 @@ TEST(ChaseView, FramesBothRobotsWhereItsPoseProjectsThem) {
   }
 }
 
-TEST(ChaseView, AProjectileInFlightShowsAsATracer) {
-  const Scenario s = smallScene();
-  World world(s);
-  OffscreenRenderer renderer(world, context());
-  const ChaseView chase(world, kViewSize);
-  ProjectileField field(world, s.shooter.drag_k);
-  const Pose muzzle = world.muzzlePose();
-  field.launch(world.time(), muzzle.position, 23.0 * muzzle.R.col(0));
+TEST_F(ChaseViewScene, AProjectileInFlightShowsAsATracer) {
+  launchFromMuzzle();
   stepBoth(world, field, 60);  // 60 ms: about 1.4 m out, still in flight
   ASSERT_EQ(field.inFlight(), 1u);
   const ProjectileTrack track = field.tracks().at(0);
@@ -171,12 +176,7 @@ TEST(ChaseView, AProjectileInFlightShowsAsATracer) {
   EXPECT_EQ(countAll(without, isTracer), 0);
 }
 
-TEST(ChaseView, AHitFlashesOnThePlateAndIsGoneHalfASecondLater) {
-  const Scenario s = smallScene();
-  World world(s);
-  OffscreenRenderer renderer(world, context());
-  const ChaseView chase(world, kViewSize);
-  ProjectileField field(world, s.shooter.drag_k);
+TEST_F(ChaseViewScene, AHitFlashesOnThePlateAndIsGoneHalfASecondLater) {
   const ArmorPlateState plate = world.armorPlates().at(0);
   field.launch(world.time(), plate.center + 0.3 * plate.normal, -23.0 * plate.normal);
   for (int i = 0; i < 50 && field.inFlight() > 0; ++i) stepBoth(world, field, 1);
@@ -204,14 +204,8 @@ TEST(ChaseView, AHitFlashesOnThePlateAndIsGoneHalfASecondLater) {
   EXPECT_EQ(countAll(later, isFlash), 0);
 }
 
-TEST(ChaseView, LeavesTheGimbalCameraRenderUntouched) {
-  const Scenario s = smallScene();
-  World world(s);
-  OffscreenRenderer renderer(world, context());
-  const ChaseView chase(world, kViewSize);
-  ProjectileField field(world, s.shooter.drag_k);
-  const Pose muzzle = world.muzzlePose();
-  field.launch(world.time(), muzzle.position, 23.0 * muzzle.R.col(0));
+TEST_F(ChaseViewScene, LeavesTheGimbalCameraRenderUntouched) {
+  launchFromMuzzle();
   stepBoth(world, field, 20);
   const cv::Mat before = renderer.render(world);
   cv::Mat chase_a, chase_b;
