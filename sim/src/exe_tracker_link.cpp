@@ -70,16 +70,8 @@ class ExeTracker : public SerialTrackerLink {
     header.stamp_ns = stamp_host_ns;
     header.host_now_ns = host_now_ns;
     header.serial_bytes = serial_bytes_;
-    header.arrivals = static_cast<uint32_t>(arrivals_.size());
-    std::vector<uint8_t> bytes;
-    const auto head = stream::encodeHeader(header);
-    bytes.insert(bytes.end(), head.begin(), head.end());
-    for (const stream::SerialArrival& a : arrivals_) {
-      const auto record = stream::encodeArrival(a);
-      bytes.insert(bytes.end(), record.begin(), record.end());
-    }
+    writeAll(socket_, stream::encodeFramePrefix(header, arrivals_), "frame stream");
     arrivals_.clear();
-    writeAll(socket_, bytes, "frame stream");
     const cv::Mat continuous = frame.isContinuous() ? frame : frame.clone();
     writeAll(socket_, continuous.data, continuous.total() * continuous.elemSize(), "frame stream");
 

@@ -124,13 +124,8 @@ class FakeSimulator {
     h.stamp_ns = stamp_ns;
     h.host_now_ns = host_now_ns;
     h.serial_bytes = serial_sent_;
-    h.arrivals = static_cast<uint32_t>(arrivals_.size());
-    const auto head = ss::encodeHeader(h);
-    writeAll(head.data(), head.size());
-    for (const ss::SerialArrival& a : arrivals_) {
-      const auto record = ss::encodeArrival(a);
-      writeAll(record.data(), record.size());
-    }
+    const std::vector<uint8_t> prefix = ss::encodeFramePrefix(h, arrivals_);
+    writeAll(prefix.data(), prefix.size());
     arrivals_.clear();
     writeAll(bgr.data, h.imageBytes());
   }

@@ -92,3 +92,18 @@ TEST(SimFrameStream, AckRoundTripAndLayout) {
   bad[0] = 'X';
   EXPECT_FALSE(decodeAck(bad.data()));
 }
+
+TEST(SimFrameStream, FramePrefixIsTheHeaderThenTheArrivals) {
+  SimFrameHeader h = sampleHeader();
+  h.arrivals = 0;  // set from the records
+  const std::vector<SerialArrival> arrivals = {{10, 5}, {20, 6}};
+  const std::vector<uint8_t> prefix = encodeFramePrefix(h, arrivals);
+  ASSERT_EQ(prefix.size(), kHeaderSize + 2 * kArrivalSize);
+  const auto header = decodeHeader(prefix.data());
+  ASSERT_TRUE(header);
+  EXPECT_EQ(header->arrivals, 2u);
+  const auto second = decodeArrival(prefix.data() + kHeaderSize + kArrivalSize);
+  ASSERT_TRUE(second);
+  EXPECT_EQ(second->bytes_end, 20u);
+  EXPECT_EQ(second->host_ns, 6);
+}

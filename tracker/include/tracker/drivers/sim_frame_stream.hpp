@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace tracker::simstream {
 
@@ -118,6 +119,19 @@ inline std::optional<SerialArrival> decodeArrival(const uint8_t* in) {
   if (detail::getLe(&in[4], 4) != 0) return std::nullopt;
   return SerialArrival{static_cast<uint32_t>(detail::getLe(&in[0], 4)),
                        static_cast<int64_t>(detail::getLe(&in[8], 8))};
+}
+
+// Everything a frame sends before its pixels: the header (with `arrivals` set from the
+// records) and the arrival records.
+inline std::vector<uint8_t> encodeFramePrefix(SimFrameHeader header, const std::vector<SerialArrival>& arrivals) {
+  header.arrivals = static_cast<uint32_t>(arrivals.size());
+  const auto head = encodeHeader(header);
+  std::vector<uint8_t> out(head.begin(), head.end());
+  for (const SerialArrival& a : arrivals) {
+    const auto record = encodeArrival(a);
+    out.insert(out.end(), record.begin(), record.end());
+  }
+  return out;
 }
 
 inline std::array<uint8_t, kAckSize> encodeAck(const SimFrameAck& a) {
