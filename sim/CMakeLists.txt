@@ -1,15 +1,46 @@
-# The simulation harness: MuJoCo world, EGL renderer, sensor and firmware models, runner, CLI.
+# The simulation harness: one static library per stage (folder), then the aimloop CLI.
 include(GNUInstallDirs)
-file(GLOB SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(aimloop_sim STATIC ${SIM_SOURCES})
-target_include_directories(aimloop_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(aimloop_sim PUBLIC tracker mujoco::mujoco OpenGL::EGL OpenGL::OpenGL
-  ${OpenCV_LIBS} Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
-target_compile_definitions(aimloop_sim PUBLIC AIMLOOP_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 
-file(GLOB SIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
-if(SIM_APP_SOURCES)
-  add_executable(aimloop ${SIM_APP_SOURCES})
-  target_link_libraries(aimloop PRIVATE aimloop_sim CLI11::CLI11)
-  install(TARGETS aimloop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT sim)
-endif()
+# aimloop_sim_stage(NAME SOURCES file... DEPS target...): library aimloop_NAME from the listed
+# sources of sim/NAME/, headers included as "sim/NAME/x.hpp".
+function(aimloop_sim_stage name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  list(TRANSFORM ARG_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${name}/)
+  add_library(aimloop_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(aimloop_${name} PUBLIC ${CMAKE_SOURCE_DIR})
+  target_link_libraries(aimloop_${name} PUBLIC ${ARG_DEPS})
+endfunction()
+
+aimloop_sim_stage(world SOURCES robot_mjcf.cpp robot_types.cpp world.cpp motion.cpp
+  DEPS tracker_core mujoco::mujoco)
+target_compile_definitions(aimloop_world PUBLIC AIMLOOP_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
+aimloop_sim_stage(sensors
+  SOURCES camera_model.cpp imu_model.cpp frame_schedule.cpp ground_truth.cpp
+  DEPS aimloop_world)
+aimloop_sim_stage(plant
+  SOURCES gimbal_firmware.cpp gimbal_script_controller.cpp shooter.cpp projectile.cpp
+          projectile_field.cpp simulated_mcu.cpp
+  DEPS aimloop_world tracker_drivers)
+aimloop_sim_stage(render
+  SOURCES egl_context.cpp offscreen_renderer.cpp chase_view.cpp video_overlay.cpp
+          video_writer.cpp side_by_side.cpp
+  DEPS aimloop_sensors aimloop_plant tracker_pipeline OpenGL::EGL OpenGL::OpenGL)
+aimloop_sim_stage(links
+  SOURCES tracker_link.cpp exe_tracker_link.cpp serial_tracker_link.cpp oracle_target.cpp
+          tracker_setup.cpp
+  DEPS aimloop_sensors aimloop_plant tracker_app tracker_simlink)
+aimloop_sim_stage(run
+  SOURCES scenario_loader.cpp runner.cpp metrics.cpp expectations.cpp result_file.cpp
+  DEPS aimloop_links aimloop_render nlohmann_json::nlohmann_json)
+target_link_libraries(aimloop_links PUBLIC aimloop_run)
+aimloop_sim_stage(sweep
+  SOURCES command.cpp merge.cpp progress.cpp report.cpp runner.cpp spec.cpp
+  DEPS aimloop_run)
+
+# Every stage, for tests and benchmarks.
+add_library(aimloop_sim INTERFACE)
+target_link_libraries(aimloop_sim INTERFACE aimloop_sweep)
+
+add_executable(aimloop app/aimloop.cpp)
+target_link_libraries(aimloop PRIVATE aimloop_sim CLI11::CLI11)
+install(TARGETS aimloop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT sim)

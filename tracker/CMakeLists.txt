@@ -1,25 +1,58 @@
-# The production tracker. Depends on OpenCV, Eigen, yaml-cpp, fmt/spdlog only: never on the simulator.
-file(GLOB TRACKER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(tracker STATIC ${TRACKER_SOURCES})
-target_include_directories(tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tracker PUBLIC ${OpenCV_LIBS} Eigen3::Eigen yaml-cpp fmt::fmt spdlog::spdlog)
+# The production tracker: one static library per stage (folder), then the armor_tracker binary.
+# Depends on OpenCV, Eigen, yaml-cpp, fmt/spdlog only: never on the simulator
+# (cmake/TrackerIndependence.cmake checks it, and which stage may use which).
 include(GNUInstallDirs)
-target_compile_definitions(tracker PUBLIC
+include(${CMAKE_SOURCE_DIR}/cmake/TrackerIndependence.cmake)
+
+# aimloop_tracker_stage(NAME SOURCES file... DEPS target...): library tracker_NAME from the
+# listed sources of tracker/NAME/, headers included as "tracker/NAME/x.hpp".
+function(aimloop_tracker_stage name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  list(TRANSFORM ARG_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${name}/)
+  add_library(tracker_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(tracker_${name} PUBLIC ${CMAKE_SOURCE_DIR})
+  target_link_libraries(tracker_${name} PUBLIC ${ARG_DEPS})
+  set_target_properties(tracker_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  aimloop_require_tracker_independence(tracker_${name} ${name})
+endfunction()
+
+# Wire protocol: no OpenCV or Eigen (the fuzzer compiles just these sources).
+aimloop_tracker_stage(protocol SOURCES crc.cpp frame_codec.cpp messages.cpp clock_sync.cpp)
+aimloop_tracker_stage(core SOURCES types.cpp strict_yaml.cpp
+  DEPS ${OpenCV_LIBS} Eigen3::Eigen yaml-cpp fmt::fmt)
+aimloop_tracker_stage(perception
+  SOURCES light_bar.cpp armor_detector.cpp number_classifier.cpp pnp_solver.cpp
+  DEPS tracker_core)
+aimloop_tracker_stage(estimation
+  SOURCES attitude_ekf.cpp pose_history.cpp camera_extrinsics.cpp measurement_noise.cpp
+          armor_cv_filter.cpp spinning_robot_filter.cpp
+  DEPS tracker_core)
+aimloop_tracker_stage(control SOURCES ballistics.cpp aim_controller.cpp track_state_machine.cpp
+  DEPS tracker_estimation)
+aimloop_tracker_stage(pipeline SOURCES tracker_config.cpp tracker.cpp tracker_feeder.cpp
+  DEPS tracker_perception tracker_estimation tracker_control)
+target_compile_definitions(tracker_pipeline PUBLIC
   TRACKER_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml"
   TRACKER_INSTALLED_CONFIG="${CMAKE_INSTALL_FULL_DATADIR}/armor_tracker/default.yaml")
-set_target_properties(tracker PROPERTIES POSITION_INDEPENDENT_CODE ON)
+aimloop_tracker_stage(drivers
+  SOURCES camera_registry.cpp v4l2_camera.cpp file_camera.cpp serial_port.cpp serial_log.cpp
+          mcu_link.cpp clock_mapper.cpp message_conversions.cpp
+  DEPS tracker_protocol tracker_pipeline spdlog::spdlog)
+aimloop_tracker_stage(app SOURCES frame_processor.cpp tracker_loop.cpp
+  DEPS tracker_drivers)
+aimloop_tracker_stage(simlink SOURCES sim_camera.cpp diagnostics_wire.cpp
+  DEPS tracker_drivers)
 
-# Build-level guard: the tracker must not link or include the simulator side.
-include(${CMAKE_SOURCE_DIR}/cmake/TrackerIndependence.cmake)
-aimloop_require_tracker_independence(tracker)
+# Everything the binary links, for tests and the simulator's in-process link.
+add_library(tracker INTERFACE)
+target_link_libraries(tracker INTERFACE tracker_app tracker_simlink)
 
-file(GLOB TRACKER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
-if(TRACKER_APP_SOURCES)
-  add_executable(armor_tracker ${TRACKER_APP_SOURCES})
-  target_link_libraries(armor_tracker PRIVATE tracker CLI11::CLI11)
-  # The robot's package (component "tracker"): the binary, its config, the protocol doc.
-  install(TARGETS armor_tracker RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tracker)
-  install(FILES config/default.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/armor_tracker COMPONENT tracker)
-  install(FILES PROTOCOL.md ${CMAKE_SOURCE_DIR}/docs/deploy.md
-          DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/armor-tracker COMPONENT tracker)
-endif()
+add_executable(armor_tracker app/armor_tracker.cpp)
+# The simulator's source registers itself by URI scheme: keep its objects in the binary.
+target_link_libraries(armor_tracker PRIVATE tracker_app "$<LINK_LIBRARY:WHOLE_ARCHIVE,tracker_simlink>"
+  CLI11::CLI11)
+# The robot's package (component "tracker"): the binary, its config, the protocol doc.
+install(TARGETS armor_tracker RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tracker)
+install(FILES config/default.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/armor_tracker COMPONENT tracker)
+install(FILES PROTOCOL.md ${CMAKE_SOURCE_DIR}/docs/deploy.md
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/armor-tracker COMPONENT tracker)

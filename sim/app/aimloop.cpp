@@ -11,13 +11,13 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include "sim/egl_context.hpp"
-#include "sim/result_file.hpp"
-#include "sim/runner.hpp"
-#include "sim/scenario_loader.hpp"
-#include "sim/sweep_command.hpp"
-#include "sim/tracker_setup.hpp"
-#include "tracker/strict_yaml.hpp"
+#include "sim/render/egl_context.hpp"
+#include "sim/run/result_file.hpp"
+#include "sim/run/runner.hpp"
+#include "sim/run/scenario_loader.hpp"
+#include "sim/sweep/command.hpp"
+#include "sim/links/tracker_setup.hpp"
+#include "tracker/core/strict_yaml.hpp"
 
 #include <unistd.h>
 

@@ -6,12 +6,12 @@
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
 
-#include "sim/camera_model.hpp"
-#include "sim/chase_view.hpp"
-#include "sim/egl_context.hpp"
-#include "sim/offscreen_renderer.hpp"
-#include "sim/projectile_field.hpp"
-#include "sim/world.hpp"
+#include "sim/sensors/camera_model.hpp"
+#include "sim/render/chase_view.hpp"
+#include "sim/render/egl_context.hpp"
+#include "sim/render/offscreen_renderer.hpp"
+#include "sim/plant/projectile_field.hpp"
+#include "sim/world/world.hpp"
 
 namespace {
 

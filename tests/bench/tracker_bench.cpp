@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "../tracker/synthetic_armor.hpp"
-#include "tracker/tracker.hpp"
+#include "tracker/pipeline/tracker.hpp"
 
 namespace {
 

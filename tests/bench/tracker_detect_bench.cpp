@@ -3,8 +3,8 @@
 #include <benchmark/benchmark.h>
 
 #include "../tracker/synthetic_armor.hpp"
-#include "tracker/armor_detector.hpp"
-#include "tracker/pnp_solver.hpp"
+#include "tracker/perception/armor_detector.hpp"
+#include "tracker/perception/pnp_solver.hpp"
 
 namespace {
 

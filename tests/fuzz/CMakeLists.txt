@@ -7,10 +7,10 @@ set(AIMLOOP_FUZZ_RUNS 200000 CACHE STRING "libFuzzer iterations of the protocol 
 set(_tracker ${CMAKE_SOURCE_DIR}/tracker)
 set(_fuzz_sources
     ${CMAKE_CURRENT_SOURCE_DIR}/protocol_decoder_fuzz.cpp
-    ${_tracker}/src/protocol_crc.cpp
-    ${_tracker}/src/protocol_frame_codec.cpp
-    ${_tracker}/src/protocol_messages.cpp
-    ${_tracker}/src/protocol_clock_sync.cpp)
+    ${_tracker}/protocol/crc.cpp
+    ${_tracker}/protocol/frame_codec.cpp
+    ${_tracker}/protocol/messages.cpp
+    ${_tracker}/protocol/clock_sync.cpp)
 # _GLIBCXX_SANITIZE_VECTOR lets ASan see reads past a std::vector's size within its capacity.
 set(_fuzz_compile_flags -g -O1 -fno-omit-frame-pointer -D_GLIBCXX_SANITIZE_VECTOR
     -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
@@ -18,15 +18,14 @@ set(_fuzz_exe "")
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_executable(protocol_decoder_fuzz ${_fuzz_sources})
-  target_include_directories(protocol_decoder_fuzz PRIVATE ${_tracker}/include)
+  target_include_directories(protocol_decoder_fuzz PRIVATE ${CMAKE_SOURCE_DIR})
   target_compile_options(protocol_decoder_fuzz PRIVATE ${_fuzz_compile_flags})
   target_link_options(protocol_decoder_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
   set(_fuzz_exe $<TARGET_FILE:protocol_decoder_fuzz>)
 else()
   find_program(AIMLOOP_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14)
   if(AIMLOOP_CLANGXX)
-    file(GLOB _fuzz_headers CONFIGURE_DEPENDS ${_tracker}/include/tracker/protocol/*.hpp
-         ${_tracker}/src/protocol_*.hpp)
+    file(GLOB _fuzz_headers CONFIGURE_DEPENDS ${_tracker}/protocol/*.hpp)
     set(_fuzz_bin_dir ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
     if(NOT _fuzz_bin_dir)
       set(_fuzz_bin_dir ${CMAKE_CURRENT_BINARY_DIR})
@@ -36,7 +35,7 @@ else()
     add_custom_command(
       OUTPUT ${_fuzz_exe}
       COMMAND ${AIMLOOP_CLANGXX} -std=c++17 -Wall -Wextra ${_fuzz_compile_flags}
-              -I${_tracker}/include ${_fuzz_sources} -o ${_fuzz_exe}
+              -I${CMAKE_SOURCE_DIR} ${_fuzz_sources} -o ${_fuzz_exe}
       DEPENDS ${_fuzz_sources} ${_fuzz_headers}
       COMMENT "Building protocol_decoder_fuzz with ${AIMLOOP_CLANGXX} (libFuzzer)"
       VERBATIM)

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "tracker/protocol/clock_sync.hpp"
-#include "tracker/protocol/conversions.hpp"
+#include "tracker/drivers/message_conversions.hpp"
 #include "tracker/protocol/crc.hpp"
 #include "tracker/protocol/frame_codec.hpp"
 #include "tracker/protocol/messages.hpp"

@@ -23,8 +23,8 @@
 #include "../support/run_command.hpp"
 #include <gtest/gtest.h>
 
-#include "sim/sweep_spec.hpp"
-#include "tracker/strict_yaml.hpp"
+#include "sim/sweep/spec.hpp"
+#include "tracker/core/strict_yaml.hpp"
 
 namespace fs = std::filesystem;
 using ::testing::ElementsAre;

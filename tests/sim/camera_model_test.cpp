@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "sim/camera_model.hpp"
+#include "sim/sensors/camera_model.hpp"
 
 namespace sim {
 namespace {

@@ -10,13 +10,13 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "sim/chase_view.hpp"
-#include "sim/egl_context.hpp"
-#include "sim/offscreen_renderer.hpp"
-#include "sim/projectile_field.hpp"
-#include "sim/robot_mjcf.hpp"
-#include "sim/side_by_side.hpp"
-#include "sim/world.hpp"
+#include "sim/render/chase_view.hpp"
+#include "sim/render/egl_context.hpp"
+#include "sim/render/offscreen_renderer.hpp"
+#include "sim/plant/projectile_field.hpp"
+#include "sim/world/robot_mjcf.hpp"
+#include "sim/render/side_by_side.hpp"
+#include "sim/world/world.hpp"
 
 namespace sim {
 namespace {

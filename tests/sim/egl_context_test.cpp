@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/egl_context.hpp"
+#include "sim/render/egl_context.hpp"
 
 namespace sim {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/motion.hpp"
+#include "sim/world/motion.hpp"
 
 namespace sim {
 namespace {

@@ -7,12 +7,12 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include "sim/camera_model.hpp"
-#include "sim/egl_context.hpp"
-#include "sim/ground_truth.hpp"
-#include "sim/offscreen_renderer.hpp"
-#include "sim/robot_mjcf.hpp"
-#include "sim/world.hpp"
+#include "sim/sensors/camera_model.hpp"
+#include "sim/render/egl_context.hpp"
+#include "sim/sensors/ground_truth.hpp"
+#include "sim/render/offscreen_renderer.hpp"
+#include "sim/world/robot_mjcf.hpp"
+#include "sim/world/world.hpp"
 
 namespace sim {
 namespace {

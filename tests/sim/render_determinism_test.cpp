@@ -6,10 +6,10 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
-#include "sim/camera_model.hpp"
-#include "sim/egl_context.hpp"
-#include "sim/offscreen_renderer.hpp"
-#include "sim/world.hpp"
+#include "sim/sensors/camera_model.hpp"
+#include "sim/render/egl_context.hpp"
+#include "sim/render/offscreen_renderer.hpp"
+#include "sim/world/world.hpp"
 
 namespace sim {
 namespace {

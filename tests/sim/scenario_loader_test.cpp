@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "sim/scenario_loader.hpp"
+#include "sim/run/scenario_loader.hpp"
 
 namespace sim {
 namespace {

@@ -2,10 +2,10 @@
 // (sim/simulated_mcu.hpp), checked against the tracker's own ClockMapper.
 #include <gtest/gtest.h>
 
-#include "sim/simulated_mcu.hpp"
+#include "sim/plant/simulated_mcu.hpp"
 #include "tracker/drivers/clock_mapper.hpp"
 #include "tracker/drivers/mcu_link.hpp"
-#include "tracker/protocol/conversions.hpp"
+#include "tracker/drivers/message_conversions.hpp"
 #include "tracker/protocol/messages.hpp"
 
 namespace proto = tracker::protocol;

@@ -8,7 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tracker/strict_yaml.hpp"
+#include "tracker/core/strict_yaml.hpp"
 
 namespace tracker {
 namespace {

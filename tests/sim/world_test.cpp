@@ -6,9 +6,9 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "sim/gimbal_script_controller.hpp"
-#include "sim/robot_mjcf.hpp"
-#include "sim/world.hpp"
+#include "sim/plant/gimbal_script_controller.hpp"
+#include "sim/world/robot_mjcf.hpp"
+#include "sim/world/world.hpp"
 
 namespace sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "tracker/aim_controller.hpp"
+#include "tracker/control/aim_controller.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // armor_cv filter: Monte Carlo consistency (NEES/NIS) on the seed's own model, and the
 // chi-square target-switch reset.
-#include "tracker/armor_cv_filter.hpp"
+#include "tracker/estimation/armor_cv_filter.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "tracker/camera_extrinsics.hpp"
-#include "tracker/measurement_noise.hpp"
+#include "tracker/estimation/camera_extrinsics.hpp"
+#include "tracker/estimation/measurement_noise.hpp"
 
 namespace tracker {
 namespace {

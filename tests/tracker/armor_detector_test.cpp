@@ -1,5 +1,5 @@
 // Armor detector on synthetic frames with exact ground truth (tests/tracker/synthetic_armor.hpp).
-#include "tracker/armor_detector.hpp"
+#include "tracker/perception/armor_detector.hpp"
 
 #include <gtest/gtest.h>
 

@@ -23,8 +23,8 @@
 #include <thread>
 
 #include "synthetic_armor.hpp"
-#include "tracker/drivers/diagnostics_wire.hpp"
-#include "tracker/drivers/sim_frame_stream.hpp"
+#include "tracker/simlink/diagnostics_wire.hpp"
+#include "tracker/simlink/sim_frame_stream.hpp"
 #include "tracker/protocol/messages.hpp"
 
 extern char** environ;

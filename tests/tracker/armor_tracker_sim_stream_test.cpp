@@ -1,7 +1,7 @@
 // The simulator frame stream's header, arrival and ack codec (tracker/drivers/sim_frame_stream.hpp).
 #include <gtest/gtest.h>
 
-#include "tracker/drivers/sim_frame_stream.hpp"
+#include "tracker/simlink/sim_frame_stream.hpp"
 
 using namespace tracker::simstream;
 

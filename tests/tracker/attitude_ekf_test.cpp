@@ -1,5 +1,5 @@
 // Attitude EKF against analytic attitude trajectories with a BMI088-like noise model.
-#include "tracker/attitude_ekf.hpp"
+#include "tracker/estimation/attitude_ekf.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "tracker/ballistics.hpp"
+#include "tracker/control/ballistics.hpp"
 
 #include <gtest/gtest.h>
 

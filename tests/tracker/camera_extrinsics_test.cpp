@@ -1,12 +1,12 @@
 // Camera extrinsics and the c -> b -> n chain; measurement-noise propagation (eq. 16-21).
-#include "tracker/camera_extrinsics.hpp"
+#include "tracker/estimation/camera_extrinsics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "tracker/measurement_noise.hpp"
+#include "tracker/estimation/measurement_noise.hpp"
 
 namespace tracker {
 namespace {

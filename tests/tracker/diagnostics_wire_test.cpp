@@ -5,7 +5,7 @@
 #include <cstring>
 #include <random>
 
-#include "tracker/drivers/diagnostics_wire.hpp"
+#include "tracker/simlink/diagnostics_wire.hpp"
 
 using tracker::drivers::decodeDiagnostics;
 using tracker::drivers::DiagnosticsDecodeError;

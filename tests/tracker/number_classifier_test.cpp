@@ -1,6 +1,6 @@
 // Number classifier hook: the plate patch warp, and clear errors for missing/bad models.
 // No model ships, so the net itself is not run here.
-#include "tracker/number_classifier.hpp"
+#include "tracker/perception/number_classifier.hpp"
 
 #include <gtest/gtest.h>
 

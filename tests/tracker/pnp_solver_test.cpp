@@ -1,5 +1,5 @@
 // PnP on exact and noisy keypoints from known armor poses.
-#include "tracker/pnp_solver.hpp"
+#include "tracker/perception/pnp_solver.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Pose history: slerp lookups against analytic attitudes, clock-offset sign, range limits.
-#include "tracker/pose_history.hpp"
+#include "tracker/estimation/pose_history.hpp"
 
 #include <gtest/gtest.h>
 

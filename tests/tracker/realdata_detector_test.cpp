@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "tracker/armor_detector.hpp"
-#include "tracker/pnp_solver.hpp"
+#include "tracker/perception/armor_detector.hpp"
+#include "tracker/perception/pnp_solver.hpp"
 
 namespace {
 

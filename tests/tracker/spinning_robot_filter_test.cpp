@@ -1,4 +1,4 @@
-#include "tracker/spinning_robot_filter.hpp"
+#include "tracker/estimation/spinning_robot_filter.hpp"
 
 #include <gtest/gtest.h>
 

@@ -19,8 +19,8 @@
 #include <random>
 #include <vector>
 
-#include "tracker/pnp_solver.hpp"
-#include "tracker/types.hpp"
+#include "tracker/perception/pnp_solver.hpp"
+#include "tracker/core/types.hpp"
 
 namespace synthetic {
 

@@ -1,4 +1,4 @@
-#include "tracker/track_state_machine.hpp"
+#include "tracker/control/track_state_machine.hpp"
 
 #include <gtest/gtest.h>
 

@@ -12,9 +12,9 @@
 #include <sstream>
 
 #include "tracker/drivers/camera_registry.hpp"
-#include "tracker/drivers/tracker_app.hpp"
-#include "tracker/strict_yaml.hpp"
-#include "tracker/tracker_config.hpp"
+#include "tracker/app/tracker_loop.hpp"
+#include "tracker/core/strict_yaml.hpp"
+#include "tracker/pipeline/tracker_config.hpp"
 
 namespace {
 

@@ -1,0 +1,38 @@
+// Ground truth as a TargetModel: the enemy's scripted motion gives every armor's exact
+// position at any time, so the aim stage can be measured against perfect knowledge.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/world/world.hpp"
+#include "tracker/estimation/target_model.hpp"
+
+namespace sim {
+
+class OracleTarget : public tracker::TargetModel {
+ public:
+  // Plate layout read from the world's current state (fixed in the enemy body frame).
+  explicit OracleTarget(const World& world);
+
+  // The n-frame of the query: world axes rotated by C_n_world, origin at `origin_world`.
+  void setFrame(const Eigen::Matrix3d& C_n_world, const Eigen::Vector3d& origin_world);
+
+  std::vector<tracker::PredictedArmor> armorsAt(double t) const override;
+  Eigen::Vector3d centerAt(double t) const override;
+  tracker::ArmorType armorType() const override { return type_; }
+
+  // World-frame plate centres and outward normals at time t.
+  void platesAt(double t, std::vector<Eigen::Vector3d>& centers, std::vector<Eigen::Vector3d>& normals) const;
+
+ private:
+  const ScriptedMotion& motion_;
+  tracker::ArmorType type_;
+  std::vector<Eigen::Vector3d> local_centers_;  // enemy body frame
+  std::vector<Eigen::Vector3d> local_normals_;
+  Eigen::Matrix3d C_n_world_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d origin_world_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace sim

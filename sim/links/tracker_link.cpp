@@ -1,0 +1,113 @@
+#include "sim/links/tracker_link.hpp"
+
+#include "sim/links/exe_tracker_link.hpp"
+#include "sim/links/oracle_target.hpp"
+#include "sim/run/runner.hpp"
+#include "sim/links/serial_tracker_link.hpp"
+#include "tracker/app/frame_processor.hpp"
+
+namespace sim {
+
+namespace {
+
+constexpr uint64_t kSerialStream = 0x73657269;  // "seri": clock-sync jitter
+
+class NoTracker : public TrackerLink {
+ public:
+  void onImu(const tracker::ImuSample&, int64_t) override {}
+  std::optional<tracker::AimCommand> onFrame(const cv::Mat&, int64_t, int64_t) override { return std::nullopt; }
+  const tracker::FrameDiagnostics* diagnostics() const override { return nullptr; }
+};
+
+// armor_tracker's frame loop in this process: the same FrameProcessor, bytes and clock.
+class InProcessTracker : public SerialTrackerLink {
+ public:
+  InProcessTracker(const Scenario& scenario, uint64_t seed, const tracker::TrackerConfig& config,
+                   tracker::Color our_color)
+      : SerialTrackerLink(scenario, seed), processor_(tracker::drivers::FrameProcessorParams{}, config) {
+    start(our_color);
+  }
+
+ private:
+  void toTracker(const std::vector<uint8_t>& bytes, int64_t host_ns) override {
+    processor_.onBytes(bytes.data(), bytes.size(), host_ns);
+  }
+
+  FrameReply exchangeFrame(const cv::Mat& frame, int64_t stamp_host_ns, int64_t host_now_ns) override {
+    FrameReply reply;
+    reply.serial = processor_.syncRequestIfDue(host_now_ns);
+    tracker::drivers::CameraFrame camera_frame;
+    camera_frame.bgr = frame;
+    camera_frame.stamp_ns = stamp_host_ns;
+    const tracker::drivers::FrameAnswer answer = processor_.process(camera_frame, host_now_ns);
+    reply.serial.insert(reply.serial.end(), answer.serial.begin(), answer.serial.end());
+    if (answer.processed) reply.diagnostics = processor_.diagnostics();
+    return reply;
+  }
+
+  tracker::drivers::FrameProcessor processor_;
+};
+
+// Perfect knowledge: the true target and the true gimbal attitude at delivery time, fed to
+// the production aim controller. Its n-frame is the world's axes at our gimbal pivot.
+class OracleTracker : public TrackerLink {
+ public:
+  OracleTracker(const tracker::TrackerConfig& config, const World& world)
+      : world_(world),
+        target_(world),
+        aim_(config.aim, config.ballistics),
+        lead_(config.aim.processing_latency + config.aim.command_latency) {}
+  void onImu(const tracker::ImuSample&, int64_t) override {}
+  bool needsImages() const override { return false; }
+  const tracker::FrameDiagnostics* diagnostics() const override { return &diag_; }
+
+  std::optional<tracker::AimCommand> onFrame(const cv::Mat&, int64_t, int64_t t_delivery_ns) override {
+    const double t = t_delivery_ns * 1e-9;
+    const Pose imu = world_.imuPose();
+    target_.setFrame(Eigen::Matrix3d::Identity(), imu.position);
+    diag_ = tracker::FrameDiagnostics{};
+    diag_.t_imu_ns = diag_.t_capture_ns = t_delivery_ns;
+    diag_.attitude_valid = true;
+    diag_.q_nb = Eigen::Quaterniond(imu.R);
+    diag_.state = tracker::TrackState::Tracking;
+    diag_.estimator_initialized = true;
+    diag_.predicted = target_.armorsAt(t);
+    double yaw_est = 0, pitch_est = 0;
+    tracker::barrelAngles(diag_.q_nb, yaw_est, pitch_est);
+    diag_.aim = aim_.compute(target_, t, yaw_est, pitch_est);
+    return tracker::makeAimCommand(&*diag_.aim, t, lead_, diag_.q_nb, diag_.state);
+  }
+
+ private:
+  const World& world_;
+  OracleTarget target_;
+  tracker::AimController aim_;
+  double lead_;
+  tracker::FrameDiagnostics diag_;
+};
+
+}  // namespace
+
+std::unique_ptr<TrackerLink> makeTrackerLink(const Scenario& scenario, const RunOptions& options,
+                                             const tracker::TrackerConfig& config, const World& world,
+                                             const std::string& work_dir) {
+  const uint64_t seed = deriveSeed(scenario.seed, kSerialStream);
+  const tracker::Color our_color =
+      config.enemy_color == tracker::Color::Red ? tracker::Color::Blue : tracker::Color::Red;
+  switch (options.tracker) {
+    case TrackerKind::None: return std::make_unique<NoTracker>();
+    case TrackerKind::InProcess: return std::make_unique<InProcessTracker>(scenario, seed, config, our_color);
+    case TrackerKind::Oracle: return std::make_unique<OracleTracker>(config, world);
+    case TrackerKind::Executable: {
+      ExeLinkOptions exe;
+      exe.executable = options.tracker_executable;
+      exe.work_dir = work_dir;
+      exe.config = options.tracker_config_yaml;
+      exe.our_color = our_color;
+      return makeExeTrackerLink(exe, scenario, seed);
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace sim

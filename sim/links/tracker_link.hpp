@@ -1,0 +1,42 @@
+// How the harness talks to a tracker: IMU samples and frames in (at their delivery times),
+// aim commands out. Implementations: none (open loop), inproc (the robot binary's own frame
+// loop, FrameProcessor, in this process), exe (the binary itself: exe_tracker_link.hpp) --
+// both through serial_tracker_link.hpp -- and oracle (ground truth into the same aim code).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "sim/world/world.hpp"
+#include "tracker/pipeline/tracker.hpp"
+#include "tracker/pipeline/tracker_config.hpp"
+
+namespace sim {
+
+struct RunOptions;
+
+class TrackerLink {
+ public:
+  virtual ~TrackerLink() = default;
+  // A sample delivered now (t_delivery_ns, simulated time = the MCU's clock).
+  virtual void onImu(const tracker::ImuSample& sample, int64_t t_delivery_ns) = 0;
+  // A frame delivered now (t_delivery_ns), whose camera stamp reads t_capture_ns (simulated
+  // time, including the camera's stamp error). Returns the command the tracker answers with.
+  virtual std::optional<tracker::AimCommand> onFrame(const cv::Mat& frame, int64_t t_capture_ns,
+                                                     int64_t t_delivery_ns) = 0;
+  // What the tracker made of the last frame (null when the link has no such thing).
+  virtual const tracker::FrameDiagnostics* diagnostics() const = 0;
+  // Whether the link needs rendered frames (the oracle does not).
+  virtual bool needsImages() const { return true; }
+};
+
+// The link `options` ask for, running `config` (the oracle's latencies may differ from
+// options.tracker_config); `work_dir` holds an executable tracker's config and log.
+std::unique_ptr<TrackerLink> makeTrackerLink(const Scenario& scenario, const RunOptions& options,
+                                             const tracker::TrackerConfig& config, const World& world,
+                                             const std::string& work_dir);
+
+}  // namespace sim

@@ -1,0 +1,96 @@
+#include "sim/render/offscreen_renderer.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "sim/world/world.hpp"
+
+namespace sim {
+namespace {
+constexpr int kMaxGeoms = 1000;  // the scene has a few dozen; the rest is room for decoration
+}  // namespace
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, const EglContext& context, const char* camera_name)
+    : model_(model), context_(context) {
+  const int camera_id = mj_name2id(model, mjOBJ_CAMERA, camera_name);
+  if (camera_id < 0) throw std::invalid_argument(fmt::format("renderer: model has no camera '{}'", camera_name));
+  width_ = model->vis.global.offwidth;
+  height_ = model->vis.global.offheight;
+  context_.makeCurrent();
+  mjv_defaultOption(&option_);
+  mjv_defaultCamera(&camera_);
+  camera_.type = mjCAMERA_FIXED;
+  camera_.fixedcamid = camera_id;
+  mjv_defaultScene(&scene_);
+  mjv_makeScene(model, &scene_, kMaxGeoms);
+  // Cheap, deterministic scene: no shadows, reflections, skybox, fog or haze.
+  scene_.flags[mjRND_SHADOW] = 0;
+  scene_.flags[mjRND_REFLECTION] = 0;
+  scene_.flags[mjRND_SKYBOX] = 0;
+  scene_.flags[mjRND_FOG] = 0;
+  scene_.flags[mjRND_HAZE] = 0;
+  mjr_defaultContext(&gl_);
+  mjr_makeContext(model, &gl_, mjFONTSCALE_50);
+  mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
+  if (gl_.currentBuffer != mjFB_OFFSCREEN || gl_.offWidth != width_ || gl_.offHeight != height_) {
+    mjr_freeContext(&gl_);
+    mjv_freeScene(&scene_);
+    throw std::runtime_error(fmt::format("renderer: offscreen framebuffer {}x{} unavailable (got {}x{})", width_,
+                                         height_, gl_.offWidth, gl_.offHeight));
+  }
+  rgb_.resize(static_cast<size_t>(width_) * height_ * 3);
+}
+
+OffscreenRenderer::OffscreenRenderer(const World& world, const EglContext& context)
+    : OffscreenRenderer(world.model(), context) {}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  try {
+    context_.makeCurrent();
+  } catch (...) {
+    // The GL objects die with the context anyway; never throw from a destructor.
+  }
+  mjr_freeContext(&gl_);
+  mjv_freeScene(&scene_);
+}
+
+void OffscreenRenderer::render(mjData* data, cv::Mat& out) { draw(data, camera_, {width_, height_}, nullptr, out); }
+
+void OffscreenRenderer::renderView(mjData* data, const mjvCamera& camera, cv::Size size, const SceneHook& hook,
+                                   cv::Mat& out) {
+  if (size.width < 1 || size.height < 1 || size.width > width_ || size.height > height_) {
+    throw std::invalid_argument(fmt::format("renderer: view {}x{} does not fit the {}x{} offscreen buffer",
+                                            size.width, size.height, width_, height_));
+  }
+  mjvCamera view = camera;  // mjv_updateScene takes it non-const (it may clamp a free camera)
+  draw(data, view, size, hook ? &hook : nullptr, out);
+}
+
+void OffscreenRenderer::draw(mjData* data, mjvCamera& camera, cv::Size size, const SceneHook* hook, cv::Mat& out) {
+  context_.makeCurrent();
+  mjv_updateScene(model_, data, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
+  if (hook) (*hook)(scene_);
+  mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
+  const mjrRect viewport{0, 0, size.width, size.height};
+  mjr_render(viewport, &scene_, &gl_);
+  mjr_readPixels(rgb_.data(), nullptr, viewport, &gl_);
+  // OpenGL rows run bottom-up in RGB; OpenCV wants top-down BGR.
+  const cv::Mat gl_rows(size.height, size.width, CV_8UC3, rgb_.data());
+  out.create(size.height, size.width, CV_8UC3);
+  cv::flip(gl_rows, out, 0);
+  cv::cvtColor(out, out, cv::COLOR_RGB2BGR);
+}
+
+cv::Mat OffscreenRenderer::render(mjData* data) {
+  cv::Mat out;
+  render(data, out);
+  return out;
+}
+
+cv::Mat OffscreenRenderer::render(World& world) { return render(world.mutableData()); }
+
+}  // namespace sim

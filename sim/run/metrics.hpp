@@ -1,0 +1,58 @@
+// Accumulates a run's deterministic metrics from ground truth, the tracker's per-frame
+// diagnostics and the shot outcomes; `toJson` reports null for what could not be measured.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "sim/sensors/ground_truth.hpp"
+#include "sim/plant/projectile_field.hpp"
+#include "tracker/control/ballistics.hpp"
+#include "tracker/pipeline/tracker.hpp"
+
+namespace sim {
+
+// Truth about our own robot at a frame, for comparisons in the tracker's n-frame.
+struct OwnTruth {
+  Eigen::Matrix3d R_world_b = Eigen::Matrix3d::Identity();  // gimbal (IMU) attitude
+  Eigen::Vector3d pivot_world = Eigen::Vector3d::Zero();
+};
+
+class RunMetrics {
+ public:
+  explicit RunMetrics(const tracker::BallisticsParams& true_ballistics, tracker::Color enemy_color);
+
+  // One delivered frame: what the camera saw (truth) and what the tracker made of it.
+  // `vision` is false for links that see no images (the oracle): then only tracking counts.
+  void addFrame(const FrameGroundTruth& truth, const tracker::FrameDiagnostics* diag, const OwnTruth& own,
+                bool vision);
+  // Aim error of the barrel at time t against the ideal ballistic direction to the plate
+  // nearest the tracker's aim point (world frame). Called while the tracker is tracking.
+  // `plates_at(t)` gives the world plate centres at any time t.
+  using PlatesAt = std::function<std::vector<Eigen::Vector3d>(double)>;
+  void addAimSample(double t, const Eigen::Vector3d& aim_point_world, const Eigen::Vector3d& barrel_world,
+                    const OwnTruth& own, const PlatesAt& plates_at);
+
+  // A processed frame's capture time as the tracker got it (mapped onto the MCU clock)
+  // minus the camera stamp a perfect clock mapping gives, ns.
+  void addClockError(int64_t error_ns);
+
+  nlohmann::json toJson(double sim_seconds, const std::vector<ShotOutcome>& outcomes) const;
+
+ private:
+  void addDetections(const FrameGroundTruth& truth, const tracker::FrameDiagnostics& diag);
+  void addTracking(const FrameGroundTruth& truth, const tracker::FrameDiagnostics& diag, const OwnTruth& own);
+
+  tracker::Ballistics ballistics_;
+  tracker::Color enemy_color_;
+  int frames_ = 0;
+  int visible_armors_ = 0, matched_armors_ = 0, enemy_detections_ = 0, true_detections_ = 0;
+  std::optional<int64_t> clock_error_max_ns_;
+  std::vector<double> keypoint_sq_px_, pnp_sq_m_, track_sq_m_, attitude_sq_deg_, aim_error_mrad_;
+};
+
+}  // namespace sim

@@ -1,0 +1,471 @@
+#include "sim/run/runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <optional>
+
+#include <unistd.h>
+
+#include "sim/sensors/camera_model.hpp"
+#include "sim/render/chase_view.hpp"
+#include "sim/render/egl_context.hpp"
+#include "sim/sensors/frame_schedule.hpp"
+#include "sim/plant/gimbal_firmware.hpp"
+#include "sim/plant/gimbal_script_controller.hpp"
+#include "sim/sensors/ground_truth.hpp"
+#include "sim/sensors/imu_model.hpp"
+#include "sim/render/offscreen_renderer.hpp"
+#include "sim/links/oracle_target.hpp"
+#include "sim/plant/projectile_field.hpp"
+#include "sim/world/robot_mjcf.hpp"
+#include "sim/run/metrics.hpp"
+#include "sim/plant/shooter.hpp"
+#include "sim/render/side_by_side.hpp"
+#include "sim/links/tracker_link.hpp"
+#include "sim/render/video_overlay.hpp"
+#include "sim/render/video_writer.hpp"
+#include "sim/world/world.hpp"
+
+namespace sim {
+
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+
+// Independent seeded streams, one per noise source (DESIGN.md).
+constexpr uint64_t kCameraNoiseStream = 0x63616d6e;   // "camn"
+constexpr uint64_t kFrameTimingStream = 0x63616d74;   // "camt"
+constexpr uint64_t kImuStream = 0x696d75;             // "imu"
+constexpr uint64_t kShooterStream = 0x73686f6f74;     // "shoot"
+constexpr uint64_t kLinkStream = 0x6c696e6b;          // "link"
+
+int64_t toNs(double t) { return std::llround(t * 1e9); }
+
+double msSince(SteadyClock::time_point start) {
+  return std::chrono::duration<double, std::milli>(SteadyClock::now() - start).count();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The oracle is the physical limit: it knows the loop's true remaining latency (delivery to
+// command landing); the real tracker uses its own configured estimate.
+tracker::TrackerConfig linkConfig(const Scenario& sc, const RunOptions& opt) {
+  tracker::TrackerConfig config = opt.tracker_config;
+  if (opt.tracker == TrackerKind::Oracle) {
+    config.aim.processing_latency = sc.link.compute_latency_ms * 1e-3;
+    config.aim.command_latency = sc.link.command_latency_ms * 1e-3;
+  }
+  return config;
+}
+
+GimbalFirmwareParams firmwareParams(const GimbalSpec& g) {
+  GimbalFirmwareParams p;
+  p.yaw.torque_limit = g.yaw_torque_limit;
+  p.pitch.torque_limit = g.pitch_torque_limit;
+  p.pitch_min = g.pitch_min;
+  p.pitch_max = g.pitch_max;
+  return p;
+}
+
+// A rendered frame waiting for its delivery time.
+struct PendingFrame {
+  FrameTiming timing;
+  cv::Mat image;
+  FrameGroundTruth truth;
+  OwnTruth own;
+};
+
+struct TimedImu {
+  double delivery;
+  tracker::ImuSample sample;
+};
+
+struct TimedCommand {
+  double apply;
+  tracker::AimCommand command;
+};
+
+nlohmann::json shotLog(const std::vector<ShotOutcome>& outcomes) {
+  nlohmann::json log = nlohmann::json::array();
+  for (const ShotOutcome& o : outcomes) {
+    nlohmann::json entry = {{"t_exit", o.t_exit}, {"t_end", o.t_end}, {"hit", o.hit}};
+    if (o.hit) {
+      entry["plate"] = o.plate;
+      entry["incidence_deg"] = o.incidence_rad * 180.0 / M_PI;
+    } else {
+      entry["closest_approach_mm"] = o.closest_approach * 1e3;
+    }
+    log.push_back(entry);
+  }
+  return log;
+}
+
+OwnTruth ownTruth(const World& world) {
+  const Pose imu = world.imuPose();
+  return {imu.R, imu.position};
+}
+
+// The firmware's own view of its axes: yaw in its inertial reference (chassis + joint, as a
+// gimbal IMU would give it), pitch from the encoder.
+void firmwareAxes(const World& world, AxisState& yaw, AxisState& pitch) {
+  const PlanarState chassis = world.chassisState();
+  yaw = {chassis.yaw + world.gimbalYaw(), chassis.yaw_rate + world.gimbalYawRate()};
+  pitch = {world.gimbalPitch(), world.gimbalPitchRate()};
+}
+
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) : enabled_(enabled) {}
+  void update(double t, double duration, int shots, int hits) {
+    if (!enabled_) return;
+    const int percent = static_cast<int>(100.0 * t / duration);
+    if (percent == last_percent_) return;
+    last_percent_ = percent;
+    std::fprintf(stderr, "\r%3d%%  t %.2f / %.2f s  shots %d  hits %d", percent, t, duration, shots, hits);
+  }
+  void finish() {
+    if (enabled_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_;
+  int last_percent_ = -1;
+};
+
+class Run {
+ public:
+  Run(const Scenario& scenario, const RunOptions& options)
+      : sc_(scenario),
+        opt_(options),
+        world_(scenario),
+        camera_(scenario.camera),
+        link_(makeTrackerLink(scenario, options, linkConfig(scenario, options), world_, options.out_dir)),
+        schedule_(scenario.camera, deriveSeed(scenario.seed, kFrameTimingStream)),
+        imu_(scenario.imu, deriveSeed(scenario.seed, kImuStream)),
+        shooter_(scenario.shooter, deriveSeed(scenario.seed, kShooterStream)),
+        firmware_(firmwareParams(scenario.gimbal)),
+        script_(scenario.gimbal),
+        projectiles_(world_, scenario.shooter.drag_k),
+        oracle_(world_),
+        metrics_(trueBallistics(), scenario.enemy.color),
+        overlay_(options.tracker_config.camera, options.tracker_config.extrinsics),
+        camera_rng_(deriveSeed(scenario.seed, kCameraNoiseStream)),
+        link_rng_(deriveSeed(scenario.seed, kLinkStream)),
+        progress_(options.progress) {
+    if (link_->needsImages() || opt_.video || opt_.video_on_fail) {
+      egl_.emplace(opt_.egl_device);
+      renderer_.emplace(world_, *egl_);
+    }
+    if (opt_.video || opt_.video_on_fail) {
+      const std::string path = (std::filesystem::path(opt_.out_dir) / "video.mp4").string();
+      // Gimbal camera (with overlays) on the left, the chase camera on the right.
+      const cv::Size camera_size(sc_.camera.width, sc_.camera.height);
+      chase_.emplace(world_, ChaseView::fitting(camera_size));
+      video_.emplace(path, sc_.camera.fps, sideBySideSize(camera_size, chase_->size()));
+    }
+    muzzle_site_ = mj_name2id(world_.model(), mjOBJ_SITE, mjcf::kMuzzleSite);
+    gyro_sensor_ = sensorAddress(mjcf::kImuGyroSensor);
+    accel_sensor_ = sensorAddress(mjcf::kImuAccelSensor);
+    imu_every_ = std::max(1, static_cast<int>(std::lround(sc_.physics_rate / sc_.imu.rate)));
+    firmware_.hold(sc_.gimbal.yaw, sc_.gimbal.pitch);
+    startFrame();
+  }
+
+  RunResult execute() {
+    const auto wall_start = SteadyClock::now();
+    const int64_t steps = std::llround(sc_.duration * sc_.physics_rate);
+    for (int64_t step = 0; step < steps; ++step) {
+      const double t = world_.time();
+      if (step % imu_every_ == 0) sampleImu(t);
+      deliverImu(t);
+      captureCamera(t);
+      deliverFrames(t);
+      applyCommands(t);
+      driveGimbal(t);
+      fire(t);
+      if (projectiles_.inFlight() > 0) projectiles_.step(t, world_.timestep(), world_.armorPlates());
+      world_.step();
+      if (opt_.progress)
+        progress_.update(world_.time(), sc_.duration, static_cast<int>(projectiles_.outcomes().size()), hits());
+    }
+    progress_.finish();
+    const double wall = std::chrono::duration<double>(SteadyClock::now() - wall_start).count();
+
+    RunResult result;
+    result.metrics = metrics_.toJson(static_cast<double>(steps) / sc_.physics_rate, projectiles_.outcomes());
+    result.timing = {{"wall_seconds", wall},
+                     {"realtime_factor", wall > 0 ? world_.time() / wall : 0.0},
+                     {"render_ms_median", median(render_ms_)},
+                     {"camera_model_ms_median", median(expose_ms_)},
+                     {"ground_truth_ms_median", median(truth_ms_)},
+                     {"video_ms_median", median(video_ms_)},
+                     {"chase_render_ms_median", median(chase_ms_)},
+                     {"tracker_ms_median", median(tracker_ms_)},
+                     {"tracker_stage_ms_median",
+                      {{"detect", median(stage_ms_[0])}, {"pnp", median(stage_ms_[1])},
+                       {"filter", median(stage_ms_[2])}, {"aim", median(stage_ms_[3])}}}};
+    if (egl_) result.timing["gl_renderer"] = egl_->glRenderer();
+    result.shots = shotLog(projectiles_.outcomes());
+    result.expectations = checkExpectations(sc_.expect, result.metrics);
+    result.passed = std::all_of(result.expectations.begin(), result.expectations.end(),
+                                [](const ExpectationResult& e) { return e.passed; });
+    if (video_ && opt_.video_on_fail && !opt_.video && result.passed) discardVideo();
+    return result;
+  }
+
+ private:
+  tracker::BallisticsParams trueBallistics() const {
+    tracker::BallisticsParams b = opt_.tracker_config.ballistics;
+    b.muzzle_speed = sc_.shooter.speed;
+    b.drag_coefficient = sc_.shooter.drag_k;
+    return b;
+  }
+
+  int sensorAddress(const char* name) const {
+    const int id = mj_name2id(world_.model(), mjOBJ_SENSOR, name);
+    if (id < 0) throw std::runtime_error(std::string("model has no sensor ") + name);
+    return world_.model()->sensor_adr[id];
+  }
+
+  int hits() const {
+    return static_cast<int>(std::count_if(projectiles_.outcomes().begin(), projectiles_.outcomes().end(),
+                                          [](const ShotOutcome& o) { return o.hit; }));
+  }
+
+  void sampleImu(double t) {
+    const mjtNum* s = world_.data()->sensordata;
+    const Eigen::Vector3d gyro(s[gyro_sensor_], s[gyro_sensor_ + 1], s[gyro_sensor_ + 2]);
+    const Eigen::Vector3d accel(s[accel_sensor_], s[accel_sensor_ + 1], s[accel_sensor_ + 2]);
+    tracker::ImuSample sample;
+    sample.t_ns = toNs(t);
+    imu_.sample(gyro, accel, sample.gyro, sample.accel);
+    imu_queue_.push_back({t + sc_.imu.latency_ms * 1e-3, sample});
+  }
+
+  void deliverImu(double t) {
+    while (!imu_queue_.empty() && imu_queue_.front().delivery <= t + 1e-9) {
+      link_->onImu(imu_queue_.front().sample, toNs(t));
+      imu_queue_.pop_front();
+    }
+  }
+
+  void startFrame() {
+    frame_ = schedule_.next();
+    subframe_times_ = camera_.subframeTimes(frame_.exposure_mid);
+    subframes_.clear();
+    next_subframe_ = 0;
+  }
+
+  // Renders the sub-frames whose time falls in this physics step (nearest step), and the
+  // ground truth at the step nearest mid-exposure.
+  void captureCamera(double t) {
+    const double half_step = 0.5 * world_.timestep();
+    if (!truth_taken_ && frame_.exposure_mid <= t + half_step) {
+      const auto start = SteadyClock::now();
+      truth_ = computeGroundTruth(world_, camera_);
+      truth_ms_.push_back(msSince(start));
+      own_ = ownTruth(world_);
+      truth_taken_ = true;
+    }
+    while (next_subframe_ < subframe_times_.size() && subframe_times_[next_subframe_] <= t + half_step) {
+      if (renderer_) {
+        const auto start = SteadyClock::now();
+        subframes_.push_back(renderer_->render(world_));
+        render_ms_.push_back(msSince(start));
+      }
+      ++next_subframe_;
+    }
+    if (next_subframe_ < subframe_times_.size() || !truth_taken_) return;
+    PendingFrame pending{frame_, cv::Mat(), truth_, own_};
+    if (renderer_) {
+      const auto start = SteadyClock::now();
+      pending.image = camera_.expose(subframes_, camera_rng_);
+      expose_ms_.push_back(msSince(start));
+    }
+    pending_.push_back(std::move(pending));
+    truth_taken_ = false;
+    startFrame();
+  }
+
+  void deliverFrames(double t) {
+    while (!pending_.empty() && pending_.front().timing.delivery <= t + 1e-9) {
+      PendingFrame f = std::move(pending_.front());
+      pending_.pop_front();
+      if (!f.timing.dropped) processFrame(t, f);
+    }
+  }
+
+  void processFrame(double t, PendingFrame& f) {
+    const auto start = SteadyClock::now();
+    const std::optional<tracker::AimCommand> cmd = link_->onFrame(f.image, f.timing.camera_stamp_ns, toNs(t));
+    const tracker::FrameDiagnostics* diag = link_->diagnostics();
+    if (link_->needsImages() && diag) {
+      tracker_ms_.push_back(msSince(start));
+      stage_ms_[0].push_back(diag->timing_ms.detect);
+      stage_ms_[1].push_back(diag->timing_ms.pnp);
+      stage_ms_[2].push_back(diag->timing_ms.filter);
+      stage_ms_[3].push_back(diag->timing_ms.aim);
+    }
+    metrics_.addFrame(f.truth, diag, f.own, link_->needsImages());
+    if (diag && link_->needsImages()) metrics_.addClockError(diag->t_capture_ns - f.timing.camera_stamp_ns);
+    if (cmd) {
+      std::normal_distribution<double> jitter(0.0, sc_.link.compute_jitter_ms * 1e-3);
+      const double compute = std::max(0.0, sc_.link.compute_latency_ms * 1e-3 +
+                                               (sc_.link.compute_jitter_ms > 0 ? jitter(link_rng_) : 0.0));
+      commands_.push_back({t + compute + sc_.link.command_latency_ms * 1e-3, *cmd});
+      if (diag) addAimSample(t, *diag);
+    }
+    if (video_ && t >= opt_.video_from && t <= opt_.video_to) {
+      const auto start_video = SteadyClock::now();
+      HudInfo hud{t, static_cast<int>(projectiles_.outcomes().size()), hits(), toString(opt_.tracker)};
+      overlay_.draw(f.image, f.truth, diag, hud);
+      const auto start_chase = SteadyClock::now();
+      chase_->render(world_, projectiles_, *renderer_, chase_image_);
+      chase_ms_.push_back(msSince(start_chase));
+      composeSideBySide(f.image, "gimbal camera", chase_image_, "chase camera", video_frame_);
+      video_->write(video_frame_);
+      video_ms_.push_back(msSince(start_video));
+    }
+  }
+
+  void discardVideo() {
+    const std::string path = video_->path();
+    video_.reset();
+    std::filesystem::remove(path);
+  }
+
+  // Aim error now: the barrel against the ideal ballistic direction to the aimed plate.
+  void addAimSample(double t, const tracker::FrameDiagnostics& diag) {
+    if (diag.state != tracker::TrackState::Tracking || !diag.aim || !diag.aim->valid) return;
+    const OwnTruth own = ownTruth(world_);
+    // The tracker's n-frame to world: C_world_n = C_world_b_true * C_b_n_est.
+    const Eigen::Matrix3d C_world_n = own.R_world_b * diag.q_nb.conjugate().toRotationMatrix();
+    const Eigen::Vector3d aim_world = C_world_n * diag.aim->aim_point + own.pivot_world;
+    const Eigen::Vector3d barrel = own.R_world_b * Eigen::Vector3d::UnitX();
+    metrics_.addAimSample(t, aim_world, barrel, own, [this](double when) {
+      std::vector<Eigen::Vector3d> centers, normals;
+      oracle_.platesAt(when, centers, normals);
+      return centers;
+    });
+  }
+
+  void applyCommands(double t) {
+    while (!commands_.empty() && commands_.front().apply <= t + 1e-9) {
+      firmware_.receive(commands_.front().command);
+      commands_.pop_front();
+    }
+  }
+
+  void driveGimbal(double t) {
+    if (opt_.tracker == TrackerKind::None) {
+      const GimbalScriptTorque tau =
+          script_.torque(t, world_.gimbalYaw(), world_.gimbalYawRate(), world_.gimbalPitch(), world_.gimbalPitchRate());
+      world_.setGimbalTorque(tau.yaw, tau.pitch);
+      return;
+    }
+    AxisState yaw, pitch;
+    firmwareAxes(world_, yaw, pitch);
+    const GimbalTorques tau = firmware_.tick(t, yaw, pitch);
+    world_.setGimbalTorque(tau.yaw, tau.pitch);
+  }
+
+  void fire(double t) {
+    shooter_.tick(t, firmware_.firing());
+    for (const Shot& shot : shooter_.takeExited(t)) {
+      const Pose muzzle = world_.muzzlePose();
+      const Eigen::Vector3d dir = shotDirection(muzzle.R, shot);
+      projectiles_.launch(t, muzzle.position, dir * shot.speed + muzzleVelocity());
+    }
+  }
+
+  // The projectile keeps the muzzle's own world velocity (our chassis moving, the gimbal
+  // slewing); the barrel speed adds to it.
+  Eigen::Vector3d muzzleVelocity() const {
+    mjtNum v[6];  // angular then linear, world frame
+    mj_objectVelocity(world_.model(), world_.data(), mjOBJ_SITE, muzzle_site_, v, 0);
+    return Eigen::Vector3d(v[3], v[4], v[5]);
+  }
+
+  const Scenario& sc_;
+  const RunOptions& opt_;
+  World world_;
+  CameraModel camera_;
+  std::unique_ptr<TrackerLink> link_;
+  FrameSchedule schedule_;
+  ImuModel imu_;
+  Shooter shooter_;
+  GimbalFirmware firmware_;
+  GimbalScriptController script_;
+  ProjectileField projectiles_;
+  OracleTarget oracle_;
+  RunMetrics metrics_;
+  VideoOverlay overlay_;
+  std::mt19937_64 camera_rng_, link_rng_;
+  ProgressLine progress_;
+  std::optional<EglContext> egl_;
+  std::optional<OffscreenRenderer> renderer_;
+  std::optional<VideoWriter> video_;
+  std::optional<ChaseView> chase_;
+  cv::Mat chase_image_, video_frame_;
+  int gyro_sensor_ = 0, accel_sensor_ = 0, imu_every_ = 1, muzzle_site_ = -1;
+
+  FrameTiming frame_;
+  std::vector<double> subframe_times_;
+  std::vector<cv::Mat> subframes_;
+  std::size_t next_subframe_ = 0;
+  bool truth_taken_ = false;
+  FrameGroundTruth truth_;
+  OwnTruth own_;
+  std::deque<PendingFrame> pending_;
+  std::deque<TimedImu> imu_queue_;
+  std::deque<TimedCommand> commands_;
+  std::vector<double> render_ms_, expose_ms_, truth_ms_, video_ms_, chase_ms_, tracker_ms_, stage_ms_[4];
+};
+
+}  // namespace
+
+const char* toString(TrackerKind k) {
+  switch (k) {
+    case TrackerKind::None: return "none";
+    case TrackerKind::InProcess: return "inproc";
+    case TrackerKind::Oracle: return "oracle";
+    case TrackerKind::Executable: return "exe";
+  }
+  return "?";
+}
+
+const std::vector<std::string>& metricNames() {
+  static const std::vector<std::string> names = {
+      "frames", "sim_seconds", "shots", "hits", "hit_rate", "aim_error_rms_mrad", "aim_error_p95_mrad",
+      "track_pos_rms_mm", "detect_recall", "detect_precision", "keypoint_rms_px", "pnp_pos_rms_mm",
+      "attitude_rms_deg", "clock_map_error_max_us", "time_to_kill_s"};
+  return names;
+}
+
+RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
+  Run run(scenario, options);
+  return run.execute();
+}
+
+nlohmann::json resultJson(const Scenario& scenario, const RunOptions& options, const RunResult& result) {
+  return {{"scenario", scenario.name},
+          {"file", scenario.file},
+          {"seed", scenario.seed},
+          {"tracker", toString(options.tracker)},
+          {"estimator", tracker::toString(options.tracker_config.estimator)},
+          {"passed", result.passed},
+          {"metrics", result.metrics},
+          {"expectations", toJson(result.expectations)},
+          {"shots", result.shots},
+          {"timing", result.timing}};
+}
+
+}  // namespace sim

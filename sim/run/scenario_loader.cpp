@@ -1,0 +1,407 @@
+#include "sim/run/scenario_loader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+
+namespace sim {
+namespace {
+
+namespace fs = std::filesystem;
+using tracker::ConfigError;
+using tracker::EnumNames;
+using tracker::Range;
+using tracker::StrictReader;
+using tracker::StrictValue;
+
+// ---- enum names ----
+
+const EnumNames<RobotType> kRobotTypes{{"infantry", RobotType::Infantry},
+                                       {"hero", RobotType::Hero},
+                                       {"balance", RobotType::Balance},
+                                       {"outpost", RobotType::Outpost}};
+const EnumNames<tracker::Color> kColors{{"red", tracker::Color::Red}, {"blue", tracker::Color::Blue}};
+const EnumNames<SpinProfile::Kind> kSpinKinds{{"constant", SpinProfile::Kind::Constant},
+                                              {"sinusoidal", SpinProfile::Kind::Sinusoidal},
+                                              {"reversing", SpinProfile::Kind::Reversing},
+                                              {"random", SpinProfile::Kind::Random}};
+const EnumNames<TranslationProfile::Kind> kTranslationKinds{
+    {"static", TranslationProfile::Kind::Static},
+    {"constant_velocity", TranslationProfile::Kind::ConstantVelocity},
+    {"strafe", TranslationProfile::Kind::Strafe},
+    {"waypoints", TranslationProfile::Kind::Waypoints}};
+
+// ---- shared ranges (documented in docs/scenario-format.md) ----
+
+const Range kSpinRate = Range::closed(-50, 50);      // rad/s
+const Range kPeriod = Range::closed(0.01, 600);      // s
+const Range kFieldCoord = Range::closed(-50, 50);    // m
+const Range kProbability = Range::closed(0, 1);
+const Range kMilliseconds = Range::closed(0, 1000);
+constexpr std::size_t kMaxWaypoints = 1000;
+
+// ---- sections ----
+
+void readSpin(StrictReader& r, SpinProfile& s) {
+  r.readEnum("kind", s.kind, kSpinKinds);
+  r.read("rate", s.rate, kSpinRate, "rad/s");
+  r.read("amplitude", s.amplitude, Range::closed(0, 50), "rad/s");
+  r.read("period", s.period, kPeriod, "s");
+  r.read("min_rate", s.min_rate, kSpinRate, "rad/s");
+  r.read("max_rate", s.max_rate, kSpinRate, "rad/s");
+  r.read("hold", s.hold, kPeriod, "s");
+}
+
+void readTranslation(StrictReader& r, TranslationProfile& t) {
+  r.readEnum("kind", t.kind, kTranslationKinds);
+  r.read("velocity", t.velocity, Range::closed(-10, 10), "m/s");
+  r.read("axis", t.axis, Range::closed(-1000, 1000));
+  r.read("amplitude", t.amplitude, Range::closed(0, 10), "m");
+  r.read("period", t.period, kPeriod, "s");
+  if (auto list = r.take("waypoints")) {
+    t.waypoints.clear();
+    for (const StrictValue& point : list->asSequence(0, kMaxWaypoints))
+      t.waypoints.push_back(point.asVector<2>(kFieldCoord, "m"));
+  }
+  r.read("speed", t.speed, Range::openMin(0, 10), "m/s");
+  r.read("loop", t.loop);
+}
+
+void readEnemy(StrictReader& r, EnemySpec& e) {
+  r.readEnum("type", e.type, kRobotTypes);
+  r.readEnum("color", e.color, kColors);
+  r.read("number", e.number, 0, 8);
+  // r1/r2/dz only matter for robots with armor pairs; accepted for every type.
+  r.read("r1", e.r1, Range::closed(0.1, 0.6), "m");
+  r.read("r2", e.r2, Range::closed(0.1, 0.6), "m");
+  r.read("dz", e.dz, Range::closed(-0.3, 0.3), "m");
+  r.read("armor_height", e.armor_height, Range::closed(0.05, 2.0), "m");
+  r.read("position", e.position, kFieldCoord, "m");
+  r.read("yaw", e.yaw, Range::anyFinite(), "rad");
+  r.readSection("spin", [&](StrictReader& s) { readSpin(s, e.spin); });
+  r.readSection("translation", [&](StrictReader& s) { readTranslation(s, e.translation); });
+}
+
+void readChassis(StrictReader& r, ChassisSpec& c) {
+  r.readSection("spin", [&](StrictReader& s) { readSpin(s, c.spin); });
+  r.readSection("translation", [&](StrictReader& s) { readTranslation(s, c.translation); });
+}
+
+void readGimbal(StrictReader& r, GimbalSpec& g) {
+  const Range pitch = Range::closed(-1.57, 1.57);
+  r.read("yaw", g.yaw, Range::anyFinite(), "rad");
+  r.read("pitch", g.pitch, pitch, "rad");
+  r.read("pitch_min", g.pitch_min, pitch, "rad");
+  r.read("pitch_max", g.pitch_max, pitch, "rad");
+  r.read("yaw_torque_limit", g.yaw_torque_limit, Range::openMin(0, 50), "N*m");
+  r.read("pitch_torque_limit", g.pitch_torque_limit, Range::openMin(0, 50), "N*m");
+  r.read("sweep_yaw_amplitude", g.sweep_yaw_amplitude, Range::closed(0, 3.15), "rad");
+  r.read("sweep_period", g.sweep_period, kPeriod, "s");
+  r.read("pivot_height", g.pivot_height, Range::closed(0.05, 2.0), "m");
+}
+
+void readCamera(StrictReader& r, CameraSpec& c) {
+  r.read("width", c.width, 16, 8192);
+  r.read("height", c.height, 16, 8192);
+  r.read("fovy_deg", c.fovy_deg, Range::open(1, 179), "deg");
+  r.read("fps", c.fps, Range::openMin(0, 1000), "Hz");
+  r.read("exposure_ms", c.exposure_ms, Range::openMin(0, 1000), "ms");
+  r.read("gain", c.gain, Range::openMin(0, 100));
+  r.read("blur_subframes", c.blur_subframes, 1, 64);
+  r.read("read_noise", c.read_noise, Range::closed(0, 255), "DN");
+  r.read("distortion", c.distortion, Range::closed(-10, 10));
+  r.read("latency_ms", c.latency_ms, kMilliseconds, "ms");
+  r.read("clock_offset_ms", c.clock_offset_ms, Range::closed(-1000, 1000), "ms");
+  r.read("jitter_ms", c.jitter_ms, Range::closed(0, 100), "ms");
+  r.read("drop_rate", c.drop_rate, kProbability);
+  r.read("offset", c.offset, Range::closed(-1, 1), "m");
+  r.read("mount_error_rad", c.mount_error_rad, Range::closed(-0.2, 0.2), "rad");
+}
+
+void readImu(StrictReader& r, ImuSpec& i) {
+  r.read("rate", i.rate, Range::closed(10, 10000), "Hz");
+  r.read("gyro_noise_density", i.gyro_noise_density, Range::closed(0, 0.1), "rad/s/sqrt(Hz)");
+  r.read("gyro_bias_walk", i.gyro_bias_walk, Range::closed(0, 0.1), "rad/s^2/sqrt(Hz)");
+  r.read("gyro_turn_on_bias", i.gyro_turn_on_bias, Range::closed(0, 1), "rad/s");
+  r.read("accel_noise_density", i.accel_noise_density, Range::closed(0, 1), "m/s^2/sqrt(Hz)");
+  r.read("accel_bias_walk", i.accel_bias_walk, Range::closed(0, 1), "m/s^3/sqrt(Hz)");
+  r.read("accel_turn_on_bias", i.accel_turn_on_bias, Range::closed(0, 5), "m/s^2");
+  r.read("latency_ms", i.latency_ms, kMilliseconds, "ms");
+}
+
+void readShooter(StrictReader& r, ShooterSpec& s) {
+  r.read("speed", s.speed, Range::openMin(0, 40), "m/s");
+  r.read("speed_std", s.speed_std, Range::closed(0, 5), "m/s");
+  r.read("dispersion_mrad", s.dispersion_mrad, Range::closed(0, 100), "mrad");
+  r.read("max_rate", s.max_rate, Range::openMin(0, 50), "shots/s");
+  r.read("trigger_delay_ms", s.trigger_delay_ms, kMilliseconds, "ms");
+  r.read("drag_k", s.drag_k, Range::closed(0, 1), "1/m");
+}
+
+void readLink(StrictReader& r, LinkSpec& l) {
+  r.read("compute_latency_ms", l.compute_latency_ms, kMilliseconds, "ms");
+  r.read("compute_jitter_ms", l.compute_jitter_ms, kMilliseconds, "ms");
+  r.read("command_latency_ms", l.command_latency_ms, kMilliseconds, "ms");
+  r.read("serial_jitter_ms", l.serial_jitter_ms, kMilliseconds, "ms");
+}
+
+void readHostClock(StrictReader& r, HostClockSpec& c) {
+  r.read("offset_ms", c.offset_ms, Range::closed(-1e9, 1e9), "ms");
+  r.read("drift_ppm", c.drift_ppm, Range::closed(-1000, 1000), "ppm");
+}
+
+void readExpectations(StrictReader& r, std::vector<Expectation>& out) {
+  out.clear();
+  const std::vector<std::string> metrics = r.keys();  // take() below does not change keys()
+  for (const std::string& metric : metrics) out.push_back(parseExpectation(*r.take(metric), metric));
+}
+
+// Strict reading of every key; the rules across keys are checked separately.
+Scenario readScenarioKeys(const YAML::Node& root, const std::string& file) {
+  Scenario sc;
+  sc.file = file;
+  StrictReader r(root, file);
+  r.take("extends");  // resolved by loadScenario before this point
+  if (auto name = r.take("name")) sc.name = name->asNonEmptyString();
+  r.read("seed", sc.seed);
+  r.read("duration", sc.duration, Range::openMin(0, 600), "s");
+  r.read("physics_rate", sc.physics_rate, Range::closed(100, 10000), "Hz");
+  r.readSection("enemy", [&](StrictReader& s) { readEnemy(s, sc.enemy); });
+  r.readSection("chassis", [&](StrictReader& s) { readChassis(s, sc.chassis); });
+  r.readSection("gimbal", [&](StrictReader& s) { readGimbal(s, sc.gimbal); });
+  r.readSection("camera", [&](StrictReader& s) { readCamera(s, sc.camera); });
+  r.readSection("imu", [&](StrictReader& s) { readImu(s, sc.imu); });
+  r.readSection("shooter", [&](StrictReader& s) { readShooter(s, sc.shooter); });
+  r.readSection("link", [&](StrictReader& s) { readLink(s, sc.link); });
+  r.readSection("host_clock", [&](StrictReader& s) { readHostClock(s, sc.host_clock); });
+  if (auto t = r.take("tracker")) {
+    if (!t->node().IsNull() && !t->node().IsMap())
+      t->fail("expected a mapping of tracker config keys, got " + tracker::describeNode(t->node()));
+    sc.tracker = YAML::Clone(t->node());
+  }
+  r.readSection("expect", [&](StrictReader& s) { readExpectations(s, sc.expect); });
+  r.finish();
+  return sc;
+}
+
+// ---- rules across keys ----
+
+[[noreturn]] void failAt(const std::string& file, const std::string& path, const std::string& problem) {
+  throw ConfigError(file, path, problem);
+}
+
+std::string num(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+void checkSpin(const SpinProfile& s, const std::string& file, const std::string& path) {
+  if (s.kind == SpinProfile::Kind::Random && s.min_rate > s.max_rate)
+    failAt(file, path + ".min_rate",
+           "must be <= max_rate (" + num(s.max_rate) + "), got " + num(s.min_rate));
+}
+
+void checkAndNormaliseTranslation(TranslationProfile& t, const std::string& file, const std::string& path) {
+  if (t.kind == TranslationProfile::Kind::Strafe) {
+    if (t.axis.norm() < 1e-9) failAt(file, path + ".axis", "must be non-zero for kind strafe");
+    t.axis.normalize();
+  }
+  if (t.kind == TranslationProfile::Kind::Waypoints && t.waypoints.empty())
+    failAt(file, path + ".waypoints", "kind waypoints needs at least one waypoint [x, y]");
+}
+
+void checkRules(Scenario& sc, const std::string& file) {
+  checkSpin(sc.enemy.spin, file, "enemy.spin");
+  checkSpin(sc.chassis.spin, file, "chassis.spin");
+  checkAndNormaliseTranslation(sc.enemy.translation, file, "enemy.translation");
+  checkAndNormaliseTranslation(sc.chassis.translation, file, "chassis.translation");
+  const GimbalSpec& g = sc.gimbal;
+  if (!(g.pitch_min < g.pitch_max))
+    failAt(file, "gimbal.pitch_min",
+           "must be < pitch_max (" + num(g.pitch_max) + "), got " + num(g.pitch_min));
+  if (g.pitch < g.pitch_min || g.pitch > g.pitch_max)
+    failAt(file, "gimbal.pitch",
+           "must be within [pitch_min, pitch_max] = [" + num(g.pitch_min) + ", " + num(g.pitch_max) +
+               "], got " + num(g.pitch));
+  const double frame_period_ms = 1000.0 / sc.camera.fps;
+  if (sc.camera.exposure_ms > frame_period_ms)
+    failAt(file, "camera.exposure_ms",
+           "must be <= the frame period 1000/fps = " + num(frame_period_ms) + " ms, got " +
+               num(sc.camera.exposure_ms));
+  if (sc.camera.fps > sc.physics_rate)
+    failAt(file, "camera.fps", "must be <= physics_rate (" + num(sc.physics_rate) + " Hz), got " +
+                                   num(sc.camera.fps));
+  if (sc.imu.rate > sc.physics_rate)
+    failAt(file, "imu.rate", "must be <= physics_rate (" + num(sc.physics_rate) + " Hz), got " +
+                                 num(sc.imu.rate));
+}
+
+// ---- files and extends ----
+
+YAML::Node loadRoot(const std::string& path) {
+  YAML::Node root = tracker::loadYamlFile(path);
+  if (root.IsNull()) return YAML::Node(YAML::NodeType::Map);  // empty file: all defaults
+  if (!root.IsMap())
+    throw ConfigError(path, "", "expected a mapping at the top level, got " + tracker::describeNode(root));
+  return root;
+}
+
+// Canonical form for cycle detection; the file is known to exist when this is called.
+std::string canonicalOf(const std::string& path) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(path), ec);
+  return ec ? path : p.string();
+}
+
+std::string extendsTarget(const YAML::Node& root, const std::string& path) {
+  StrictValue v(root["extends"], path, "extends");
+  const std::string target = v.asNonEmptyString();
+  const fs::path resolved = fs::path(path).parent_path() / target;
+  std::error_code ec;
+  if (!fs::is_regular_file(resolved, ec))
+    v.fail("cannot open \"" + target + "\" (looked for " + resolved.string() + ")");
+  return resolved.string();
+}
+
+// The merged tree of `path` and everything it extends; each file validated on its own.
+YAML::Node loadMergedTree(const std::string& path, std::vector<std::string>& chain) {
+  const std::string canonical = canonicalOf(path);
+  if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
+    std::string cycle;
+    for (const auto& f : chain) cycle += f + " -> ";
+    throw ConfigError(path, "extends", "extends cycle: " + cycle + canonical);
+  }
+  YAML::Node root = loadRoot(path);
+  YAML::Node base;
+  const YAML::Node& constRoot = root;
+  if (constRoot["extends"]) {
+    const std::string parent = extendsTarget(root, path);
+    chain.push_back(canonical);
+    base = loadMergedTree(parent, chain);
+    chain.pop_back();
+    root.remove("extends");
+  }
+  readScenarioKeys(root, path);  // this file's own keys, so errors name this file
+  return base ? mergeYaml(base, root) : root;
+}
+
+std::string trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+bool isKeyName(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
+}
+
+std::vector<std::string> splitKeyPath(const std::string& path, const std::string& label) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!isKeyName(part))
+      throw ConfigError(label, "", "malformed key path \"" + path +
+                                       "\": expected names of letters, digits and _ joined by dots");
+    parts.push_back(part);
+    if (dot == std::string::npos) return parts;
+    start = dot + 1;
+  }
+}
+
+}  // namespace
+
+YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& child) {
+  if (!base.IsMap() || !child.IsMap()) return YAML::Clone(child);
+  YAML::Node merged(YAML::NodeType::Map);
+  for (const auto& entry : base) {
+    const std::string& key = entry.first.Scalar();
+    const YAML::Node override_value = child[key];
+    merged[key] = override_value ? mergeYaml(entry.second, override_value) : YAML::Clone(entry.second);
+  }
+  for (const auto& entry : child) {
+    const std::string& key = entry.first.Scalar();
+    if (!base[key]) merged[key] = YAML::Clone(entry.second);
+  }
+  return merged;
+}
+
+void applyOverride(YAML::Node& root, const std::string& override_text, const std::string& label) {
+  const std::size_t eq = override_text.find('=');
+  if (eq == std::string::npos)
+    throw ConfigError(label, "", "malformed override: expected key.path=value");
+  const std::string path = trim(override_text.substr(0, eq));
+  const std::vector<std::string> parts = splitKeyPath(path, label);
+  const YAML::Node value = tracker::parseYaml(override_text.substr(eq + 1), label);
+
+  YAML::Node node = root;
+  std::string walked;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    walked = tracker::joinKeyPath(walked, parts[i]);
+    const YAML::Node& constNode = node;  // const lookup: never inserts
+    const YAML::Node current = constNode[parts[i]];
+    if (!current || current.IsNull())
+      node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    else if (!current.IsMap())
+      throw ConfigError(label, walked, "cannot set a key inside " + tracker::describeNode(current) +
+                                           ": expected a mapping here");
+    const YAML::Node next = node[parts[i]];
+    node.reset(next);  // reset() rebinds the handle; operator= would overwrite the value
+  }
+  const YAML::Node& constNode = node;
+  const YAML::Node existing = constNode[parts.back()];
+  node[parts.back()] = existing ? mergeYaml(existing, value) : value;
+}
+
+Expectation parseExpectation(const StrictValue& value, const std::string& metric) {
+  static const char* const kOps[] = {">=", "<=", "==", ">", "<"};  // two-char ones first
+  const auto bad = [&]() {
+    value.fail("expected a comparison like \">= 0.8\" (operators >=, <=, >, <, ==), got " +
+               tracker::describeNode(value.node()));
+  };
+  if (!value.node().IsScalar()) bad();
+  const std::string text = trim(value.node().Scalar());
+  Expectation e;
+  e.metric = metric;
+  for (const char* op : kOps) {
+    if (text.rfind(op, 0) == 0) {
+      e.op = op;
+      break;
+    }
+  }
+  if (e.op.empty()) bad();
+  const std::string number = trim(text.substr(e.op.size()));
+  const char* end = number.data() + number.size();
+  const auto res = std::from_chars(number.data(), end, e.value);
+  if (number.empty() || res.ec != std::errc() || res.ptr != end || !std::isfinite(e.value)) bad();
+  return e;
+}
+
+Scenario scenarioFromYaml(const YAML::Node& root, const std::string& file) {
+  Scenario sc = readScenarioKeys(root, file);
+  checkRules(sc, file);
+  return sc;
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::vector<std::string> chain;
+  YAML::Node tree = loadMergedTree(path, chain);
+  for (const std::string& text : overrides) {
+    const std::string label = path + " (--set " + text + ")";
+    applyOverride(tree, text, label);
+    readScenarioKeys(tree, label);  // the tree was valid before, so any error is this override's
+  }
+  // Rules across keys run once, on the final tree, so override order does not matter.
+  Scenario sc = readScenarioKeys(tree, path);
+  checkRules(sc, overrides.empty() ? path : path + " (with --set overrides)");
+  return sc;
+}
+
+}  // namespace sim

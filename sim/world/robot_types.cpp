@@ -1,0 +1,35 @@
+#include <cmath>
+
+#include "sim/world/scenario.hpp"
+
+namespace sim {
+
+const char* toString(RobotType t) {
+  switch (t) {
+    case RobotType::Infantry: return "infantry";
+    case RobotType::Hero: return "hero";
+    case RobotType::Balance: return "balance";
+    case RobotType::Outpost: return "outpost";
+  }
+  return "?";
+}
+
+int armorCount(RobotType t) {
+  switch (t) {
+    case RobotType::Balance: return 2;
+    case RobotType::Outpost: return 3;
+    default: return 4;
+  }
+}
+
+tracker::ArmorType armorTypeOf(RobotType t) {
+  return (t == RobotType::Hero || t == RobotType::Balance) ? tracker::ArmorType::Large
+                                                           : tracker::ArmorType::Small;
+}
+
+double armorPitchRad(RobotType t) {
+  const double deg15 = 15.0 * M_PI / 180.0;
+  return t == RobotType::Outpost ? -deg15 : deg15;
+}
+
+}  // namespace sim

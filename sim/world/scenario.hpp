@@ -1,0 +1,163 @@
+// A scenario: everything a run needs, as plain data. The member initialisers below are
+// the defaults, in one place; the YAML loader (scenario_loader.hpp) only overrides them.
+// World frame: MuJoCo's, z up; our chassis starts at the origin facing +x.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include "tracker/core/types.hpp"
+
+namespace sim {
+
+enum class RobotType { Infantry, Hero, Balance, Outpost };
+
+// Yaw rate over time of a spinning body.
+struct SpinProfile {
+  enum class Kind { Constant, Sinusoidal, Reversing, Random };
+  Kind kind = Kind::Constant;
+  double rate = 0.0;       // rad/s: constant rate, mean of sinusoidal, magnitude of reversing
+  double amplitude = 0.0;  // rad/s: sinusoidal only
+  double period = 2.0;     // s: sinusoidal period, or time between reversals
+  double min_rate = 0.0;   // rad/s: random only, rate drawn uniformly in [min_rate, max_rate]
+  double max_rate = 0.0;
+  double hold = 0.5;       // s: random only, how long each drawn rate is held (ramped between)
+};
+
+// Planar translation of a body's centre over time (world x, y).
+struct TranslationProfile {
+  enum class Kind { Static, ConstantVelocity, Strafe, Waypoints };
+  Kind kind = Kind::Static;
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s: constant_velocity
+  Eigen::Vector2d axis{0.0, 1.0};                      // strafe direction (normalised on load)
+  double amplitude = 0.0;                              // m: strafe half-range
+  double period = 2.0;                                 // s: strafe period
+  std::vector<Eigen::Vector2d> waypoints;              // m: visited in order after the start
+  double speed = 1.0;                                  // m/s: along waypoints
+  bool loop = false;                                   // waypoints: return to start and repeat
+};
+
+struct EnemySpec {
+  RobotType type = RobotType::Infantry;
+  tracker::Color color = tracker::Color::Red;
+  int number = 3;                  // sticker number 0..8
+  double r1 = 0.25;                // m: radius of armors 0 and 2
+  double r2 = 0.20;                // m: radius of armors 1 and 3
+  double dz = 0.05;                // m: height of armors 1,3 above armors 0,2
+  double armor_height = 0.15;      // m: height of armors 0,2 centres above the floor
+  Eigen::Vector2d position{4.0, 0.0};  // m: start centre in world x, y
+  double yaw = 0.0;                // rad: start yaw
+  SpinProfile spin{SpinProfile::Kind::Constant, 5.0};
+  TranslationProfile translation;
+};
+
+struct ChassisSpec {
+  SpinProfile spin;                // our own chassis spin (default none)
+  TranslationProfile translation;  // our own chassis motion (default static)
+};
+
+// Open-loop gimbal script (tracker "none"): hold, or a sinusoidal sweep.
+struct GimbalSpec {
+  double yaw = 0.0;                 // rad: initial / held yaw
+  double pitch = 0.0;               // rad: initial / held pitch (positive = up)
+  double pitch_min = -0.35;         // rad: joint limits
+  double pitch_max = 0.60;
+  double yaw_torque_limit = 3.0;    // N·m
+  double pitch_torque_limit = 2.0;  // N·m
+  double sweep_yaw_amplitude = 0.0; // rad: open-loop sweep (0: hold)
+  double sweep_period = 2.0;        // s
+  double pivot_height = 0.40;       // m: gimbal pivot above the floor
+};
+
+struct CameraSpec {
+  int width = 1280;
+  int height = 1024;
+  double fovy_deg = 40.0;
+  double fps = 100.0;
+  double exposure_ms = 2.0;
+  double gain = 1.0;
+  int blur_subframes = 1;           // >1: average this many sub-frames across the exposure
+  double read_noise = 2.0;          // DN (8-bit), Gaussian std
+  std::array<double, 5> distortion{0, 0, 0, 0, 0};  // k1, k2, p1, p2, k3
+  double latency_ms = 3.0;          // readout + transfer, exposure middle to delivery
+  double clock_offset_ms = 0.0;     // stamp error: camera stamp minus true mid-exposure (unknown to the tracker)
+  double jitter_ms = 0.0;           // std of delivery jitter
+  double drop_rate = 0.0;           // fraction of frames dropped
+  Eigen::Vector3d offset{0.08, 0.0, 0.05};  // m: camera position on the pitch link (b-frame)
+  Eigen::Vector3d mount_error_rad{0, 0, 0}; // small rotation error (roll, pitch, yaw)
+};
+
+struct ImuSpec {
+  double rate = 1000.0;                  // Hz
+  double gyro_noise_density = 2.44e-4;   // rad/s/sqrt(Hz)
+  double gyro_bias_walk = 1.0e-5;        // rad/s^2/sqrt(Hz)
+  double gyro_turn_on_bias = 0.01745;    // rad/s (1 deg/s), std of the initial bias
+  double accel_noise_density = 1.5e-3;   // m/s^2/sqrt(Hz)
+  double accel_bias_walk = 1.0e-4;       // m/s^3/sqrt(Hz)
+  double accel_turn_on_bias = 0.02;      // m/s^2
+  double latency_ms = 1.0;               // serial delivery latency
+};
+
+struct ShooterSpec {
+  double speed = 23.0;           // m/s mean muzzle speed
+  double speed_std = 0.3;        // m/s
+  double dispersion_mrad = 2.0;  // angular std
+  double max_rate = 10.0;        // shots/s
+  double trigger_delay_ms = 10.0;
+  double drag_k = 0.019;         // 1/m quadratic drag
+};
+
+// Timing of the PC side of the loop, modelled so that runs stay deterministic (the real
+// compute time is measured and reported, never used).
+struct LinkSpec {
+  double compute_latency_ms = 2.0;  // frame delivery to aim command sent
+  double compute_jitter_ms = 0.0;   // std of a seeded Gaussian added to it (clamped >= 0)
+  double command_latency_ms = 1.0;  // serial PC -> MCU
+  double serial_jitter_ms = 0.1;    // sigma of a seeded half-normal delay added to each clock-sync message
+};
+
+// The PC's monotonic clock against the MCU's (= simulated time, which stamps the IMU):
+// host = mcu * (1 + drift) + offset. The tracker must find this from the serial link.
+struct HostClockSpec {
+  double offset_ms = 2500.0;  // host minus MCU at MCU time 0
+  double drift_ppm = 20.0;    // host clock rate error
+};
+
+// One `expect:` entry, e.g. hit_rate: ">= 0.8".
+struct Expectation {
+  std::string metric;
+  std::string op;  // one of >=, <=, >, <, ==
+  double value = 0.0;
+};
+
+struct Scenario {
+  std::string name = "unnamed";
+  std::string file;          // where it was loaded from (for messages)
+  uint64_t seed = 1;
+  double duration = 3.0;     // s of simulated time
+  double physics_rate = 1000.0;  // Hz
+  EnemySpec enemy;
+  ChassisSpec chassis;
+  GimbalSpec gimbal;
+  CameraSpec camera;
+  ImuSpec imu;
+  ShooterSpec shooter;
+  LinkSpec link;
+  HostClockSpec host_clock;
+  YAML::Node tracker;        // overrides of tracker config keys, validated by the tracker's loader
+  std::vector<Expectation> expect;
+};
+
+const char* toString(RobotType t);
+
+// Number of armors and their nominal pitch for a robot type.
+int armorCount(RobotType t);
+tracker::ArmorType armorTypeOf(RobotType t);
+double armorPitchRad(RobotType t);  // +15 deg (top leaning back), outpost -15 deg
+
+}  // namespace sim

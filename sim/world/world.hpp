@@ -1,0 +1,100 @@
+// The simulated arena: MuJoCo model and data built from a Scenario. Steps physics at the
+// scenario's rate, drives the enemy (mocap) and our chassis along their scripts, and answers
+// world-frame queries (armor plates, camera, IMU, muzzle). After construction and after
+// every step() all derived quantities (positions, sensors) are consistent with time().
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <mujoco/mujoco.h>
+
+#include "sim/world/motion.hpp"
+#include "sim/world/scenario.hpp"
+#include "tracker/core/types.hpp"
+
+namespace sim {
+
+// A rigid pose in the world frame: p_world = R * p_local + position.
+struct Pose {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+};
+
+// One enemy armor plate in the world frame (plate frame: see robot_mjcf.hpp).
+struct ArmorPlateState {
+  int id = 0;
+  tracker::ArmorType type = tracker::ArmorType::Small;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // on the light bars' front faces
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX(); // outward
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();   // plate frame -> world
+  std::array<Eigen::Vector3d, 4> keypoints;          // bar ends, tracker keypoint order
+  int body_id = -1;   // MuJoCo body holding the plate, its bars and sticker
+  int plate_geom_id = -1;
+};
+
+// Seeds of the world's own random streams, derived from the scenario seed (splitmix64).
+uint64_t deriveSeed(uint64_t scenario_seed, uint64_t stream);
+constexpr uint64_t kEnemyMotionStream = 0x656e656d79ull;    // "enemy"
+constexpr uint64_t kChassisMotionStream = 0x6368617373ull;  // "chass"
+
+class World {
+ public:
+  explicit World(const Scenario& scenario);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // One physics step of 1/physics_rate seconds.
+  void step();
+  double time() const { return data_->time; }
+  double timestep() const { return model_->opt.timestep; }
+
+  // Gimbal joints (rad, rad/s; pitch positive = up, yaw about world z relative to the chassis).
+  double gimbalYaw() const;
+  double gimbalPitch() const;
+  double gimbalYawRate() const;
+  double gimbalPitchRate() const;
+  // Motor torques for the coming steps, clamped to the GimbalSpec torque limits.
+  void setGimbalTorque(double yaw, double pitch);
+  double yawTorque() const;
+  double pitchTorque() const;
+  // Places the gimbal at the given angles (rates zero) and recomputes; for set-ups and tests.
+  void setGimbalAngles(double yaw, double pitch);
+
+  std::vector<ArmorPlateState> armorPlates() const;
+  // Camera pose in OpenCV convention (x right, y down, z forward): R = C_c^world.
+  Pose cameraPose() const;
+  Pose imuPose() const;     // b-frame axes (x barrel, y left, z up)
+  Pose muzzlePose() const;  // x along the barrel
+  // Scripted states at the current time.
+  PlanarState enemyState() const { return enemy_motion_.at(time()); }
+  PlanarState chassisState() const { return chassis_motion_.at(time()); }
+  const ScriptedMotion& enemyMotion() const { return enemy_motion_; }
+  const ScriptedMotion& chassisMotion() const { return chassis_motion_; }
+
+  const Scenario& scenario() const { return scenario_; }
+  const mjModel* model() const { return model_; }
+  const mjData* data() const { return data_; }
+  mjData* mutableData() { return data_; }  // for the renderer (mjv_updateScene takes non-const)
+  int cameraId() const { return camera_id_; }
+
+ private:
+  struct Ids;
+  void lookUpIds();
+  void applyScripts(double t);
+  Pose sitePose(int site_id) const;
+
+  Scenario scenario_;
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  ScriptedMotion enemy_motion_;
+  ScriptedMotion chassis_motion_;
+  std::unique_ptr<Ids> ids_;
+  int camera_id_ = -1;
+};
+
+}  // namespace sim

@@ -1,0 +1,93 @@
+// The production tracker's one entry point: IMU samples in, camera frames in, aim commands
+// out. Single-threaded and deterministic: its outputs depend only on its inputs and their
+// stamps (the per-stage timings in the diagnostics are measured, reported, never used).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "tracker/control/aim_controller.hpp"
+#include "tracker/perception/armor_detector.hpp"
+#include "tracker/estimation/attitude_ekf.hpp"
+#include "tracker/estimation/camera_extrinsics.hpp"
+#include "tracker/perception/pnp_solver.hpp"
+#include "tracker/estimation/pose_history.hpp"
+#include "tracker/estimation/target_model.hpp"
+#include "tracker/control/track_state_machine.hpp"
+#include "tracker/pipeline/tracker_config.hpp"
+
+namespace tracker {
+
+// An enemy-colored armor of this frame that PnP solved.
+struct SolvedArmor {
+  ArmorDetection detection;
+  ArmorPose pose;               // camera frame
+  ArmorMeasurement measurement; // n-frame, what the estimator was given
+};
+
+struct StageTimesMs {
+  double detect = 0, pnp = 0, filter = 0, aim = 0, total = 0;
+};
+
+// Everything the tracker saw and decided for one frame (for metrics, logs, video overlays).
+struct FrameDiagnostics {
+  int64_t t_capture_ns = 0;       // as given (camera clock)
+  int64_t t_imu_ns = 0;           // the same instant on the IMU clock
+  bool attitude_valid = false;
+  Eigen::Quaterniond q_nb = Eigen::Quaterniond::Identity();  // at the frame
+  std::vector<ArmorDetection> detections;  // every armor found, both colors
+  std::vector<SolvedArmor> targets;
+  std::vector<PredictedArmor> predicted;   // the estimator's armors at the frame time
+  bool estimator_initialized = false;
+  bool estimator_reset = false;
+  TrackState state = TrackState::Lost;
+  std::optional<AimResult> aim;
+  StageTimesMs timing_ms;
+};
+
+class Tracker {
+ public:
+  explicit Tracker(const TrackerConfig& config);
+
+  void onImu(const ImuSample& sample);
+  // Processes one frame captured (mid-exposure) at t_capture_ns on the camera clock.
+  // Returns no command when the attitude at that instant is unknown (no IMU data yet).
+  std::optional<AimCommand> onFrame(const cv::Mat& bgr, int64_t t_capture_ns);
+
+  void setEnemyColor(Color color) { config_.enemy_color = color; }
+  const FrameDiagnostics& diagnostics() const { return diagnostics_; }
+  const TrackerConfig& config() const { return config_; }
+  const AttitudeEkf& attitude() const { return attitude_; }
+  const TargetEstimator& estimator() const { return *estimator_; }
+
+ private:
+  std::vector<SolvedArmor> solveTargets(const std::vector<ArmorDetection>& detections, double t,
+                                        const Eigen::Quaterniond& q_nb) const;
+
+  TrackerConfig config_;
+  ArmorDetector detector_;
+  PnpSolver pnp_;
+  CameraExtrinsics extrinsics_;
+  AttitudeEkf attitude_;
+  PoseHistory history_;
+  std::unique_ptr<TargetEstimator> estimator_;
+  TrackStateMachine state_machine_;
+  AimController aim_;
+  FrameDiagnostics diagnostics_;
+};
+
+// Gimbal (barrel = b-frame x) yaw and pitch in the n-frame for an attitude.
+void barrelAngles(const Eigen::Quaterniond& q_nb, double& yaw, double& pitch);
+
+// The command for an aim decision made at t (IMU clock) for the moment t + lead, with the
+// gimbal attitude q_nb at t; without a valid decision it asks the firmware to hold. Fires
+// only while tracking.
+AimCommand makeAimCommand(const AimResult* aim, double t, double lead, const Eigen::Quaterniond& q_nb,
+                          TrackState state);
+
+std::unique_ptr<TargetEstimator> makeEstimator(const TrackerConfig& config);
+
+}  // namespace tracker

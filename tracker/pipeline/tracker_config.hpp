@@ -1,0 +1,59 @@
+// The tracker's whole configuration: one plain struct per stage, loaded strictly from YAML
+// (tracker/config/default.yaml documents every key). Defaults live in the stages' Params
+// structs; YAML only overrides them, so a partial file (or a scenario's `tracker:` section)
+// applied on top of a loaded config changes just the keys it names.
+#pragma once
+
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "tracker/control/aim_controller.hpp"
+#include "tracker/estimation/armor_cv_filter.hpp"
+#include "tracker/perception/armor_detector.hpp"
+#include "tracker/estimation/attitude_ekf.hpp"
+#include "tracker/control/ballistics.hpp"
+#include "tracker/estimation/camera_extrinsics.hpp"
+#include "tracker/estimation/measurement_noise.hpp"
+#include "tracker/perception/pnp_solver.hpp"
+#include "tracker/estimation/pose_history.hpp"
+#include "tracker/estimation/spinning_robot_filter.hpp"
+#include "tracker/control/track_state_machine.hpp"
+#include "tracker/core/types.hpp"
+
+namespace tracker {
+
+enum class EstimatorKind { ArmorCv, SpinningRobot };
+const char* toString(EstimatorKind k);
+
+struct TrackerConfig {
+  Color enemy_color = Color::Red;
+  CameraCalibration camera;
+  CameraExtrinsicsParams extrinsics;
+  DetectorParams detector;
+  PnpMethod pnp_method = PnpMethod::Ippe;
+  AttitudeEkfParams attitude;
+  PoseHistoryParams pose_history;
+  MeasurementNoiseParams measurement_noise;
+  EstimatorKind estimator = EstimatorKind::SpinningRobot;
+  ArmorCvFilterParams armor_cv;
+  SpinningRobotFilterParams spinning_robot;
+  BallisticsParams ballistics;
+  AimParams aim;
+  TrackStateMachineParams state_machine;
+};
+
+// Reads `node` (a mapping, possibly partial) onto `config`; throws ConfigError naming
+// `file`, the key path (under `key_prefix`, e.g. "tracker" inside a scenario) and the
+// expectation on unknown keys or bad values.
+void applyTrackerConfig(const YAML::Node& node, const std::string& file, TrackerConfig& config,
+                        const std::string& key_prefix = "");
+
+// Loads a whole config file over the built-in defaults.
+TrackerConfig loadTrackerConfig(const std::string& path);
+
+// The repository's tracker/config/default.yaml when it exists (build trees, tools, tests),
+// else the installed copy (share/armor_tracker/default.yaml under the install prefix).
+std::string defaultTrackerConfigPath();
+
+}  // namespace tracker
