@@ -13,7 +13,9 @@ endfunction()
 
 aimloop_sim_stage(world SOURCES robot_mjcf.cpp robot_types.cpp world.cpp motion.cpp
   DEPS tracker_core mujoco::mujoco)
-target_compile_definitions(aimloop_world PUBLIC AIMLOOP_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
+# Only the files that read it: other objects stay identical across checkouts (ccache).
+set_source_files_properties(world/robot_mjcf.cpp sweep/report.cpp PROPERTIES COMPILE_DEFINITIONS
+  "AIMLOOP_MODELS_DIR=\"${CMAKE_SOURCE_DIR}/models\"")
 aimloop_sim_stage(sensors
   SOURCES camera_model.cpp imu_model.cpp frame_schedule.cpp ground_truth.cpp
   DEPS aimloop_world)

@@ -31,9 +31,9 @@ aimloop_tracker_stage(control SOURCES ballistics.cpp aim_controller.cpp track_st
   DEPS tracker_estimation)
 aimloop_tracker_stage(pipeline SOURCES tracker_config.cpp tracker.cpp tracker_feeder.cpp
   DEPS tracker_perception tracker_estimation tracker_control)
-target_compile_definitions(tracker_pipeline PUBLIC
-  TRACKER_DEFAULT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml"
-  TRACKER_INSTALLED_CONFIG="${CMAKE_INSTALL_FULL_DATADIR}/armor_tracker/default.yaml")
+# Only the file that reads them: other objects stay identical across checkouts (ccache).
+set_source_files_properties(pipeline/tracker_config.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TRACKER_DEFAULT_CONFIG=\"${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml\";TRACKER_INSTALLED_CONFIG=\"${CMAKE_INSTALL_FULL_DATADIR}/armor_tracker/default.yaml\"")
 aimloop_tracker_stage(drivers
   SOURCES camera_registry.cpp v4l2_camera.cpp file_camera.cpp serial_port.cpp serial_log.cpp
           mcu_link.cpp clock_mapper.cpp message_conversions.cpp
