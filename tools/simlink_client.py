@@ -174,7 +174,7 @@ class BlobAimer:
 
     BAR_LENGTH_M = 0.055  # light bar of a small armor: a rough range from its pixel height
     THRESHOLD = 150       # DN in the enemy colour's channel
-    FIRE_WITHIN_RAD = 0.015
+    FIRE_WITHIN_RAD = 0.04  # ~14 cm at 3.5 m: on the robot, if not always on a plate
 
     def __init__(self, cfg):
         self.K = np.array([[cfg["camera.fx"], 0, cfg["camera.cx"]],
@@ -184,21 +184,28 @@ class BlobAimer:
         self.cam_b = np.array(cfg.get("extrinsics.translation", [0.0, 0.0, 0.0]), dtype=np.float64)
         self.speed = float(cfg.get("ballistics.muzzle_speed", 23.0))
         self.enemy_red = cfg.get("enemy_color", "red") == "red"
+        # Wide enough to bridge a small plate's bars (0.135 m apart) from about 2.5 m on.
+        self.join_px = int(self.K[0, 0] * 0.135 / 2.5) | 1
 
     def aim(self, bgr):
-        """(yaw_delta, pitch_delta) in rad from the barrel to the blob, or None."""
-        channel = bgr[:, :, 2 if self.enemy_red else 0]
+        """(yaw, pitch, (u, v, range)): rad from the barrel to the blob, px, m; or None."""
+        channel = np.ascontiguousarray(bgr[:, :, 2 if self.enemy_red else 0])
         _, mask = cv2.threshold(channel, self.THRESHOLD, 255, cv2.THRESH_BINARY)
-        if not mask.any():
+        x0, y0, w, h = cv2.boundingRect(mask)  # of the bright pixels: the rest is dark
+        if w == 0:
             return None
-        merged = cv2.dilate(mask, np.ones((9, 41), np.uint8))  # joins a plate's two bars
-        count, labels = cv2.connectedComponents(merged)
-        weight = np.where(mask > 0, channel, 0).astype(np.float64)
-        sums = np.bincount(labels.ravel(), weights=weight.ravel(), minlength=count)
-        sums[0] = 0
-        ys, xs = np.nonzero((labels == int(np.argmax(sums))) & (mask > 0))
-        w = weight[ys, xs]
-        u, v = float(np.dot(xs, w) / w.sum()), float(np.dot(ys, w) / w.sum())
+        kw = self.join_px
+        x0, y0 = max(x0 - kw, 0), max(y0 - 8, 0)  # room for the dilation below
+        roi = (slice(y0, y0 + h + 16), slice(x0, x0 + w + 2 * kw))
+        mask, channel = mask[roi], channel[roi]
+        merged = cv2.dilate(mask, np.ones((9, kw), np.uint8))  # joins a plate's two bars
+        _, labels = cv2.connectedComponents(merged)
+        ys, xs = np.nonzero(mask)
+        lit = channel[ys, xs].astype(np.float64)
+        blob = labels[ys, xs]
+        chosen = blob == np.argmax(np.bincount(blob, weights=lit))  # the most light
+        ys, xs, w = ys[chosen], xs[chosen], lit[chosen]
+        u, v = x0 + float(np.dot(xs, w) / w.sum()), y0 + float(np.dot(ys, w) / w.sum())
         bar_px = max(float(ys.max() - ys.min() + 1), 1.0)
         xn, yn = cv2.undistortPoints(np.array([[[u, v]]], np.float64), self.K, self.dist)[0, 0]
         ray_b = np.array([1.0, -xn, -yn])  # optical (right, down, forward) -> b (forward, left, up)
@@ -226,6 +233,7 @@ class Client:
         self.last_sync = None
         self.on_target = 0
         self.stats = collections.Counter()
+        self.debug = args.log_level in ("trace", "debug")
 
     def pull_serial(self):
         data = os.read(self.serial, 65536)
@@ -287,18 +295,22 @@ class Client:
         found = self.aimer.aim(bgr)
         yaw = pitch = 0.0  # relative command: est = 0, target = the offset to the blob
         if found:
-            yaw, pitch, _ = found
+            yaw, pitch, (u, v, rng) = found
             centred = max(abs(yaw), abs(pitch)) < self.aimer.FIRE_WITHIN_RAD
             self.on_target = self.on_target + 1 if centred else 0
         else:
             self.on_target = 0
-        fire = self.on_target >= 3
+        fire = self.on_target >= 2
         t_ref = self.clock.to_mcu(stamp_ns)  # the angles hold at capture, on the MCU clock
         state = 2 if found else 0  # tracking / lost
         self.write_message(AIM, struct.pack("<q6fBB", t_ref, yaw, pitch, 0.0, 0.0, 0.0, 0.0, int(fire), state))
         termios.tcdrain(self.serial)
         self.sock.sendall(ACK.pack(ACK_MAGIC, seq, self.written, 0))  # no diagnostics payload
         self.stats.update(frames=1, blobs=int(bool(found)), fire=int(fire))
+        if self.debug:
+            blob = f"blob ({u:.1f}, {v:.1f}) px at {rng:.2f} m" if found else "no blob"
+            print(f"frame {seq}: {blob}, yaw {yaw:+.4f} pitch {pitch:+.4f} rad, fire {int(fire)}, "
+                  f"t_ref {t_ref}", file=sys.stderr)
 
     def run(self):
         while True:

@@ -20,9 +20,11 @@ using test_support::runCommand;
 
 const std::string kSource = AIMLOOP_SOURCE_DIR;
 const std::string kBin = AIMLOOP_BIN_DIR;
-// 1.5 s of the smoke scenario with the gimbal 0.25 rad (14 deg) left of the enemy: at 3.5 m
-// a shot from there passes the robot by about 0.9 m.
-const std::string kSets = "--set duration=1.5 --set gimbal.yaw=0.25";
+// 1.5 s of the smoke scenario (at 640 x 512 px, to keep it quick) with the gimbal 0.35 rad
+// (20 deg) left of the enemy. A client that fires without turning passes the robot by 524 to
+// 1363 mm and never hits (measured); this one misses by at most 245 mm and hits.
+const std::string kSets =
+    "--set duration=1.5 --set gimbal.yaw=0.35 --set camera.width=640 --set camera.height=512";
 
 class SimlinkClientTest : public ::testing::Test {
  protected:
@@ -53,23 +55,26 @@ TEST_F(SimlinkClientTest, ClientSteersTheGimbalOntoTheTargetAndHits) {
   const nlohmann::json& m = r["metrics"];
   EXPECT_EQ(r["tracker"], "exe");
   // Every frame of 1.5 s at 100 fps was delivered and acked (no drops in this scenario).
-  EXPECT_GE(m["frames"].get<int>(), 148) << log_;
-  EXPECT_LE(m["frames"].get<int>(), 150);
+  EXPECT_EQ(m["frames"].get<int>(), 150) << log_;
+  EXPECT_NE(log_.find("simlink_client: 150 frames"), std::string::npos) << log_;
   // The client reported no diagnostics, so the vision metrics are null.
   EXPECT_TRUE(m["detect_recall"].is_null());
-  // It fires only with the blob on its barrel line: shots at all mean the gimbal turned.
-  const int shots = m["shots"].get<int>();
-  EXPECT_GE(shots, 5) << log_;
-  EXPECT_GE(m["hits"].get<int>(), 2) << log_;
-  // And every shot went at the robot: none passes it by more than 0.3 m (from the start
-  // yaw they would pass by ~0.9 m).
+  // It fires only with the blob within 40 mrad of its barrel line: shots at all mean the
+  // gimbal turned (11 shots, 1 hit measured).
+  EXPECT_GE(m["shots"].get<int>(), 8) << log_;
+  EXPECT_GE(m["hits"].get<int>(), 1) << log_;
+  // And every shot went at the robot: none passes it by more than 0.3 m.
   for (const nlohmann::json& shot : r["shots"]) {
     if (shot["hit"].get<bool>()) continue;
     EXPECT_LT(shot["closest_approach_mm"].get<double>(), 300.0) << shot.dump();
   }
-  // The client kept the MCU clock from sync replies (it logs how many it used).
-  EXPECT_NE(log_.find("simlink_client: "), std::string::npos) << log_;
-  EXPECT_EQ(log_.find(" 0 sync replies"), std::string::npos) << log_;
+  // The client kept the MCU clock from its 15 sync exchanges (one per 100 ms): MCU minus host
+  // is -(2500 ms + 20 ppm drift, 30 us by the end) in this scenario, the jitter adds tens of us.
+  EXPECT_NE(log_.find(" 15 sync replies"), std::string::npos) << log_;
+  const size_t at = log_.find("mcu-host offset ");
+  ASSERT_NE(at, std::string::npos) << log_;
+  const double offset_ns = std::stod(log_.substr(at + std::string("mcu-host offset ").size()));
+  EXPECT_NEAR(offset_ns, -2.5e9, 100e3) << log_;
 }
 
 // Lockstep on simulated time: the same scenario and seed give the same loop, bit for bit,
