@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""A reference tracker for aimloop's simulator link: `aimloop run S --tracker exe:tools/simlink_client.py`.
+"""A reference tracker for aimloop's simulator link (`--tracker exe:tools/simlink_client.py`).
 
 It speaks both halves of the link as docs/simlink.md describes them: the frame stream on the
 Unix socket (header, serial-arrival records, BGR pixels; one ack per frame) and the MCU wire
@@ -303,7 +303,9 @@ class Client:
         fire = self.on_target >= 2
         t_ref = self.clock.to_mcu(stamp_ns)  # the angles hold at capture, on the MCU clock
         state = 2 if found else 0  # tracking / lost
-        self.write_message(AIM, struct.pack("<q6fBB", t_ref, yaw, pitch, 0.0, 0.0, 0.0, 0.0, int(fire), state))
+        # t_ref, yaw/pitch target, yaw/pitch est, yaw/pitch rate feed-forward, fire, state
+        aim = struct.pack("<q6fBB", t_ref, yaw, pitch, 0.0, 0.0, 0.0, 0.0, int(fire), state)
+        self.write_message(AIM, aim)
         termios.tcdrain(self.serial)
         self.sock.sendall(ACK.pack(ACK_MAGIC, seq, self.written, 0))  # no diagnostics payload
         self.stats.update(frames=1, blobs=int(bool(found)), fire=int(fire))
@@ -321,10 +323,10 @@ class Client:
             if magic != FRAME_MAGIC or version != VERSION or res0 or res1:
                 raise RuntimeError(f"bad frame header {bytes(raw).hex()}")
             records = self.recv_exact(ARRIVAL.size * n_arr) if n_arr else b""
-            arrivals = [(end, t) for end, _, t in ARRIVAL.iter_unpack(records)]
-            pixels = self.recv_exact(w * h * 3)
-            if pixels is None or records is None:
+            pixels = self.recv_exact(w * h * 3) if records is not None else None
+            if pixels is None:
                 raise RuntimeError("stream ended inside a frame")
+            arrivals = [(end, t) for end, _, t in ARRIVAL.iter_unpack(records)]
             bgr = np.frombuffer(pixels, np.uint8).reshape(h, w, 3)
             if (w, h) != self.aimer.size:
                 raise RuntimeError(f"frame {w}x{h}, config says {self.aimer.size}")
