@@ -36,7 +36,7 @@ aimloop_sim_stage(run
   DEPS aimloop_links aimloop_render nlohmann_json::nlohmann_json)
 target_link_libraries(aimloop_links PUBLIC aimloop_run)
 aimloop_sim_stage(sweep
-  SOURCES command.cpp merge.cpp progress.cpp report.cpp runner.cpp spec.cpp
+  SOURCES command.cpp merge.cpp progress.cpp report.cpp result_check.cpp runner.cpp spec.cpp
   DEPS aimloop_run)
 
 # Every stage, for tests and benchmarks.

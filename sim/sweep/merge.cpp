@@ -8,6 +8,7 @@
 #include "sim/run/result_file.hpp"
 #include "sim/run/runner.hpp"
 #include "sim/sweep/report.hpp"
+#include "sim/sweep/result_check.hpp"
 #include "sim/sweep/runner.hpp"
 #include "tracker/core/strict_yaml.hpp"
 
@@ -106,8 +107,13 @@ std::vector<SweepRow> collectSweepRows(const SweepPlan& plan, const std::vector<
   for (const SweepJob& job : plan.jobs) {
     std::optional<nlohmann::json> found;
     for (const std::string& dir : dirs) {
-      std::optional<nlohmann::json> result = finishedResult(dir, job);
-      if (!result) continue;
+      // A result that is there but does not validate is not left out quietly: it is an error.
+      const std::string path = jobResultPath(dir, job);
+      ResultFileCheck check = checkResultFile(path, plan, job);
+      if (check.state == ResultFileCheck::State::kMissing) continue;
+      if (check.state == ResultFileCheck::State::kInvalid)
+        throw ConfigError(path, "", check.problem + " (resume the sweep to redo this run)");
+      std::optional<nlohmann::json> result = std::move(check.result);
       if (!found)
         found = std::move(result);
       else if ((*result)["metrics"] != (*found)["metrics"] && (report.conflicts.empty() || report.conflicts.back() != job.id))

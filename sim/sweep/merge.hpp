@@ -29,7 +29,8 @@ struct SweepMergeReport {
 // Reads DIR/sweep.json of every folder (they must all be the same sweep) into `plan`.
 SweepPlan readSweepPlan(const std::vector<std::string>& dirs);
 
-// The finished runs of `plan` found in `dirs` (first folder wins), in job order.
+// The finished runs of `plan` found in `dirs` (first folder wins), in job order. A result.json
+// that does not validate (sim/sweep/result_check.hpp) throws ConfigError naming it.
 std::vector<SweepRow> collectSweepRows(const SweepPlan& plan, const std::vector<std::string>& dirs,
                                        SweepMergeReport& report);
 

@@ -16,6 +16,7 @@
 
 #include "sim/run/result_file.hpp"
 #include "sim/sweep/progress.hpp"
+#include "sim/sweep/result_check.hpp"
 #include "tracker/core/strict_yaml.hpp"
 
 namespace fs = std::filesystem;
@@ -97,15 +98,6 @@ std::string jobResultPath(const std::string& dir, const SweepJob& job) {
   return (fs::path(jobDir(dir, job)) / "result.json").string();
 }
 
-std::optional<nlohmann::json> finishedResult(const std::string& dir, const SweepJob& job) {
-  std::optional<nlohmann::json> result = readJsonFile(jobResultPath(dir, job));
-  if (!result || !result->is_object() || !result->contains("metrics") || !(*result)["metrics"].is_object())
-    return std::nullopt;
-  const auto seed = result->find("seed");
-  if (seed == result->end() || !seed->is_number_unsigned() || seed->get<uint64_t>() != job.seed) return std::nullopt;
-  return result;
-}
-
 void claimSweepDir(const SweepPlan& plan, const std::string& dir) {
   fs::create_directories(fs::path(dir) / "points");
   const std::string path = sweepPlanPath(dir);
@@ -130,13 +122,25 @@ SweepRunReport runSweep(const SweepPlan& plan, const SweepRunOptions& options) {
   for (const SweepJob& job : plan.jobs) {
     if (!inShard(plan, job, options.shard)) continue;
     ++report.in_shard;
-    if (const auto result = finishedResult(options.out_dir, job)) {
+    const std::string path = jobResultPath(options.out_dir, job);
+    const ResultFileCheck check = checkResultFile(path, plan, job);
+    if (check.state == ResultFileCheck::State::kValid) {
       ++report.already_done;
-      shots += metricOrZero(*result, "shots");
-      hits += metricOrZero(*result, "hits");
-    } else {
-      pending.push_back(&job);
+      shots += metricOrZero(check.result, "shots");
+      hits += metricOrZero(check.result, "hits");
+      continue;
     }
+    if (check.state == ResultFileCheck::State::kInvalid) {
+      // Never trusted, never half kept: the run starts again from an empty folder.
+      std::fprintf(stderr, "sweep: redoing %s: %s: %s\n", job.id.c_str(), path.c_str(), check.problem.c_str());
+      std::error_code ec;
+      fs::remove_all(jobDir(options.out_dir, job), ec);
+      if (ec)
+        throw tracker::ConfigError(jobDir(options.out_dir, job), "",
+                                   "cannot clear it to redo run " + job.id + ": " + ec.message());
+      ++report.redone;
+    }
+    pending.push_back(&job);
   }
 
   SweepProgress progress(report.in_shard, report.already_done, options.progress_terminal);
@@ -172,19 +176,23 @@ SweepRunReport runSweep(const SweepPlan& plan, const SweepRunOptions& options) {
     running.erase(it);
     // Exit 0 or 1: the run finished (its expectations held or not); anything else failed.
     const bool exited_ran = WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 1);
-    const std::optional<nlohmann::json> result = exited_ran ? finishedResult(options.out_dir, job) : std::nullopt;
-    if (result) {
+    const std::string path = jobResultPath(options.out_dir, job);
+    const ResultFileCheck check = exited_ran ? checkResultFile(path, plan, job) : ResultFileCheck{};
+    const bool ok = check.state == ResultFileCheck::State::kValid;
+    if (ok) {
       ++report.ran;
     } else {
       report.failed.push_back(job.id);
       const std::string log = (fs::path(jobDir(options.out_dir, job)) / "run.log").string();
       if (options.progress_terminal && !options.quiet) std::fputc('\n', stderr);
+      const std::string why =
+          check.state == ResultFileCheck::State::kInvalid ? path + ": " + check.problem : lastLine(log);
       std::fprintf(stderr, "sweep: run %s failed (%s): %s (log: %s)\n", job.id.c_str(), describeStatus(status).c_str(),
-                   lastLine(log).c_str(), log.c_str());
+                   why.c_str(), log.c_str());
     }
     if (!options.quiet)
-      progress.runEnded(job.id, result.has_value(), result ? metricOrZero(*result, "shots") : 0.0,
-                        result ? metricOrZero(*result, "hits") : 0.0);
+      progress.runEnded(job.id, ok, ok ? metricOrZero(check.result, "shots") : 0.0,
+                        ok ? metricOrZero(check.result, "hits") : 0.0);
   }
   if (!options.quiet) progress.finish();
   return report;

@@ -1,8 +1,9 @@
 // Running a sweep: every job of this shard that has no finished result yet runs as a child
 // process (`aimloop run ... --out DIR/points/<id>`), up to `jobs` at a time. A job is done
-// when DIR/points/<id>/result.json exists and parses; the child writes it atomically, so a
-// sweep killed at any moment (even SIGKILL) and started again with the same arguments runs
-// only what is missing.
+// when DIR/points/<id>/result.json validates (sim/sweep/result_check.hpp); the child writes
+// it atomically, so a sweep killed at any moment (even SIGKILL) and started again with the
+// same arguments runs only what is missing. A result that does not validate is reported and
+// its run redone in a cleared folder.
 #pragma once
 
 #include <optional>
@@ -29,6 +30,7 @@ struct SweepRunOptions {
 struct SweepRunReport {
   int in_shard = 0;      // jobs of this shard
   int already_done = 0;  // found finished on disk
+  int redone = 0;        // found with a result that does not validate, so run again
   int ran = 0;           // run now and finished
   std::vector<std::string> failed;  // ids of runs that failed (their run.log says why)
 };
@@ -36,9 +38,6 @@ struct SweepRunReport {
 std::string sweepPlanPath(const std::string& dir);       // DIR/sweep.json
 std::string jobDir(const std::string& dir, const SweepJob& job);
 std::string jobResultPath(const std::string& dir, const SweepJob& job);
-
-// The job's result.json when it is finished (exists, parses, has metrics and the job's seed).
-std::optional<nlohmann::json> finishedResult(const std::string& dir, const SweepJob& job);
 
 // Writes DIR/sweep.json, or checks that the one there is the same sweep (ConfigError if not).
 void claimSweepDir(const SweepPlan& plan, const std::string& dir);

@@ -190,6 +190,8 @@ std::vector<std::vector<std::string>> expandPoints(const SweepDefinition& d, uin
   return points;
 }
 
+}  // namespace
+
 std::vector<std::string> jobOverrides(const SweepPlan& plan, const SweepJob& job) {
   std::vector<std::string> sets = plan.definition.sets;
   for (std::size_t k = 0; k < plan.keys.size(); ++k) sets.push_back(plan.keys[k] + "=" + job.values[k]);
@@ -198,6 +200,8 @@ std::vector<std::string> jobOverrides(const SweepPlan& plan, const SweepJob& job
   sets.push_back("seed=" + std::to_string(job.seed));
   return sets;
 }
+
+namespace {
 
 // Loads what each distinct (point, variant) would run, so bad values fail before any run.
 void validateJobs(const SweepPlan& plan) {

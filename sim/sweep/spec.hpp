@@ -94,6 +94,10 @@ SweepPlan planSweep(const SweepDefinition& definition);
 
 bool inShard(const SweepPlan& plan, const SweepJob& job, const SweepShard& shard);
 
+// The `--set` overrides of `job`, in the order they apply: the sweep's sets, the swept
+// values, the variant's sets, then the seed.
+std::vector<std::string> jobOverrides(const SweepPlan& plan, const SweepJob& job);
+
 // The `aimloop run` arguments (after the program name) that run `job` into `out_dir`.
 std::vector<std::string> runArgumentsFor(const SweepPlan& plan, const SweepJob& job, const std::string& out_dir);
 
