@@ -36,7 +36,8 @@ struct MergeCommandArgs {
 // Exit status: 0 every run of this shard finished, 3 some failed (resume to retry them).
 int sweepCommand(const SweepCommandArgs& args, const std::string& aimloop_exe);
 
-// Exit status: 0 (missing runs are reported, not an error).
+// Exit status: 0 (missing runs are reported, not an error); a result.json that does not
+// validate throws ConfigError naming it (status 2).
 int mergeCommand(const MergeCommandArgs& args);
 
 }  // namespace sim
