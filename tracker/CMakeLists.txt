@@ -36,11 +36,12 @@ set_source_files_properties(pipeline/tracker_config.cpp PROPERTIES COMPILE_DEFIN
   "TRACKER_DEFAULT_CONFIG=\"${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml\";TRACKER_INSTALLED_CONFIG=\"${CMAKE_INSTALL_FULL_DATADIR}/armor_tracker/default.yaml\"")
 aimloop_tracker_stage(drivers
   SOURCES camera_registry.cpp v4l2_camera.cpp file_camera.cpp serial_port.cpp serial_log.cpp
-          mcu_link.cpp clock_mapper.cpp message_conversions.cpp
+          mcu_link.cpp clock_mapper.cpp message_conversions.cpp source_registry.cpp
+          live_source.cpp replay_source.cpp
   DEPS tracker_protocol tracker_pipeline spdlog::spdlog)
 aimloop_tracker_stage(app SOURCES frame_processor.cpp tracker_loop.cpp
   DEPS tracker_drivers)
-aimloop_tracker_stage(simlink SOURCES sim_camera.cpp diagnostics_wire.cpp
+aimloop_tracker_stage(simlink SOURCES sim_source.cpp diagnostics_wire.cpp
   DEPS tracker_drivers)
 
 # Everything the binary links, for tests and the simulator's in-process link.
@@ -48,7 +49,7 @@ add_library(tracker INTERFACE)
 target_link_libraries(tracker INTERFACE tracker_app tracker_simlink)
 
 add_executable(armor_tracker app/armor_tracker.cpp)
-# The simulator's source registers itself by URI scheme: keep its objects in the binary.
+# The simulator's event source registers itself by URI scheme: keep its objects in the binary.
 target_link_libraries(armor_tracker PRIVATE tracker_app "$<LINK_LIBRARY:WHOLE_ARCHIVE,tracker_simlink>"
   CLI11::CLI11)
 # The robot's package (component "tracker"): the binary, its config, the protocol doc.

@@ -14,6 +14,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -117,17 +118,23 @@ class FakeSimulator {
   // A frame captured at stamp_ns and delivered at host_now_ns (host clock), after every
   // serial message sent so far.
   void sendFrame(const cv::Mat& bgr, uint32_t seq, int64_t stamp_ns, int64_t host_now_ns) {
+    sendFramePart(bgr, seq, stamp_ns, host_now_ns, bgr.total() * bgr.elemSize(), 0);
+  }
+  // The start of a frame: its header (claiming extra_serial_bytes more than were sent), the
+  // arrival records and the first image_bytes of its pixels.
+  void sendFramePart(const cv::Mat& bgr, uint32_t seq, int64_t stamp_ns, int64_t host_now_ns,
+                     size_t image_bytes, uint32_t extra_serial_bytes) {
     ss::SimFrameHeader h;
     h.seq = seq;
     h.width = static_cast<uint32_t>(bgr.cols);
     h.height = static_cast<uint32_t>(bgr.rows);
     h.stamp_ns = stamp_ns;
     h.host_now_ns = host_now_ns;
-    h.serial_bytes = serial_sent_;
+    h.serial_bytes = serial_sent_ + extra_serial_bytes;
     const std::vector<uint8_t> prefix = ss::encodeFramePrefix(h, arrivals_);
     writeAll(prefix.data(), prefix.size());
     arrivals_.clear();
-    writeAll(bgr.data, h.imageBytes());
+    writeAll(bgr.data, std::min(image_bytes, h.imageBytes()));
   }
 
   // The ack and the diagnostics after it.
@@ -415,4 +422,37 @@ TEST(ArmorTrackerBinary, SigtermExitsZero) {
   proc.signal(SIGTERM);
   EXPECT_EQ(proc.waitExit(5000), 0) << proc.log();
   EXPECT_NE(proc.log().find("stopping on signal"), std::string::npos) << proc.log();
+}
+
+// SIGTERM ends the binary within a second whatever the stream does: here it stalls half-way
+// through a frame's pixels, or sends a whole frame whose serial bytes never come (the
+// binary would wait 5 s for them). A hang check with a generous bound, not a speed test.
+TEST(ArmorTrackerBinary, SigtermWhileTheStreamStallsExitsWithinOneSecond) {
+  const cv::Mat frame = redArmorFrame();
+  const size_t image_bytes = frame.total() * frame.elemSize();
+  for (const auto& [sent_bytes, missing_serial] :
+       {std::pair<size_t, uint32_t>{image_bytes / 2, 0}, {image_bytes, 100}}) {
+    FakeSimulator sim;
+    TrackerProcess proc({"--camera", "sim:" + sim.socketPath(), "--serial", sim.ptyName(),
+                         "--config", writeConfig(sim.dir()).string()},
+                        sim.dir() / "log.txt");
+    ASSERT_TRUE(proc.started());
+    ASSERT_TRUE(sim.accept(5000)) << proc.log();
+    sim.sendFrame(frame, 1, kHostStartNs, kHostStartNs);
+    ASSERT_TRUE(sim.receiveAck(5000)) << proc.log();  // it is running
+    sim.sendFramePart(frame, 2, kHostStartNs + 10'000'000, kHostStartNs + 10'000'000, sent_bytes,
+                      missing_serial);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // it waits inside the frame
+    EXPECT_FALSE(sim.receiveAck(1)) << "the incomplete frame was answered";
+    const auto signalled = std::chrono::steady_clock::now();
+    proc.signal(SIGTERM);
+    const int status = proc.waitExit(5000);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
+    EXPECT_EQ(status, 0) << proc.log();
+    EXPECT_LT(seconds, 1.0) << "sent " << sent_bytes << " of " << image_bytes
+                            << " image bytes, " << missing_serial << " serial bytes missing\n"
+                            << proc.log();
+    EXPECT_NE(proc.log().find("stopping on signal"), std::string::npos) << proc.log();
+  }
 }

@@ -11,7 +11,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "tracker/drivers/camera_registry.hpp"
+#include "tracker/drivers/source_registry.hpp"
 #include "tracker/app/tracker_loop.hpp"
 #include "tracker/core/strict_yaml.hpp"
 #include "tracker/pipeline/tracker_config.hpp"
@@ -71,7 +71,7 @@ tracker::TrackerConfig loadConfig(const std::string& path,
 
 std::string schemesHelp() {
   std::string out = "Camera URI schemes:\n";
-  for (const CameraScheme& s : cameraSchemes()) out += "  " + s.usage + "\n";
+  for (const std::string& usage : schemeUsages()) out += "  " + usage + "\n";
   out +=
       "Serial: a tty path (USB-UART /dev/ttyACM0, a udev symlink, or the simulator's pty);\n"
       "  raw 8N1, reopened every 0.5 s after an error or unplug.\n"
@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "armor_tracker: RoboMaster auto-aim tracker (camera + MCU serial link -> aim commands)"};
   AppOptions options;
-  CameraOptions camera_options;
+  CameraOptions& camera_options = options.source.camera;
   std::string config_path, log_level = "info";
   std::vector<std::string> overrides;
   double exposure_ms = 0, gain = 0, fps = 0;
@@ -95,9 +95,9 @@ int main(int argc, char** argv) {
 
   app.add_option("--camera", options.camera_uri, "camera URI, SCHEME:TARGET (schemes below)")
       ->required();
-  app.add_option("--serial", options.serial_path,
+  app.add_option("--serial", options.source.serial_path,
                  "MCU serial port (tty path); without it commands are only logged");
-  app.add_option("--baud", options.baud, "serial baud rate")->capture_default_str();
+  app.add_option("--baud", options.source.baud, "serial baud rate")->capture_default_str();
   app.add_option(
       "--config", config_path,
       "tracker config YAML (default: " + tracker::defaultTrackerConfigPath() + " when present)");
@@ -122,9 +122,9 @@ int main(int argc, char** argv) {
          "assumed fastest IMU transport delay, for the clock fallback without sync replies, ms")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.add_option("--record", options.record_path,
+  app.add_option("--record", options.source.record_path,
                  "write received serial bytes to LOG (and frame times to LOG.frames)");
-  app.add_option("--replay", options.replay_path,
+  app.add_option("--replay", options.source.replay_path,
                  "replay a serial LOG against --camera file:VIDEO (offline)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, critical or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
@@ -151,22 +151,22 @@ int main(int argc, char** argv) {
   if (*fps_opt) camera_options.fps = fps;
 
   const bool file_camera = options.camera_uri.rfind("file:", 0) == 0;
-  if (file_camera != !options.replay_path.empty()) {
+  if (file_camera != !options.source.replay_path.empty()) {
     spdlog::error("--camera file:VIDEO and --replay LOG go together (replay of a recording)");
     return kExitBadInput;
   }
-  if (!options.replay_path.empty() && !options.record_path.empty()) {
+  if (!options.source.replay_path.empty() && !options.source.record_path.empty()) {
     spdlog::error("--record cannot be combined with --replay");
     return kExitBadInput;
   }
 
   tracker::TrackerConfig config;
-  std::unique_ptr<CameraDriver> camera;
+  std::unique_ptr<EventSource> source;
   try {
     config = loadConfig(config_path, overrides);
-    camera = makeCamera(options.camera_uri, camera_options);
+    source = makeSource(options.camera_uri, options.source);
     installSignalHandlers();
-    camera->open();
+    source->open(g_stop);
   } catch (const tracker::ConfigError& e) {
     spdlog::error("config: {}", e.what());
     return kExitBadInput;
@@ -174,14 +174,12 @@ int main(int argc, char** argv) {
     spdlog::error("{}", e.what());
     return kExitBadInput;
   }
-  spdlog::info("camera {}{}, serial {}, enemy {}", camera->name(),
-               camera->lockstep() ? " (lockstep: the simulator plays the host clock)" : "",
-               options.serial_path.empty() ? "(none)" : options.serial_path,
+  spdlog::info("camera {}, serial {}, enemy {}", source->description(),
+               options.source.serial_path.empty() ? "(none)" : options.source.serial_path,
                tracker::toString(config.enemy_color));
   try {
-    const int status = options.replay_path.empty() ? runLive(options, config, *camera, g_stop)
-                                                   : runReplay(options, config, *camera, g_stop);
-    camera.reset();  // close the device before exiting
+    const int status = TrackerLoop(options.processing, config, *source).run(g_stop);
+    source.reset();  // close the devices before exiting
     return status;
   } catch (const DriverError& e) {
     spdlog::error("{}", e.what());
