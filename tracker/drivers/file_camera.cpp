@@ -1,6 +1,6 @@
 // `file:VIDEO`: frames of a recorded video (or an OpenCV image-sequence pattern such as
 // frames/%06d.png), for offline replay. Stamps are the container's presentation times,
-// relative to the first frame; the replay loop places them on the recorded host clock.
+// relative to the first frame; the replay source places them on the recorded host clock.
 #include <spdlog/spdlog.h>
 
 #include <cmath>
