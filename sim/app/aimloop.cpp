@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -55,13 +56,18 @@ std::string checkTrackerOption(const std::string& value) {
   if (value.rfind(kExePrefix, 0) != 0)
     return "expected none, inproc, oracle or exe:PATH, got \"" + value + "\"";
   const std::string path = value.substr(std::string(kExePrefix).size());
-  if (::access(path.c_str(), X_OK) != 0) return "exe:" + path + ": not an executable file";
+  std::error_code ec;  // a directory passes access(X_OK) and then fails to start
+  if (!std::filesystem::is_regular_file(path, ec) || ::access(path.c_str(), X_OK) != 0)
+    return "exe:" + path + ": not an executable file";
   return "";
 }
 
 // A device index that cannot exist is bad input; a device that exists but fails is not.
 void checkEglDeviceIndex(int index) {
-  if (index < 0) return;
+  if (index == -1) return;
+  if (index < -1)
+    throw tracker::ConfigError("--egl-device", "",
+                               "expected -1 or a device index >= 0, got " + std::to_string(index));
   const auto devices = sim::listEglDevices();
   if (index >= static_cast<int>(devices.size()))
     throw tracker::ConfigError("--egl-device", "",
@@ -83,6 +89,15 @@ void parseVideoWindow(const std::string& text, sim::RunOptions& options) {
   options.video_to = t1;
 }
 
+// A folder that cannot be created is bad input (a path under /proc, through a file, ...).
+void createOutputFolder(const std::string& out) {
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec || !std::filesystem::is_directory(out, ec))
+    throw tracker::ConfigError("--out", "", "cannot create the output folder \"" + out + "\"" +
+                                                (ec ? ": " + ec.message() : ""));
+}
+
 int runCommand(const RunArgs& args) {
   checkEglDeviceIndex(args.egl_device);
   const sim::Scenario scenario = sim::loadScenario(args.scenario, args.sets);
@@ -101,7 +116,7 @@ int runCommand(const RunArgs& args) {
   options.egl_device = args.egl_device;
   options.progress = !args.quiet && ::isatty(STDERR_FILENO);
 
-  std::filesystem::create_directories(args.out);
+  createOutputFolder(args.out);
   const sim::RunResult result = sim::runScenario(scenario, options);
   const std::string result_path = (std::filesystem::path(args.out) / "result.json").string();
   sim::writeJsonAtomically(result_path, sim::resultJson(scenario, options, result));

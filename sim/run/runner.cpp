@@ -193,6 +193,7 @@ class Run {
       fire(t);
       if (projectiles_.inFlight() > 0) projectiles_.step(t, world_.timestep(), world_.armorPlates());
       world_.step();
+      world_.throwOnWarnings();
       if (opt_.progress)
         progress_.update(world_.time(), sc_.duration, static_cast<int>(projectiles_.outcomes().size()), hits());
     }

@@ -4,7 +4,9 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <functional>
 #include <system_error>
 
 namespace sim {
@@ -41,9 +43,36 @@ const Range kPeriod = Range::closed(0.01, 600);      // s
 const Range kFieldCoord = Range::closed(-50, 50);    // m
 const Range kProbability = Range::closed(0, 1);
 const Range kMilliseconds = Range::closed(0, 1000);
+// Finite is not enough: an angle of 1e300 rad is accepted by MuJoCo and makes it unstable.
+const Range kStartYaw = Range::closed(-1000, 1000);  // rad
 constexpr std::size_t kMaxWaypoints = 1000;
 
 // ---- sections ----
+
+// A section that is written but empty (`enemy: ~`, `enemy:`) is a mistake, not "all defaults".
+void readSection(StrictReader& r, const std::string& key,
+                 const std::function<void(StrictReader&)>& body) {
+  if (auto v = r.take(key); v && !v->node().IsMap())
+    v->fail("expected a mapping, got " + tracker::describeNode(v->node()));
+  r.readSection(key, body);
+}
+
+// The name ends up in the generated MJCF (an XML attribute) and in messages: printable
+// characters only, none that XML would need escaped.
+std::string readName(const StrictValue& v) {
+  const std::string name = v.asNonEmptyString();
+  constexpr std::size_t kMaxName = 200;
+  if (name.size() > kMaxName) v.fail("expected at most " + std::to_string(kMaxName) + " characters");
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const auto u = static_cast<unsigned char>(name[i]);
+    const bool control = u < 0x20 || u == 0x7f;
+    if (control || std::strchr("\"'<>&\\", name[i]))
+      v.fail("expected printable characters other than \" ' < > & \\, found " +
+             (control ? "a control character" : "'" + name.substr(i, 1) + "'") + " at position " +
+             std::to_string(i));
+  }
+  return name;
+}
 
 void readSpin(StrictReader& r, SpinProfile& s) {
   r.readEnum("kind", s.kind, kSpinKinds);
@@ -80,19 +109,19 @@ void readEnemy(StrictReader& r, EnemySpec& e) {
   r.read("dz", e.dz, Range::closed(-0.3, 0.3), "m");
   r.read("armor_height", e.armor_height, Range::closed(0.05, 2.0), "m");
   r.read("position", e.position, kFieldCoord, "m");
-  r.read("yaw", e.yaw, Range::anyFinite(), "rad");
-  r.readSection("spin", [&](StrictReader& s) { readSpin(s, e.spin); });
-  r.readSection("translation", [&](StrictReader& s) { readTranslation(s, e.translation); });
+  r.read("yaw", e.yaw, kStartYaw, "rad");
+  readSection(r, "spin", [&](StrictReader& s) { readSpin(s, e.spin); });
+  readSection(r, "translation", [&](StrictReader& s) { readTranslation(s, e.translation); });
 }
 
 void readChassis(StrictReader& r, ChassisSpec& c) {
-  r.readSection("spin", [&](StrictReader& s) { readSpin(s, c.spin); });
-  r.readSection("translation", [&](StrictReader& s) { readTranslation(s, c.translation); });
+  readSection(r, "spin", [&](StrictReader& s) { readSpin(s, c.spin); });
+  readSection(r, "translation", [&](StrictReader& s) { readTranslation(s, c.translation); });
 }
 
 void readGimbal(StrictReader& r, GimbalSpec& g) {
   const Range pitch = Range::closed(-1.57, 1.57);
-  r.read("yaw", g.yaw, Range::anyFinite(), "rad");
+  r.read("yaw", g.yaw, kStartYaw, "rad");
   r.read("pitch", g.pitch, pitch, "rad");
   r.read("pitch_min", g.pitch_min, pitch, "rad");
   r.read("pitch_max", g.pitch_max, pitch, "rad");
@@ -106,7 +135,7 @@ void readGimbal(StrictReader& r, GimbalSpec& g) {
 void readCamera(StrictReader& r, CameraSpec& c) {
   r.read("width", c.width, 16, 8192);
   r.read("height", c.height, 16, 8192);
-  r.read("fovy_deg", c.fovy_deg, Range::open(1, 179), "deg");
+  r.read("fovy_deg", c.fovy_deg, Range::open(kFovyMinDeg, kFovyMaxDeg), "deg");
   r.read("fps", c.fps, Range::openMin(0, 1000), "Hz");
   r.read("exposure_ms", c.exposure_ms, Range::openMin(0, 1000), "ms");
   r.read("gain", c.gain, Range::openMin(0, 100));
@@ -165,24 +194,24 @@ Scenario readScenarioKeys(const YAML::Node& root, const std::string& file) {
   sc.file = file;
   StrictReader r(root, file);
   r.take("extends");  // resolved by loadScenario before this point
-  if (auto name = r.take("name")) sc.name = name->asNonEmptyString();
+  if (auto name = r.take("name")) sc.name = readName(*name);
   r.read("seed", sc.seed);
   r.read("duration", sc.duration, Range::openMin(0, 600), "s");
   r.read("physics_rate", sc.physics_rate, Range::closed(100, 10000), "Hz");
-  r.readSection("enemy", [&](StrictReader& s) { readEnemy(s, sc.enemy); });
-  r.readSection("chassis", [&](StrictReader& s) { readChassis(s, sc.chassis); });
-  r.readSection("gimbal", [&](StrictReader& s) { readGimbal(s, sc.gimbal); });
-  r.readSection("camera", [&](StrictReader& s) { readCamera(s, sc.camera); });
-  r.readSection("imu", [&](StrictReader& s) { readImu(s, sc.imu); });
-  r.readSection("shooter", [&](StrictReader& s) { readShooter(s, sc.shooter); });
-  r.readSection("link", [&](StrictReader& s) { readLink(s, sc.link); });
-  r.readSection("host_clock", [&](StrictReader& s) { readHostClock(s, sc.host_clock); });
+  readSection(r, "enemy", [&](StrictReader& s) { readEnemy(s, sc.enemy); });
+  readSection(r, "chassis", [&](StrictReader& s) { readChassis(s, sc.chassis); });
+  readSection(r, "gimbal", [&](StrictReader& s) { readGimbal(s, sc.gimbal); });
+  readSection(r, "camera", [&](StrictReader& s) { readCamera(s, sc.camera); });
+  readSection(r, "imu", [&](StrictReader& s) { readImu(s, sc.imu); });
+  readSection(r, "shooter", [&](StrictReader& s) { readShooter(s, sc.shooter); });
+  readSection(r, "link", [&](StrictReader& s) { readLink(s, sc.link); });
+  readSection(r, "host_clock", [&](StrictReader& s) { readHostClock(s, sc.host_clock); });
   if (auto t = r.take("tracker")) {
-    if (!t->node().IsNull() && !t->node().IsMap())
+    if (!t->node().IsMap())
       t->fail("expected a mapping of tracker config keys, got " + tracker::describeNode(t->node()));
     sc.tracker = YAML::Clone(t->node());
   }
-  r.readSection("expect", [&](StrictReader& s) { readExpectations(s, sc.expect); });
+  readSection(r, "expect", [&](StrictReader& s) { readExpectations(s, sc.expect); });
   r.finish();
   return sc;
 }
@@ -242,11 +271,30 @@ void checkRules(Scenario& sc, const std::string& file) {
 
 // ---- files and extends ----
 
-YAML::Node loadRoot(const std::string& path) {
-  YAML::Node root = tracker::loadYamlFile(path);
-  if (root.IsNull()) return YAML::Node(YAML::NodeType::Map);  // empty file: all defaults
+// What a top level that is not a mapping holds, without its text: the file may not be a
+// scenario at all (`extends: /etc/passwd`), so its content is not echoed.
+std::string describeTopLevel(const YAML::Node& root) {
+  if (root.IsNull()) return "an empty document";
+  return root.IsSequence() ? "a sequence" : "a scalar";
+}
+
+// An empty file is an error too: it is far more likely a mistake than a wish for all defaults.
+// When the file is a parent in a chain, errors about the file as a whole name `referrer`
+// and its `extends` key as well.
+YAML::Node loadRoot(const std::string& path, const std::string& referrer = "") {
+  const auto fail = [&](const std::string& problem) {
+    if (referrer.empty()) throw ConfigError(path, "", problem);
+    throw ConfigError(referrer, "extends", "\"" + path + "\": " + problem);
+  };
+  YAML::Node root;
+  try {
+    root = tracker::loadYamlFile(path);
+  } catch (const ConfigError& e) {
+    fail(e.problem());
+  }
   if (!root.IsMap())
-    throw ConfigError(path, "", "expected a mapping at the top level, got " + tracker::describeNode(root));
+    fail(std::string(referrer.empty() ? "" : "not a scenario file: ") +
+         "expected a mapping at the top level, got " + describeTopLevel(root));
   return root;
 }
 
@@ -268,20 +316,21 @@ std::string extendsTarget(const YAML::Node& root, const std::string& path) {
 }
 
 // The merged tree of `path` and everything it extends; each file validated on its own.
-YAML::Node loadMergedTree(const std::string& path, std::vector<std::string>& chain) {
+YAML::Node loadMergedTree(const std::string& path, std::vector<std::string>& chain,
+                          const std::string& referrer = "") {
   const std::string canonical = canonicalOf(path);
   if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
     std::string cycle;
     for (const auto& f : chain) cycle += f + " -> ";
     throw ConfigError(path, "extends", "extends cycle: " + cycle + canonical);
   }
-  YAML::Node root = loadRoot(path);
+  YAML::Node root = loadRoot(path, referrer);
   YAML::Node base;
   const YAML::Node& constRoot = root;
   if (constRoot["extends"]) {
     const std::string parent = extendsTarget(root, path);
     chain.push_back(canonical);
-    base = loadMergedTree(parent, chain);
+    base = loadMergedTree(parent, chain, path);
     chain.pop_back();
     root.remove("extends");
   }
@@ -339,6 +388,9 @@ void applyOverride(YAML::Node& root, const std::string& override_text, const std
     throw ConfigError(label, "", "malformed override: expected key.path=value");
   const std::string path = trim(override_text.substr(0, eq));
   const std::vector<std::string> parts = splitKeyPath(path, label);
+  // extends is resolved while the files are read, before any override applies.
+  if (parts.front() == "extends")
+    throw ConfigError(label, "extends", "cannot be set with --set; write it in the scenario file");
   const YAML::Node value = tracker::parseYaml(override_text.substr(eq + 1), label);
 
   YAML::Node node = root;

@@ -18,7 +18,8 @@ namespace {
 void validate(const CameraSpec& c) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("camera: " + what); };
   if (c.width < 16 || c.height < 16) fail(fmt::format("resolution must be at least 16x16, got {}x{}", c.width, c.height));
-  if (!(c.fovy_deg > 1.0 && c.fovy_deg < 170.0)) fail(fmt::format("fovy_deg must be in (1, 170), got {}", c.fovy_deg));
+  if (!(c.fovy_deg > kFovyMinDeg && c.fovy_deg < kFovyMaxDeg))
+    fail(fmt::format("fovy_deg must be in ({}, {}), got {}", kFovyMinDeg, kFovyMaxDeg, c.fovy_deg));
   if (!(c.exposure_ms > 0.0)) fail(fmt::format("exposure_ms must be > 0, got {}", c.exposure_ms));
   if (!(c.gain > 0.0)) fail(fmt::format("gain must be > 0, got {}", c.gain));
   if (c.blur_subframes < 1) fail(fmt::format("blur_subframes must be >= 1, got {}", c.blur_subframes));

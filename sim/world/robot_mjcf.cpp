@@ -69,6 +69,27 @@ std::string vec(double x, double y, double z) { return fmt::format("{} {} {}", x
 std::string vec(const Eigen::Vector3d& v) { return vec(v.x(), v.y(), v.z()); }
 std::string quat(const Eigen::Quaterniond& q) { return fmt::format("{} {} {} {}", q.w(), q.x(), q.y(), q.z()); }
 
+// Text inside a double-quoted XML attribute. The loader already rejects these characters in
+// names; scenarios built in code get the same safety.
+std::string xmlAttribute(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default:
+        // XML 1.0 has no way to write most control characters, escaped or not.
+        if (static_cast<unsigned char>(c) < 0x20)
+          throw std::invalid_argument("scenario name: control characters cannot appear in the MJCF");
+        out += c;
+    }
+  }
+  return out;
+}
+
 // Visual-only geoms: nothing collides (projectile hits use mj_ray against these geoms).
 constexpr const char* kNoContact = R"(contype="0" conaffinity="0")";
 
@@ -78,8 +99,9 @@ void validate(const Scenario& s) {
     throw std::invalid_argument(
         fmt::format("camera resolution must be 16..8192 px per side, got {}x{}", c.width, c.height));
   }
-  if (!(c.fovy_deg > 1.0 && c.fovy_deg < 170.0)) {
-    throw std::invalid_argument(fmt::format("camera.fovy_deg must be in (1, 170), got {}", c.fovy_deg));
+  if (!(c.fovy_deg > kFovyMinDeg && c.fovy_deg < kFovyMaxDeg)) {
+    throw std::invalid_argument(
+        fmt::format("camera.fovy_deg must be in ({}, {}), got {}", kFovyMinDeg, kFovyMaxDeg, c.fovy_deg));
   }
   if (!(s.physics_rate > 0.0)) {
     throw std::invalid_argument(fmt::format("physics_rate must be > 0, got {}", s.physics_rate));
@@ -133,7 +155,7 @@ std::string header(const Scenario& s) {
     <map znear="0.005" zfar="30"/>
   </visual>
 )",
-                     s.name, num(1.0 / s.physics_rate), s.camera.width, s.camera.height);
+                     xmlAttribute(s.name), num(1.0 / s.physics_rate), s.camera.width, s.camera.height);
 }
 
 std::string arena() {

@@ -74,10 +74,14 @@ struct GimbalSpec {
   double pivot_height = 0.40;       // m: gimbal pivot above the floor
 };
 
+// The camera model and the MJCF accept a vertical field of view in this open interval.
+constexpr double kFovyMinDeg = 1.0;
+constexpr double kFovyMaxDeg = 170.0;
+
 struct CameraSpec {
   int width = 1280;
   int height = 1024;
-  double fovy_deg = 40.0;
+  double fovy_deg = 40.0;          // deg, in (kFovyMinDeg, kFovyMaxDeg)
   double fps = 100.0;
   double exposure_ms = 2.0;
   double gain = 1.0;

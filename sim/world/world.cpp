@@ -177,6 +177,21 @@ void World::step() {
   mj_forward(model_, data_);
 }
 
+void World::throwOnWarnings() const {
+  static const char* const kWhat[mjNWARNING] = {
+      "inertia matrix too close to singular", "contact buffer full", "constraint buffer full",
+      "visual geom buffer full",              "bad qpos (the simulation is unstable)",
+      "bad qvel (the simulation is unstable)", "bad qacc (the simulation is unstable)",
+      "bad ctrl (the simulation is unstable)"};
+  for (int i = 0; i < mjNWARNING; ++i) {
+    const mjWarningStat& w = data_->warning[i];
+    // No time in the message: after instability MuJoCo has reset the data, time included.
+    if (w.number > 0)
+      throw std::runtime_error(
+          fmt::format("MuJoCo warning: {} ({} time(s), last at index {})", kWhat[i], w.number, w.lastinfo));
+  }
+}
+
 double World::gimbalYaw() const { return data_->qpos[ids_->yaw.qpos]; }
 double World::gimbalPitch() const { return data_->qpos[ids_->pitch.qpos]; }
 double World::gimbalYawRate() const { return data_->qvel[ids_->yaw.dof]; }

@@ -50,6 +50,10 @@ class World {
 
   // One physics step of 1/physics_rate seconds.
   void step();
+  // Throws std::runtime_error naming the first MuJoCo warning raised so far (instability:
+  // bad qpos/qvel/qacc/ctrl; contact, constraint or visual geom buffer full; singular
+  // inertia). MuJoCo only logs these and carries on, with a reset or truncated state.
+  void throwOnWarnings() const;
   double time() const { return data_->time; }
   double timestep() const { return model_->opt.timestep; }
 

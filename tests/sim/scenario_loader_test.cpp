@@ -17,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 // A fresh temp folder per test, removed afterwards.
 class ScenarioFiles : public ::testing::Test {
@@ -70,7 +71,7 @@ const std::vector<MalformedCase> kMalformed = {
      {"x.yaml: duration: expected a number in (0, 600] s, got \"-1\""}},
     {"too long duration", {{"x.yaml", "duration: 601\n"}}, {}, {"x.yaml: duration:", "got \"601\""}},
     {"out of range fovy", {{"x.yaml", "camera:\n  fovy_deg: 200\n"}}, {},
-     {"x.yaml: camera.fovy_deg: expected a number in (1, 179) deg, got \"200\""}},
+     {"x.yaml: camera.fovy_deg: expected a number in (1, 170) deg, got \"200\""}},
     {"out of range radius", {{"x.yaml", "enemy: {r1: 0.05}\n"}}, {},
      {"x.yaml: enemy.r1: expected a number in [0.1, 0.6] m, got \"0.05\""}},
     {"probability above 1", {{"x.yaml", "camera: {drop_rate: 1.5}\n"}}, {},
@@ -103,6 +104,33 @@ const std::vector<MalformedCase> kMalformed = {
      {"x.yaml: tracker: expected a mapping of tracker config keys, got \"5\""}},
     {"top level not a mapping", {{"x.yaml", "- a\n- b\n"}}, {},
      {"x.yaml: expected a mapping at the top level, got a sequence"}},
+    {"empty file", {{"x.yaml", ""}}, {}, {"x.yaml: expected a mapping at the top level, got an empty document"}},
+    {"comments only", {{"x.yaml", "# nothing\n"}}, {}, {"x.yaml: expected a mapping at the top level"}},
+    {"top level a scalar", {{"x.yaml", "smoke\n"}}, {}, {"x.yaml: expected a mapping at the top level, got a scalar"}},
+    {"null section", {{"x.yaml", "enemy: ~\n"}}, {}, {"x.yaml: enemy: expected a mapping, got nothing (null)"}},
+    {"section without a value", {{"x.yaml", "camera:\n"}}, {}, {"x.yaml: camera: expected a mapping, got nothing"}},
+    {"null nested section", {{"x.yaml", "enemy: {spin: ~}\n"}}, {}, {"x.yaml: enemy.spin: expected a mapping"}},
+    {"null tracker section", {{"x.yaml", "tracker: ~\n"}}, {}, {"x.yaml: tracker: expected a mapping"}},
+    {"null expect section", {{"x.yaml", "expect:\n"}}, {}, {"x.yaml: expect: expected a mapping"}},
+    {"null section by --set", {{"x.yaml", "seed: 1\n"}}, {"enemy=~"},
+     {"x.yaml (--set enemy=~): enemy: expected a mapping, got nothing (null)"}},
+    {"name with a quote", {{"x.yaml", "name: 'a\"b'\n"}}, {}, {"x.yaml: name: expected printable characters", "'\"' at position 1"}},
+    {"name with a NUL byte", {{"x.yaml", "name: \"ab\\0\"\n"}}, {}, {"x.yaml: name:", "a control character at position 2"}},
+    {"name with a newline", {{"x.yaml", "name: \"a\\nb\"\n"}}, {}, {"x.yaml: name:", "a control character"}},
+    {"name with markup", {{"x.yaml", "name: a<b>\n"}}, {}, {"x.yaml: name:", "'<'"}},
+    {"absurd enemy yaw", {{"x.yaml", "enemy: {yaw: 1e300}\n"}}, {},
+     {"x.yaml: enemy.yaw: expected a number in [-1000, 1000] rad, got \"1e300\""}},
+    {"absurd gimbal yaw", {{"x.yaml", "gimbal: {yaw: -1e12}\n"}}, {}, {"x.yaml: gimbal.yaw: expected a number in [-1000, 1000]"}},
+    {"fovy the renderer cannot do", {{"x.yaml", "camera: {fovy_deg: 170.5}\n"}}, {},
+     {"x.yaml: camera.fovy_deg: expected a number in (1, 170) deg, got \"170.5\""}},
+    {"extends by --set", {{"x.yaml", "seed: 1\n"}, {"y.yaml", "seed: 2\n"}}, {"extends=y.yaml"},
+     {"x.yaml (--set extends=y.yaml): extends: cannot be set with --set"}},
+    {"extends a directory", {{"x.yaml", "extends: sub\n"}, {"sub/a.yaml", "seed: 1\n"}}, {},
+     {"x.yaml: extends: cannot open \"sub\""}},
+    {"extends an empty file", {{"x.yaml", "extends: y.yaml\n"}, {"y.yaml", ""}}, {},
+     {"x.yaml: extends: \"", "y.yaml\": not a scenario file: expected a mapping at the top level, got an empty document"}},
+    {"extends a file with a syntax error", {{"x.yaml", "extends: y.yaml\n"}, {"y.yaml", "a: [1\n"}}, {},
+     {"x.yaml: extends: \"", "y.yaml\": YAML syntax error at line"}},
     {"duplicate key", {{"x.yaml", "seed: 1\nseed: 2\n"}}, {}, {"x.yaml: seed: duplicate key"}},
     {"YAML syntax error", {{"x.yaml", "name: a\nenemy: [1, 2\n"}}, {},
      {"x.yaml: YAML syntax error at line", "column"}},
@@ -117,15 +145,15 @@ const std::vector<MalformedCase> kMalformed = {
     {"error in the extended file names that file",
      {{"x.yaml", "extends: sub/base.yaml\n"}, {"sub/base.yaml", "camera: {fps: -5}\n"}}, {},
      {"sub/base.yaml: camera.fps: expected a number in (0, 1000] Hz, got \"-5\""}},
-    {"malformed --set (no =)", {{"x.yaml", ""}}, {"enemy.spin.rate"},
+    {"malformed --set (no =)", {{"x.yaml", "seed: 1\n"}}, {"enemy.spin.rate"},
      {"x.yaml (--set enemy.spin.rate): malformed override: expected key.path=value"}},
-    {"malformed --set (empty path part)", {{"x.yaml", ""}}, {"enemy..rate=5"},
+    {"malformed --set (empty path part)", {{"x.yaml", "seed: 1\n"}}, {"enemy..rate=5"},
      {"(--set enemy..rate=5): malformed key path \"enemy..rate\""}},
-    {"malformed --set (bad YAML value)", {{"x.yaml", ""}}, {"camera.distortion=[0.1, 0"},
+    {"malformed --set (bad YAML value)", {{"x.yaml", "seed: 1\n"}}, {"camera.distortion=[0.1, 0"},
      {"(--set camera.distortion=[0.1, 0): YAML syntax error"}},
-    {"unknown --set path", {{"x.yaml", ""}}, {"enemy.spinn.rate=5"},
+    {"unknown --set path", {{"x.yaml", "seed: 1\n"}}, {"enemy.spinn.rate=5"},
      {"x.yaml (--set enemy.spinn.rate=5): enemy: unknown key \"spinn\""}},
-    {"bad --set value", {{"x.yaml", ""}}, {"enemy.spin.rate=fast"},
+    {"bad --set value", {{"x.yaml", "seed: 1\n"}}, {"enemy.spin.rate=fast"},
      {"x.yaml (--set enemy.spin.rate=fast): enemy.spin.rate: expected a number in [-50, 50] rad/s, "
       "got \"fast\""}},
     {"--set through a scalar", {{"x.yaml", "enemy: {type: hero}\n"}}, {"enemy.type.size=1"},
@@ -147,7 +175,7 @@ const std::vector<MalformedCase> kMalformed = {
      {"x.yaml: enemy.translation.waypoints: kind waypoints needs at least one waypoint"}},
     {"exposure longer than the frame period", {{"x.yaml", "camera: {fps: 200, exposure_ms: 6}\n"}}, {},
      {"x.yaml: camera.exposure_ms: must be <= the frame period 1000/fps = 5 ms, got 6"}},
-    {"cross-key rule broken by an override", {{"x.yaml", ""}}, {"camera.fps=1000"},
+    {"cross-key rule broken by an override", {{"x.yaml", "seed: 1\n"}}, {"camera.fps=1000"},
      {"x.yaml (with --set overrides): camera.exposure_ms: must be <= the frame period"}},
 };
 
@@ -162,10 +190,10 @@ TEST_F(ScenarioFiles, MalformedScenariosGivePreciseMessages) {
   }
 }
 
-TEST_F(ScenarioFiles, EmptyFileGivesTheStructDefaults) {
-  const Scenario sc = loadScenario(write("empty.yaml", ""));
+TEST_F(ScenarioFiles, FileWithOneKeyGivesTheStructDefaultsForTheRest) {
+  const Scenario sc = loadScenario(write("minimal.yaml", "seed: 1\n"));
   const Scenario def;
-  EXPECT_EQ(sc.file, path("empty.yaml"));
+  EXPECT_EQ(sc.file, path("minimal.yaml"));
   EXPECT_EQ(sc.name, def.name);
   EXPECT_EQ(sc.seed, def.seed);
   EXPECT_EQ(sc.duration, def.duration);
@@ -178,6 +206,23 @@ TEST_F(ScenarioFiles, EmptyFileGivesTheStructDefaults) {
   EXPECT_EQ(sc.shooter.drag_k, def.shooter.drag_k);
   EXPECT_TRUE(sc.expect.empty());
   EXPECT_FALSE(sc.tracker.IsDefined() && !sc.tracker.IsNull());
+}
+
+TEST_F(ScenarioFiles, DirectoryIsNotAnEmptyScenario) {
+  fs::create_directories(dir_ / "d.yaml");
+  EXPECT_EQ(loadError(path("d.yaml")), path("d.yaml") + ": is a directory, expected a YAML file");
+}
+
+// A file that is not YAML mapping (here: /etc/passwd-like text) is named, from the file that
+// extends it, without echoing its content.
+TEST_F(ScenarioFiles, ExtendsOfANonScenarioFileNamesTheReferrerAndHidesTheContent) {
+  write("secret.txt", "root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1::/usr/sbin:/bin/sh\n");
+  write("x.yaml", "extends: secret.txt\n");
+  const std::string msg = loadError(path("x.yaml"));
+  EXPECT_THAT(msg, HasSubstr(path("x.yaml") + ": extends: \"" + path("secret.txt") + "\": not a scenario file"));
+  EXPECT_THAT(msg, HasSubstr("got a scalar"));
+  EXPECT_THAT(msg, Not(HasSubstr("root")));
+  EXPECT_THAT(msg, Not(HasSubstr("bin")));
 }
 
 TEST_F(ScenarioFiles, ReadsEveryKindOfValue) {

@@ -226,5 +226,32 @@ TEST(World, BadSpecsAreClearErrors) {
   EXPECT_THROW(World{n}, std::invalid_argument);
 }
 
+// MuJoCo only logs a warning and carries on (here with a reset state); the run must not.
+TEST(World, MujocoWarningsBecomeErrors) {
+  World w{Scenario{}};
+  stepFor(w, 0.01);
+  EXPECT_NO_THROW(w.throwOnWarnings());
+  mjData* d = w.mutableData();
+  for (int i = 0; i < w.model()->nv; ++i) d->qvel[i] = std::nan("");
+  w.step();
+  try {
+    w.throwOnWarnings();
+    FAIL() << "expected an exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("MuJoCo warning: bad qvel (the simulation is unstable)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(World, ScenarioNameIsEscapedInTheMjcf) {
+  Scenario s;
+  s.name = "a\"b<&>'c";
+  EXPECT_NE(sceneMjcf(s).find("model=\"aimloop_a&quot;b&lt;&amp;&gt;&apos;c\""), std::string::npos);
+  EXPECT_NO_THROW(World{s});
+  s.name = std::string("a\0b", 3);
+  EXPECT_THROW(World{s}, std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace sim

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -96,6 +97,10 @@ YAML::Node parseYaml(const std::string& text, const std::string& origin) {
 }
 
 YAML::Node loadYamlFile(const std::string& path) {
+  // A directory opens and reads as empty text, which would pass for an empty document.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError(path, "", "is a directory, expected a YAML file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, "", "cannot open file");
   std::ostringstream text;
