@@ -180,6 +180,16 @@ TEST(StrictYaml, MissingFileIsAnError) {
             "/nonexistent/dir/none.yaml: cannot open file");
 }
 
+// A directory opens and reads as no text: it must not pass for an empty config (the
+// tracker's --config and the scenario loader both read through here).
+TEST(StrictYaml, DirectoryIsAnErrorNotAnEmptyDocument) {
+  const auto dir = std::filesystem::temp_directory_path() / "strict_yaml_test_dir.yaml";
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(errorOf([&] { loadYamlFile(dir.string()); }),
+            dir.string() + ": is a directory, expected a YAML file");
+  std::filesystem::remove(dir);
+}
+
 TEST(StrictYaml, LoadsFileAndRawCopiesAreIndependent) {
   const auto path = std::filesystem::temp_directory_path() / "strict_yaml_test_raw.yaml";
   std::ofstream(path) << "tracker: {gain: 2}\n";
