@@ -30,36 +30,30 @@ struct Malformed {
   const char* key;    // key path (or the part of the input at fault) the message must name
 };
 
+// Each case starts the binary (most of its time is loading shared libraries), so the table
+// keeps one case per kind of mistake; tests/sim/scenario_loader_test.cpp has the finer ones.
 const Malformed kCases[] = {
     // Unknown keys.
     {"unknown top-level key", "duration: 1\nenemyy: {}\n", "", nullptr, "enemyy"},
     {"unknown section key", "enemy: {spinn: {}}\n", "", nullptr, "enemy: unknown key \"spinn\""},
     {"unknown nested key", "enemy: {spin: {rat: 5}}\n", "", nullptr,
      "enemy.spin: unknown key \"rat\""},
-    {"unknown camera key", "camera: {fov: 40}\n", "", nullptr, "camera: unknown key \"fov\""},
     // Wrong types.
     {"text for a number", "duration: fast\n", "", nullptr, "duration"},
     {"number for a section", "enemy: 5\n", "", nullptr, "enemy"},
-    {"sequence for a number", "seed: [1]\n", "", nullptr, "seed"},
     {"short vector", "enemy: {position: [1]}\n", "", nullptr, "enemy.position"},
     {"bad boolean", "enemy: {translation: {loop: maybe}}\n", "", nullptr, "enemy.translation.loop"},
     {"bad enum", "enemy: {type: tank}\n", "", nullptr, "enemy.type"},
-    {"bad colour", "enemy: {color: green}\n", "", nullptr, "enemy.color"},
-    {"fraction for an integer", "camera: {width: 640.5}\n", "", nullptr, "camera.width"},
     {"negative seed", "seed: -1\n", "", nullptr, "seed"},
     // Out of range.
     {"duration too long", "duration: 601\n", "", nullptr, "duration"},
     {"negative duration", "duration: -1\n", "", nullptr, "duration"},
     {"physics rate too low", "physics_rate: 50\n", "", nullptr, "physics_rate"},
     {"fovy beyond the renderer", "camera: {fovy_deg: 170.5}\n", "", nullptr, "camera.fovy_deg"},
-    {"fovy zero", "camera: {fovy_deg: 0}\n", "", nullptr, "camera.fovy_deg"},
-    {"tiny image", "camera: {width: 8}\n", "", nullptr, "camera.width"},
     {"probability above 1", "camera: {drop_rate: 1.5}\n", "", nullptr, "camera.drop_rate"},
-    {"sticker number", "enemy: {number: 9}\n", "", nullptr, "enemy.number"},
     // Not finite.
     {"NaN", "duration: .nan\n", "", nullptr, "duration"},
     {"infinity", "enemy: {spin: {rate: .inf}}\n", "", nullptr, "enemy.spin.rate"},
-    {"minus infinity", "camera: {gain: -.inf}\n", "", nullptr, "camera.gain"},
     {"nan as text", "shooter: {speed: nan}\n", "", nullptr, "shooter.speed"},
     // Finite but absurd.
     {"absurd enemy yaw", "enemy: {yaw: 1e300}\n", "", nullptr, "enemy.yaw"},
@@ -70,7 +64,6 @@ const Malformed kCases[] = {
      "host_clock.offset_ms"},
     // Nothing where something is expected.
     {"empty file", "", "", nullptr, "top level"},
-    {"comments only", "# a scenario\n", "", nullptr, "top level"},
     {"directory", kDirectory, "", nullptr, "is a directory"},
     {"null section", "enemy: ~\n", "", nullptr, "enemy: expected a mapping"},
     {"section left empty", "duration: 1\ncamera:\n", "", nullptr, "camera: expected a mapping"},
@@ -90,11 +83,9 @@ const Malformed kCases[] = {
     {"name with a quote", "name: 'a\"b'\n", "", nullptr, "name"},
     {"name with a NUL byte", "name: \"a\\0b\"\n", "", nullptr, "name"},
     {"name with a newline", "name: \"a\\nb\"\n", "", nullptr, "name"},
-    {"name with markup", "name: a<b/>\n", "", nullptr, "name"},
     // Expectations.
     {"unknown metric", "expect: {hitrate: \">= 0.5\"}\n", "", nullptr, "expect.hitrate"},
     {"bad comparison", "expect: {hit_rate: \"about 0.5\"}\n", "", nullptr, "expect.hit_rate"},
-    {"NaN threshold", "expect: {hit_rate: \">= nan\"}\n", "", nullptr, "expect.hit_rate"},
     // Structure and rules across keys.
     {"duplicate key", "seed: 1\nseed: 2\n", "", nullptr, "seed: duplicate key"},
     {"YAML syntax error", "enemy: [1, 2\n", "", nullptr, "YAML syntax error at line"},
@@ -103,8 +94,6 @@ const Malformed kCases[] = {
     {"pitch outside its limits", "gimbal: {pitch: 1.0}\n", "", nullptr, "gimbal.pitch"},
     {"bad tracker key", "tracker: {estimatorr: armor_cv}\n", "", nullptr, "estimatorr"},
     {"bad --set value", "duration: 1\n", "--set enemy.spin.rate=fast", nullptr, "enemy.spin.rate"},
-    {"--set through a scalar", "enemy: {type: hero}\n", "--set enemy.type.size=1", nullptr,
-     "enemy.type"},
     // Options.
     {"--out that cannot be created", "duration: 0.1\n", "--out /proc/aimloop_out", "--out",
      "/proc/aimloop_out"},
