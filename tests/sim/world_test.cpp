@@ -233,7 +233,11 @@ TEST(World, MujocoWarningsBecomeErrors) {
   EXPECT_NO_THROW(w.throwOnWarnings());
   mjData* d = w.mutableData();
   for (int i = 0; i < w.model()->nv; ++i) d->qvel[i] = std::nan("");
+  // MuJoCo's default handler would also append to MUJOCO_LOG.TXT in the working directory.
+  void (*const saved)(const char*) = mju_user_warning;
+  mju_user_warning = [](const char*) {};
   w.step();
+  mju_user_warning = saved;
   try {
     w.throwOnWarnings();
     FAIL() << "expected an exception";
