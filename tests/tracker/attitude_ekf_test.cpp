@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <iomanip>
 #include <random>
 
 namespace tracker {
@@ -231,13 +232,41 @@ TEST(AttitudeEkfTest, RejectsBadParameters) {
   EXPECT_THROW(AttitudeEkf{params}, std::invalid_argument);
 }
 
+struct FinalState {
+  Eigen::Quaterniond q_nb;
+  Eigen::Vector3d gyro_bias;
+};
+
+FinalState swingRun(uint64_t seed) {
+  AttitudeEkf ekf;
+  SyntheticImu imu(swingingGimbal, noLinearAccel, seed);
+  run(ekf, imu, 0, 3'000, 0);
+  return {ekf.q_nb(), ekf.gyroBias()};
+}
+
 TEST(AttitudeEkfTest, IsDeterministic) {
-  AttitudeEkf a, b;
-  SyntheticImu imu_a(swingingGimbal, noLinearAccel, 9), imu_b(swingingGimbal, noLinearAccel, 9);
-  run(a, imu_a, 0, 3'000, 0);
-  run(b, imu_b, 0, 3'000, 0);
-  EXPECT_EQ(a.q_nb().coeffs(), b.q_nb().coeffs());
-  EXPECT_EQ(a.gyroBias(), b.gyroBias());
+  const FinalState a = swingRun(9);
+  const FinalState other = swingRun(10);  // a run in between must change nothing
+  const FinalState b = swingRun(9);
+  EXPECT_EQ(a.q_nb.coeffs(), b.q_nb.coeffs());
+  EXPECT_EQ(a.gyro_bias, b.gyro_bias);
+
+  // Pinned to this seed's result, so that a dependence on anything but the inputs (process
+  // start, addresses, uninitialised state) fails across processes too. The tolerance allows
+  // for another compiler's rounding; the seed below moves the result by ~1e-3. Regenerate
+  // after an intended change of the EKF or of SyntheticImu from the values printed on failure.
+  const Eigen::Vector4d golden_q(0.084436296325759552, -0.12880749612050016, -0.32624888334203633,
+                                 0.93265256495869375);  // x, y, z, w
+  const Eigen::Vector3d golden_bias(0.00073823538019553343, -0.00032203135111650536,
+                                    0.0069139277271610834);  // rad/s
+  EXPECT_LT((a.q_nb.coeffs() - golden_q).cwiseAbs().maxCoeff(), 1e-10)
+      << std::setprecision(17) << "q_nb (x, y, z, w): " << a.q_nb.coeffs().transpose();
+  EXPECT_LT((a.gyro_bias - golden_bias).cwiseAbs().maxCoeff(), 1e-10)
+      << std::setprecision(17) << "gyro bias: " << a.gyro_bias.transpose();
+
+  // Another seed gives other noise and another bias: the comparisons above are not vacuous.
+  EXPECT_GT((a.gyro_bias - other.gyro_bias).norm(), 1e-5);
+  EXPECT_GT(a.q_nb.angularDistance(other.q_nb), 1e-6);
 }
 
 }  // namespace

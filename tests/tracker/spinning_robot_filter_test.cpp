@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <iomanip>
 #include <iostream>
 #include <random>
 #include <stdexcept>
@@ -243,9 +244,34 @@ TEST(SpinningRobotFilter, ArmorPredictionCarriesVelocityAndFacing) {
 
 TEST(SpinningRobotFilter, IsDeterministic) {
   const RunStats a = run(constantSpin(5.0), 2.0, 1.0, 99);
+  const RunStats other = run(constantSpin(5.0), 2.0, 1.0, 100);  // must change nothing below
   const RunStats b = run(constantSpin(5.0), 2.0, 1.0, 99);
   EXPECT_EQ(a.center_rms, b.center_rms);
   EXPECT_EQ(a.yaw_rate_rel_rms, b.yaw_rate_rel_rms);
+  EXPECT_EQ(a.armor_rms, b.armor_rms);
+  EXPECT_EQ(a.radius_error_max, b.radius_error_max);
+  EXPECT_EQ(a.dz_error, b.dz_error);
+  EXPECT_EQ(a.resets, b.resets);
+
+  // Pinned to this seed's result, so that a dependence on anything but the inputs (process
+  // start, addresses, uninitialised state) fails across processes too; relative 1e-9 allows
+  // for another compiler's rounding. Regenerate after an intended change of the filter or of
+  // this file's truth/noise model from the values printed on failure.
+  const auto near = [](double actual, double golden) {
+    return std::abs(actual - golden) <= 1e-9 * std::abs(golden);
+  };
+  EXPECT_TRUE(near(a.center_rms, 0.0073407145718079317))
+      << std::setprecision(17) << a.center_rms;
+  EXPECT_TRUE(near(a.yaw_rate_rel_rms, 0.0074124845378235604))
+      << std::setprecision(17) << a.yaw_rate_rel_rms;
+  EXPECT_TRUE(near(a.armor_rms, 0.0078286650158887142))
+      << std::setprecision(17) << a.armor_rms;
+  EXPECT_EQ(a.resets, 0);
+
+  // Another seed gives other noise and other errors: the comparisons above are not vacuous.
+  EXPECT_FALSE(near(other.center_rms, a.center_rms));
+  EXPECT_FALSE(near(other.yaw_rate_rel_rms, a.yaw_rate_rel_rms));
+  EXPECT_FALSE(near(other.armor_rms, a.armor_rms));
 }
 
 TEST(SpinningRobotFilter, ReinitialisesWhenTheTargetJumps) {
