@@ -253,7 +253,7 @@ TEST(AttitudeEkfTest, IsDeterministic) {
 
   // Pinned to this seed's result, so that a dependence on anything but the inputs (process
   // start, addresses, uninitialised state) fails across processes too. The tolerance allows
-  // for another compiler's rounding; the seed below moves the result by ~1e-3. Regenerate
+  // for another compiler's rounding; the seed below moves the result by ~2e-2. Regenerate
   // after an intended change of the EKF or of SyntheticImu from the values printed on failure.
   const Eigen::Vector4d golden_q(0.084436296325759552, -0.12880749612050016, -0.32624888334203633,
                                  0.93265256495869375);  // x, y, z, w
@@ -265,8 +265,9 @@ TEST(AttitudeEkfTest, IsDeterministic) {
       << std::setprecision(17) << "gyro bias: " << a.gyro_bias.transpose();
 
   // Another seed gives other noise and another bias: the comparisons above are not vacuous.
-  EXPECT_GT((a.gyro_bias - other.gyro_bias).norm(), 1e-5);
-  EXPECT_GT(a.q_nb.angularDistance(other.q_nb), 1e-6);
+  // (Measured: 0.019 rad/s and 0.028 rad.)
+  EXPECT_GT((a.gyro_bias - other.gyro_bias).norm(), 1e-3);
+  EXPECT_GT(a.q_nb.angularDistance(other.q_nb), 1e-3);
 }
 
 }  // namespace

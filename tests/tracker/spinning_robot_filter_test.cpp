@@ -269,9 +269,10 @@ TEST(SpinningRobotFilter, IsDeterministic) {
   EXPECT_EQ(a.resets, 0);
 
   // Another seed gives other noise and other errors: the comparisons above are not vacuous.
-  EXPECT_FALSE(near(other.center_rms, a.center_rms));
-  EXPECT_FALSE(near(other.yaw_rate_rel_rms, a.yaw_rate_rel_rms));
-  EXPECT_FALSE(near(other.armor_rms, a.armor_rms));
+  // (Measured: 3 % to 6 % apart.)
+  EXPECT_GT(std::abs(other.center_rms - a.center_rms), 0.01 * a.center_rms);
+  EXPECT_GT(std::abs(other.yaw_rate_rel_rms - a.yaw_rate_rel_rms), 0.01 * a.yaw_rate_rel_rms);
+  EXPECT_GT(std::abs(other.armor_rms - a.armor_rms), 0.01 * a.armor_rms);
 }
 
 TEST(SpinningRobotFilter, ReinitialisesWhenTheTargetJumps) {
