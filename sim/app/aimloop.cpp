@@ -89,11 +89,9 @@ int runCommand(const RunArgs& args) {
   sim::validateExpectationNames(scenario, sim::metricNames());
   sim::RunOptions options;
   options.tracker = parseTrackerKind(args.tracker);
-  options.tracker_config = sim::trackerConfigFor(scenario, args.tracker_config);
-  if (options.tracker == sim::TrackerKind::Executable) {
+  options.tracker_setup = sim::trackerSetupFor(scenario, args.tracker_config);
+  if (options.tracker == sim::TrackerKind::Executable)
     options.tracker_executable = args.tracker.substr(std::string(kExePrefix).size());
-    options.tracker_config_yaml = sim::trackerConfigYaml(scenario, args.tracker_config);
-  }
   options.out_dir = args.out;
   options.video = args.video;
   options.video_on_fail = args.video_on_fail;

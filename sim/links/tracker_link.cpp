@@ -2,7 +2,6 @@
 
 #include "sim/links/exe_tracker_link.hpp"
 #include "sim/links/oracle_target.hpp"
-#include "sim/run/runner.hpp"
 #include "sim/links/serial_tracker_link.hpp"
 #include "tracker/app/frame_processor.hpp"
 
@@ -86,23 +85,43 @@ class OracleTracker : public TrackerLink {
   tracker::FrameDiagnostics diag_;
 };
 
+// The oracle is the physical limit: it knows the loop's true remaining latency (delivery to
+// command landing); the real tracker uses its own configured estimate.
+tracker::TrackerConfig oracleConfig(const Scenario& scenario, tracker::TrackerConfig config) {
+  config.aim.processing_latency = scenario.link.compute_latency_ms * 1e-3;
+  config.aim.command_latency = scenario.link.command_latency_ms * 1e-3;
+  return config;
+}
+
 }  // namespace
 
-std::unique_ptr<TrackerLink> makeTrackerLink(const Scenario& scenario, const RunOptions& options,
-                                             const tracker::TrackerConfig& config, const World& world,
+const char* toString(TrackerKind k) {
+  switch (k) {
+    case TrackerKind::None: return "none";
+    case TrackerKind::InProcess: return "inproc";
+    case TrackerKind::Oracle: return "oracle";
+    case TrackerKind::Executable: return "exe";
+  }
+  return "?";
+}
+
+std::unique_ptr<TrackerLink> makeTrackerLink(TrackerKind kind, const Scenario& scenario, const TrackerSetup& setup,
+                                             const World& world, const std::string& executable,
                                              const std::string& work_dir) {
   const uint64_t seed = deriveSeed(scenario.seed, kSerialStream);
+  // The match's one color fact: the MCU's status message tells the tracker our color.
   const tracker::Color our_color =
-      config.enemy_color == tracker::Color::Red ? tracker::Color::Blue : tracker::Color::Red;
-  switch (options.tracker) {
+      scenario.enemy.color == tracker::Color::Red ? tracker::Color::Blue : tracker::Color::Red;
+  switch (kind) {
     case TrackerKind::None: return std::make_unique<NoTracker>();
-    case TrackerKind::InProcess: return std::make_unique<InProcessTracker>(scenario, seed, config, our_color);
-    case TrackerKind::Oracle: return std::make_unique<OracleTracker>(config, world);
+    case TrackerKind::InProcess:
+      return std::make_unique<InProcessTracker>(scenario, seed, setup.config, our_color);
+    case TrackerKind::Oracle: return std::make_unique<OracleTracker>(oracleConfig(scenario, setup.config), world);
     case TrackerKind::Executable: {
       ExeLinkOptions exe;
-      exe.executable = options.tracker_executable;
+      exe.executable = executable;
       exe.work_dir = work_dir;
-      exe.config = options.tracker_config_yaml;
+      exe.config = setup.yaml;
       exe.our_color = our_color;
       return makeExeTrackerLink(exe, scenario, seed);
     }

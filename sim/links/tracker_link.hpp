@@ -10,13 +10,15 @@
 
 #include <opencv2/core.hpp>
 
+#include "sim/links/tracker_setup.hpp"
 #include "sim/world/world.hpp"
 #include "tracker/pipeline/tracker.hpp"
 #include "tracker/pipeline/tracker_config.hpp"
 
 namespace sim {
 
-struct RunOptions;
+enum class TrackerKind { None, InProcess, Oracle, Executable };
+const char* toString(TrackerKind k);
 
 class TrackerLink {
  public:
@@ -33,10 +35,10 @@ class TrackerLink {
   virtual bool needsImages() const { return true; }
 };
 
-// The link `options` ask for, running `config` (the oracle's latencies may differ from
-// options.tracker_config); `work_dir` holds an executable tracker's config and log.
-std::unique_ptr<TrackerLink> makeTrackerLink(const Scenario& scenario, const RunOptions& options,
-                                             const tracker::TrackerConfig& config, const World& world,
+// A link of `kind` running the tracker `setup` (the oracle with the scenario's true loop
+// latencies instead); Executable runs `executable`, its config file and log in `work_dir`.
+std::unique_ptr<TrackerLink> makeTrackerLink(TrackerKind kind, const Scenario& scenario, const TrackerSetup& setup,
+                                             const World& world, const std::string& executable,
                                              const std::string& work_dir);
 
 }  // namespace sim

@@ -1,7 +1,6 @@
 #include "sim/links/tracker_setup.hpp"
 
 #include "sim/sensors/camera_model.hpp"
-#include "sim/run/scenario_loader.hpp"
 #include "tracker/core/strict_yaml.hpp"
 
 namespace sim {
@@ -23,7 +22,6 @@ YAML::Node sequence(const double* values, int n) {
 YAML::Node simulatedRobotConfig(const Scenario& scenario) {
   const tracker::CameraCalibration cal = CameraModel(scenario.camera).calibration();
   YAML::Node node;
-  node["enemy_color"] = tracker::toString(scenario.enemy.color);
   node["camera"]["width"] = cal.width;
   node["camera"]["height"] = cal.height;
   node["camera"]["fx"] = cal.K(0, 0);
@@ -38,18 +36,24 @@ YAML::Node simulatedRobotConfig(const Scenario& scenario) {
   return node;
 }
 
-YAML::Node trackerConfigYaml(const Scenario& scenario, const std::string& config_path) {
-  const YAML::Node file = tracker::loadYamlFile(configPathOrDefault(config_path));
-  const YAML::Node with_robot = mergeYaml(file, simulatedRobotConfig(scenario));
-  return scenario.tracker.IsDefined() && !scenario.tracker.IsNull() ? mergeYaml(with_robot, scenario.tracker)
-                                                                   : with_robot;
+TrackerSetup trackerSetupFor(const Scenario& scenario, const std::string& config_path) {
+  const std::string path = configPathOrDefault(config_path);
+  const YAML::Node file = tracker::loadYamlFile(path);
+  const bool overrides = scenario.tracker.IsDefined() && !scenario.tracker.IsNull();
+  // The layers a person wrote are checked on their own first, so an error names its file.
+  tracker::TrackerConfig check;
+  tracker::applyTrackerConfig(file, path, check);
+  if (overrides) tracker::applyTrackerConfig(scenario.tracker, scenario.file, check, "tracker");
+
+  TrackerSetup setup;
+  setup.yaml = tracker::mergeYaml(file, simulatedRobotConfig(scenario));
+  if (overrides) setup.yaml = tracker::mergeYaml(setup.yaml, scenario.tracker);
+  tracker::applyTrackerConfig(setup.yaml, path + " + " + scenario.file, setup.config);
+  return setup;
 }
 
 tracker::TrackerConfig trackerConfigFor(const Scenario& scenario, const std::string& config_path) {
-  tracker::TrackerConfig config = tracker::loadTrackerConfig(configPathOrDefault(config_path));
-  tracker::applyTrackerConfig(simulatedRobotConfig(scenario), "simulated robot calibration", config);
-  tracker::applyTrackerConfig(scenario.tracker, scenario.file, config, "tracker");
-  return config;
+  return trackerSetupFor(scenario, config_path).config;
 }
 
 }  // namespace sim

@@ -1,7 +1,8 @@
 // The tracker configuration a simulated robot runs with: the tracker's config file, then
 // what calibrating the simulated robot would give (camera K and distortion, nominal camera
-// offset, muzzle speed) and the match's facts (enemy color, armor count), then the
-// scenario's own `tracker:` overrides.
+// offset, muzzle speed) and the match's armor count, then the scenario's own `tracker:`
+// overrides. The enemy color is no config here: the simulated MCU's status message gives it,
+// as on the robot.
 #pragma once
 
 #include <string>
@@ -13,14 +14,21 @@
 
 namespace sim {
 
+// One YAML tree, the source of both: `yaml` is what a tracker running as its own process
+// reads as its config file, `config` the same loaded (what the in-process tracker runs).
+struct TrackerSetup {
+  YAML::Node yaml;
+  tracker::TrackerConfig config;
+};
+
 // The simulated robot's calibration and match facts as tracker config keys.
 YAML::Node simulatedRobotConfig(const Scenario& scenario);
 
-// The whole configuration as one YAML tree (for a tracker running as its own process).
-// `config_path` empty: tracker/config/default.yaml.
-YAML::Node trackerConfigYaml(const Scenario& scenario, const std::string& config_path);
+// `config_path` empty: tracker/config/default.yaml. Errors name the file (config file or
+// scenario) and key path.
+TrackerSetup trackerSetupFor(const Scenario& scenario, const std::string& config_path);
 
-// The same, loaded; errors name the file (config file or scenario) and key path.
+// trackerSetupFor(...).config.
 tracker::TrackerConfig trackerConfigFor(const Scenario& scenario, const std::string& config_path);
 
 }  // namespace sim

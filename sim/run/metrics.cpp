@@ -140,7 +140,8 @@ void RunMetrics::addClockError(int64_t error_ns) {
   clock_error_max_ns_ = std::max(clock_error_max_ns_.value_or(0), std::abs(error_ns));
 }
 
-nlohmann::json RunMetrics::toJson(double sim_seconds, const std::vector<ShotOutcome>& outcomes) const {
+std::vector<std::pair<std::string, nlohmann::json>> RunMetrics::entries(
+    double sim_seconds, const std::vector<ShotOutcome>& outcomes) const {
   int hits = 0;
   nlohmann::json time_to_kill = nullptr;
   for (const ShotOutcome& o : outcomes) {
@@ -149,6 +150,7 @@ nlohmann::json RunMetrics::toJson(double sim_seconds, const std::vector<ShotOutc
   }
   std::vector<double> aim_sq;
   for (double e : aim_error_mrad_) aim_sq.push_back(e * e);
+  // The one list of metric names (metricNames() reads it), in report order.
   return {
       {"frames", frames_},
       {"sim_seconds", sim_seconds},
@@ -167,6 +169,22 @@ nlohmann::json RunMetrics::toJson(double sim_seconds, const std::vector<ShotOutc
        clock_error_max_ns_ ? nlohmann::json(*clock_error_max_ns_ * 1e-3) : nlohmann::json(nullptr)},
       {"time_to_kill_s", time_to_kill},
   };
+}
+
+nlohmann::json RunMetrics::toJson(double sim_seconds, const std::vector<ShotOutcome>& outcomes) const {
+  nlohmann::json metrics = nlohmann::json::object();
+  for (auto& [name, value] : entries(sim_seconds, outcomes)) metrics[name] = std::move(value);
+  return metrics;
+}
+
+const std::vector<std::string>& metricNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& entry : RunMetrics(tracker::BallisticsParams{}, tracker::Color::Red).entries(0.0, {}))
+      out.push_back(entry.first);
+    return out;
+  }();
+  return names;
 }
 
 }  // namespace sim

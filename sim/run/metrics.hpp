@@ -4,6 +4,8 @@
 
 #include <functional>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -42,6 +44,9 @@ class RunMetrics {
   void addClockError(int64_t error_ns);
 
   nlohmann::json toJson(double sim_seconds, const std::vector<ShotOutcome>& outcomes) const;
+  // The same, name by name in report order.
+  std::vector<std::pair<std::string, nlohmann::json>> entries(double sim_seconds,
+                                                              const std::vector<ShotOutcome>& outcomes) const;
 
  private:
   void addDetections(const FrameGroundTruth& truth, const tracker::FrameDiagnostics& diag);
@@ -54,5 +59,8 @@ class RunMetrics {
   std::optional<int64_t> clock_error_max_ns_;
   std::vector<double> keypoint_sq_px_, pnp_sq_m_, track_sq_m_, attitude_sq_deg_, aim_error_mrad_;
 };
+
+// Names of every metric a run reports (what `expect:` may name), in report order.
+const std::vector<std::string>& metricNames();
 
 }  // namespace sim

@@ -10,19 +10,18 @@
 
 #include <unistd.h>
 
-#include "sim/sensors/camera_model.hpp"
 #include "sim/render/chase_view.hpp"
 #include "sim/render/egl_context.hpp"
-#include "sim/sensors/frame_schedule.hpp"
 #include "sim/plant/gimbal_firmware.hpp"
 #include "sim/plant/gimbal_script_controller.hpp"
-#include "sim/sensors/ground_truth.hpp"
 #include "sim/sensors/imu_model.hpp"
 #include "sim/render/offscreen_renderer.hpp"
 #include "sim/links/oracle_target.hpp"
 #include "sim/plant/projectile_field.hpp"
 #include "sim/world/robot_mjcf.hpp"
+#include "sim/run/camera_pipeline.hpp"
 #include "sim/run/metrics.hpp"
+#include "sim/run/run_timing.hpp"
 #include "sim/plant/shooter.hpp"
 #include "sim/render/side_by_side.hpp"
 #include "sim/links/tracker_link.hpp"
@@ -34,37 +33,14 @@ namespace sim {
 
 namespace {
 
-using SteadyClock = std::chrono::steady_clock;
+using SteadyClock = RunTiming::Clock;
 
-// Independent seeded streams, one per noise source (DESIGN.md).
-constexpr uint64_t kCameraNoiseStream = 0x63616d6e;   // "camn"
-constexpr uint64_t kFrameTimingStream = 0x63616d74;   // "camt"
+// Independent seeded streams, one per noise source (DESIGN.md; the camera's: camera_pipeline.cpp).
 constexpr uint64_t kImuStream = 0x696d75;             // "imu"
 constexpr uint64_t kShooterStream = 0x73686f6f74;     // "shoot"
 constexpr uint64_t kLinkStream = 0x6c696e6b;          // "link"
 
 int64_t toNs(double t) { return std::llround(t * 1e9); }
-
-double msSince(SteadyClock::time_point start) {
-  return std::chrono::duration<double, std::milli>(SteadyClock::now() - start).count();
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-// The oracle is the physical limit: it knows the loop's true remaining latency (delivery to
-// command landing); the real tracker uses its own configured estimate.
-tracker::TrackerConfig linkConfig(const Scenario& sc, const RunOptions& opt) {
-  tracker::TrackerConfig config = opt.tracker_config;
-  if (opt.tracker == TrackerKind::Oracle) {
-    config.aim.processing_latency = sc.link.compute_latency_ms * 1e-3;
-    config.aim.command_latency = sc.link.command_latency_ms * 1e-3;
-  }
-  return config;
-}
 
 GimbalFirmwareParams firmwareParams(const GimbalSpec& g) {
   GimbalFirmwareParams p;
@@ -74,14 +50,6 @@ GimbalFirmwareParams firmwareParams(const GimbalSpec& g) {
   p.pitch_max = g.pitch_max;
   return p;
 }
-
-// A rendered frame waiting for its delivery time.
-struct PendingFrame {
-  FrameTiming timing;
-  cv::Mat image;
-  FrameGroundTruth truth;
-  OwnTruth own;
-};
 
 struct TimedImu {
   double delivery;
@@ -106,11 +74,6 @@ nlohmann::json shotLog(const std::vector<ShotOutcome>& outcomes) {
     log.push_back(entry);
   }
   return log;
-}
-
-OwnTruth ownTruth(const World& world) {
-  const Pose imu = world.imuPose();
-  return {imu.R, imu.position};
 }
 
 // The firmware's own view of its axes: yaw in its inertial reference (chassis + joint, as a
@@ -146,9 +109,8 @@ class Run {
       : sc_(scenario),
         opt_(options),
         world_(scenario),
-        camera_(scenario.camera),
-        link_(makeTrackerLink(scenario, options, linkConfig(scenario, options), world_, options.out_dir)),
-        schedule_(scenario.camera, deriveSeed(scenario.seed, kFrameTimingStream)),
+        link_(makeTrackerLink(options.tracker, scenario, options.tracker_setup, world_, options.tracker_executable,
+                              options.out_dir)),
         imu_(scenario.imu, deriveSeed(scenario.seed, kImuStream)),
         shooter_(scenario.shooter, deriveSeed(scenario.seed, kShooterStream)),
         firmware_(firmwareParams(scenario.gimbal)),
@@ -156,14 +118,15 @@ class Run {
         projectiles_(world_, scenario.shooter.drag_k),
         oracle_(world_),
         metrics_(trueBallistics(), scenario.enemy.color),
-        overlay_(options.tracker_config.camera, options.tracker_config.extrinsics),
-        camera_rng_(deriveSeed(scenario.seed, kCameraNoiseStream)),
+        overlay_(options.tracker_setup.config.camera, options.tracker_setup.config.extrinsics),
         link_rng_(deriveSeed(scenario.seed, kLinkStream)),
         progress_(options.progress) {
     if (link_->needsImages() || opt_.video || opt_.video_on_fail) {
       egl_.emplace(opt_.egl_device);
       renderer_.emplace(world_, *egl_);
+      timing_.setGlRenderer(egl_->glRenderer());
     }
+    camera_.emplace(sc_, renderer_ ? &*renderer_ : nullptr, timing_);
     if (opt_.video || opt_.video_on_fail) {
       const std::string path = (std::filesystem::path(opt_.out_dir) / "video.mp4").string();
       // Gimbal camera (with overlays) on the left, the chase camera on the right.
@@ -176,7 +139,6 @@ class Run {
     accel_sensor_ = sensorAddress(mjcf::kImuAccelSensor);
     imu_every_ = std::max(1, static_cast<int>(std::lround(sc_.physics_rate / sc_.imu.rate)));
     firmware_.hold(sc_.gimbal.yaw, sc_.gimbal.pitch);
-    startFrame();
   }
 
   RunResult execute() {
@@ -186,8 +148,8 @@ class Run {
       const double t = world_.time();
       if (step % imu_every_ == 0) sampleImu(t);
       deliverImu(t);
-      captureCamera(t);
-      deliverFrames(t);
+      camera_->capture(world_, t);
+      while (std::optional<CapturedFrame> f = camera_->nextDelivered(t)) processFrame(t, *f);
       applyCommands(t);
       driveGimbal(t);
       fire(t);
@@ -201,18 +163,7 @@ class Run {
 
     RunResult result;
     result.metrics = metrics_.toJson(static_cast<double>(steps) / sc_.physics_rate, projectiles_.outcomes());
-    result.timing = {{"wall_seconds", wall},
-                     {"realtime_factor", wall > 0 ? world_.time() / wall : 0.0},
-                     {"render_ms_median", median(render_ms_)},
-                     {"camera_model_ms_median", median(expose_ms_)},
-                     {"ground_truth_ms_median", median(truth_ms_)},
-                     {"video_ms_median", median(video_ms_)},
-                     {"chase_render_ms_median", median(chase_ms_)},
-                     {"tracker_ms_median", median(tracker_ms_)},
-                     {"tracker_stage_ms_median",
-                      {{"detect", median(stage_ms_[0])}, {"pnp", median(stage_ms_[1])},
-                       {"filter", median(stage_ms_[2])}, {"aim", median(stage_ms_[3])}}}};
-    if (egl_) result.timing["gl_renderer"] = egl_->glRenderer();
+    result.timing = timing_.toJson(wall, world_.time());
     result.shots = shotLog(projectiles_.outcomes());
     result.expectations = checkExpectations(sc_.expect, result.metrics);
     result.passed = std::all_of(result.expectations.begin(), result.expectations.end(),
@@ -223,7 +174,7 @@ class Run {
 
  private:
   tracker::BallisticsParams trueBallistics() const {
-    tracker::BallisticsParams b = opt_.tracker_config.ballistics;
+    tracker::BallisticsParams b = opt_.tracker_setup.config.ballistics;
     b.muzzle_speed = sc_.shooter.speed;
     b.drag_coefficient = sc_.shooter.drag_k;
     return b;
@@ -257,62 +208,16 @@ class Run {
     }
   }
 
-  void startFrame() {
-    frame_ = schedule_.next();
-    subframe_times_ = camera_.subframeTimes(frame_.exposure_mid);
-    subframes_.clear();
-    next_subframe_ = 0;
-  }
-
-  // Renders the sub-frames whose time falls in this physics step (nearest step), and the
-  // ground truth at the step nearest mid-exposure.
-  void captureCamera(double t) {
-    const double half_step = 0.5 * world_.timestep();
-    if (!truth_taken_ && frame_.exposure_mid <= t + half_step) {
-      const auto start = SteadyClock::now();
-      truth_ = computeGroundTruth(world_, camera_);
-      truth_ms_.push_back(msSince(start));
-      own_ = ownTruth(world_);
-      truth_taken_ = true;
-    }
-    while (next_subframe_ < subframe_times_.size() && subframe_times_[next_subframe_] <= t + half_step) {
-      if (renderer_) {
-        const auto start = SteadyClock::now();
-        subframes_.push_back(renderer_->render(world_));
-        render_ms_.push_back(msSince(start));
-      }
-      ++next_subframe_;
-    }
-    if (next_subframe_ < subframe_times_.size() || !truth_taken_) return;
-    PendingFrame pending{frame_, cv::Mat(), truth_, own_};
-    if (renderer_) {
-      const auto start = SteadyClock::now();
-      pending.image = camera_.expose(subframes_, camera_rng_);
-      expose_ms_.push_back(msSince(start));
-    }
-    pending_.push_back(std::move(pending));
-    truth_taken_ = false;
-    startFrame();
-  }
-
-  void deliverFrames(double t) {
-    while (!pending_.empty() && pending_.front().timing.delivery <= t + 1e-9) {
-      PendingFrame f = std::move(pending_.front());
-      pending_.pop_front();
-      if (!f.timing.dropped) processFrame(t, f);
-    }
-  }
-
-  void processFrame(double t, PendingFrame& f) {
+  void processFrame(double t, CapturedFrame& f) {
     const auto start = SteadyClock::now();
     const std::optional<tracker::AimCommand> cmd = link_->onFrame(f.image, f.timing.camera_stamp_ns, toNs(t));
     const tracker::FrameDiagnostics* diag = link_->diagnostics();
     if (link_->needsImages() && diag) {
-      tracker_ms_.push_back(msSince(start));
-      stage_ms_[0].push_back(diag->timing_ms.detect);
-      stage_ms_[1].push_back(diag->timing_ms.pnp);
-      stage_ms_[2].push_back(diag->timing_ms.filter);
-      stage_ms_[3].push_back(diag->timing_ms.aim);
+      timing_.since(RunStage::Tracker, start);
+      timing_.add(RunStage::Detect, diag->timing_ms.detect);
+      timing_.add(RunStage::Pnp, diag->timing_ms.pnp);
+      timing_.add(RunStage::Filter, diag->timing_ms.filter);
+      timing_.add(RunStage::Aim, diag->timing_ms.aim);
     }
     metrics_.addFrame(f.truth, diag, f.own, link_->needsImages());
     if (diag && link_->needsImages()) metrics_.addClockError(diag->t_capture_ns - f.timing.camera_stamp_ns);
@@ -329,10 +234,10 @@ class Run {
       overlay_.draw(f.image, f.truth, diag, hud);
       const auto start_chase = SteadyClock::now();
       chase_->render(world_, projectiles_, *renderer_, chase_image_);
-      chase_ms_.push_back(msSince(start_chase));
+      timing_.since(RunStage::ChaseRender, start_chase);
       composeSideBySide(f.image, "gimbal camera", chase_image_, "chase camera", video_frame_);
       video_->write(video_frame_);
-      video_ms_.push_back(msSince(start_video));
+      timing_.since(RunStage::Video, start_video);
     }
   }
 
@@ -397,9 +302,7 @@ class Run {
   const Scenario& sc_;
   const RunOptions& opt_;
   World world_;
-  CameraModel camera_;
   std::unique_ptr<TrackerLink> link_;
-  FrameSchedule schedule_;
   ImuModel imu_;
   Shooter shooter_;
   GimbalFirmware firmware_;
@@ -408,47 +311,22 @@ class Run {
   OracleTarget oracle_;
   RunMetrics metrics_;
   VideoOverlay overlay_;
-  std::mt19937_64 camera_rng_, link_rng_;
+  std::mt19937_64 link_rng_;
   ProgressLine progress_;
+  RunTiming timing_;
   std::optional<EglContext> egl_;
-  std::optional<OffscreenRenderer> renderer_;
+  std::optional<OffscreenRenderer> renderer_;  // the gimbal camera's, also the chase view's
+  std::optional<CameraPipeline> camera_;
   std::optional<VideoWriter> video_;
   std::optional<ChaseView> chase_;
   cv::Mat chase_image_, video_frame_;
   int gyro_sensor_ = 0, accel_sensor_ = 0, imu_every_ = 1, muzzle_site_ = -1;
 
-  FrameTiming frame_;
-  std::vector<double> subframe_times_;
-  std::vector<cv::Mat> subframes_;
-  std::size_t next_subframe_ = 0;
-  bool truth_taken_ = false;
-  FrameGroundTruth truth_;
-  OwnTruth own_;
-  std::deque<PendingFrame> pending_;
   std::deque<TimedImu> imu_queue_;
   std::deque<TimedCommand> commands_;
-  std::vector<double> render_ms_, expose_ms_, truth_ms_, video_ms_, chase_ms_, tracker_ms_, stage_ms_[4];
 };
 
 }  // namespace
-
-const char* toString(TrackerKind k) {
-  switch (k) {
-    case TrackerKind::None: return "none";
-    case TrackerKind::InProcess: return "inproc";
-    case TrackerKind::Oracle: return "oracle";
-    case TrackerKind::Executable: return "exe";
-  }
-  return "?";
-}
-
-const std::vector<std::string>& metricNames() {
-  static const std::vector<std::string> names = {
-      "frames", "sim_seconds", "shots", "hits", "hit_rate", "aim_error_rms_mrad", "aim_error_p95_mrad",
-      "track_pos_rms_mm", "detect_recall", "detect_precision", "keypoint_rms_px", "pnp_pos_rms_mm",
-      "attitude_rms_deg", "clock_map_error_max_us", "time_to_kill_s"};
-  return names;
-}
 
 RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   Run run(scenario, options);
@@ -460,7 +338,7 @@ nlohmann::json resultJson(const Scenario& scenario, const RunOptions& options, c
           {"file", scenario.file},
           {"seed", scenario.seed},
           {"tracker", toString(options.tracker)},
-          {"estimator", tracker::toString(options.tracker_config.estimator)},
+          {"estimator", tracker::toString(options.tracker_setup.config.estimator)},
           {"passed", result.passed},
           {"metrics", result.metrics},
           {"expectations", toJson(result.expectations)},

@@ -6,21 +6,18 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
+#include "sim/links/tracker_link.hpp"
+#include "sim/links/tracker_setup.hpp"
 #include "sim/run/expectations.hpp"
+#include "sim/run/metrics.hpp"
 #include "sim/world/scenario.hpp"
-#include "tracker/pipeline/tracker_config.hpp"
 
 namespace sim {
 
-enum class TrackerKind { None, InProcess, Oracle, Executable };
-const char* toString(TrackerKind k);
-
 struct RunOptions {
   TrackerKind tracker = TrackerKind::InProcess;
-  tracker::TrackerConfig tracker_config;  // the scenario's `tracker:` section already applied
-  YAML::Node tracker_config_yaml;         // the same, as YAML, for an executable tracker
+  TrackerSetup tracker_setup;             // the scenario's `tracker:` section already applied
   std::string tracker_executable;         // Executable: the binary to run
   std::string out_dir;                    // where video.mp4 goes (result.json is the caller's)
   bool video = false;
@@ -37,9 +34,6 @@ struct RunResult {
   std::vector<ExpectationResult> expectations;
   bool passed = true;
 };
-
-// Names of every metric a run reports (what `expect:` may name).
-const std::vector<std::string>& metricNames();
 
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);
 

@@ -24,9 +24,8 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
 // rules; `file` is used in messages and stored in Scenario::file.
 Scenario scenarioFromYaml(const YAML::Node& root, const std::string& file);
 
-// Deep merge: mappings merge key by key (recursively); anything else in `child` replaces
-// what `base` has. Returns a new tree; the inputs are not modified.
-YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& child);
+// Deep merge of two trees (tracker/core/strict_yaml.hpp: the tracker setup merges too).
+using tracker::mergeYaml;
 
 // Applies one "key.path=value" override to `root` (a mapping). Throws ConfigError naming
 // `label` when the text is malformed or the path runs through a non-mapping value.

@@ -308,4 +308,19 @@ void StrictReader::finish() const {
   }
 }
 
+YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& child) {
+  if (!base.IsMap() || !child.IsMap()) return YAML::Clone(child);
+  YAML::Node merged(YAML::NodeType::Map);
+  for (const auto& entry : base) {
+    const std::string& key = entry.first.Scalar();
+    const YAML::Node override_value = child[key];
+    merged[key] = override_value ? mergeYaml(entry.second, override_value) : YAML::Clone(entry.second);
+  }
+  for (const auto& entry : child) {
+    const std::string& key = entry.first.Scalar();
+    if (!base[key]) merged[key] = YAML::Clone(entry.second);
+  }
+  return merged;
+}
+
 }  // namespace tracker

@@ -57,6 +57,10 @@ using EnumNames = std::vector<std::pair<std::string, E>>;
 YAML::Node loadYamlFile(const std::string& path);
 YAML::Node parseYaml(const std::string& text, const std::string& origin);
 
+// Deep merge: mappings merge key by key (recursively); anything else in `child` replaces
+// what `base` has. Returns a new tree; the inputs are not modified.
+YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& child);
+
 // How a node reads in a message: "fast" (quoted scalar text), a mapping, a sequence, nothing (null).
 std::string describeNode(const YAML::Node& node);
 

@@ -32,6 +32,7 @@ std::unique_ptr<TargetEstimator> makeEstimator(const TrackerConfig& config) {
 
 Tracker::Tracker(const TrackerConfig& config)
     : config_(config),
+      enemy_color_(config.enemy_color),
       detector_(config.detector),
       pnp_(config.camera, config.pnp_method),
       extrinsics_(config.extrinsics),
@@ -49,7 +50,7 @@ std::vector<SolvedArmor> Tracker::solveTargets(const std::vector<ArmorDetection>
                                                const Eigen::Quaterniond& q_nb) const {
   std::vector<SolvedArmor> out;
   for (const ArmorDetection& d : detections) {
-    if (d.color != config_.enemy_color) continue;
+    if (d.color != enemy_color_) continue;
     const std::optional<ArmorPose> pose = pnp_.solve(d);
     if (!pose) continue;
     SolvedArmor s{d, *pose, {}};

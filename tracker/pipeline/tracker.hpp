@@ -57,7 +57,10 @@ class Tracker {
   // Returns no command when the attitude at that instant is unknown (no IMU data yet).
   std::optional<AimCommand> onFrame(const cv::Mat& bgr, int64_t t_capture_ns);
 
-  void setEnemyColor(Color color) { config_.enemy_color = color; }
+  // The match's enemy color, as the MCU's status message says; before the first status,
+  // config().enemy_color.
+  void setEnemyColor(Color color) { enemy_color_ = color; }
+  Color enemyColor() const { return enemy_color_; }
   const FrameDiagnostics& diagnostics() const { return diagnostics_; }
   const TrackerConfig& config() const { return config_; }
   const AttitudeEkf& attitude() const { return attitude_; }
@@ -67,7 +70,8 @@ class Tracker {
   std::vector<SolvedArmor> solveTargets(const std::vector<ArmorDetection>& detections, double t,
                                         const Eigen::Quaterniond& q_nb) const;
 
-  TrackerConfig config_;
+  const TrackerConfig config_;  // fixed at construction: run-time facts are state below
+  Color enemy_color_;
   ArmorDetector detector_;
   PnpSolver pnp_;
   CameraExtrinsics extrinsics_;

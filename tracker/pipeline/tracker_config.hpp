@@ -27,7 +27,7 @@ enum class EstimatorKind { ArmorCv, SpinningRobot };
 const char* toString(EstimatorKind k);
 
 struct TrackerConfig {
-  Color enemy_color = Color::Red;
+  Color enemy_color = Color::Red;  // until the MCU's first status message (Tracker::setEnemyColor)
   CameraCalibration camera;
   CameraExtrinsicsParams extrinsics;
   DetectorParams detector;

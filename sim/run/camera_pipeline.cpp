@@ -1,0 +1,74 @@
+#include "sim/run/camera_pipeline.hpp"
+
+#include "sim/render/offscreen_renderer.hpp"
+
+namespace sim {
+
+namespace {
+
+// Independent seeded streams, one per noise source (DESIGN.md).
+constexpr uint64_t kCameraNoiseStream = 0x63616d6e;  // "camn"
+constexpr uint64_t kFrameTimingStream = 0x63616d74;  // "camt"
+
+}  // namespace
+
+OwnTruth ownTruth(const World& world) {
+  const Pose imu = world.imuPose();
+  return {imu.R, imu.position};
+}
+
+CameraPipeline::CameraPipeline(const Scenario& scenario, OffscreenRenderer* renderer, RunTiming& timing)
+    : camera_(scenario.camera),
+      schedule_(scenario.camera, deriveSeed(scenario.seed, kFrameTimingStream)),
+      noise_rng_(deriveSeed(scenario.seed, kCameraNoiseStream)),
+      renderer_(renderer),
+      timing_(timing) {
+  startFrame();
+}
+
+void CameraPipeline::startFrame() {
+  frame_ = schedule_.next();
+  subframe_times_ = camera_.subframeTimes(frame_.exposure_mid);
+  subframes_.clear();
+  next_subframe_ = 0;
+}
+
+void CameraPipeline::capture(World& world, double t) {
+  const double half_step = 0.5 * world.timestep();
+  if (!truth_taken_ && frame_.exposure_mid <= t + half_step) {
+    const auto start = RunTiming::Clock::now();
+    truth_ = computeGroundTruth(world, camera_);
+    timing_.since(RunStage::GroundTruth, start);
+    own_ = ownTruth(world);
+    truth_taken_ = true;
+  }
+  while (next_subframe_ < subframe_times_.size() && subframe_times_[next_subframe_] <= t + half_step) {
+    if (renderer_) {
+      const auto start = RunTiming::Clock::now();
+      subframes_.push_back(renderer_->render(world));
+      timing_.since(RunStage::Render, start);
+    }
+    ++next_subframe_;
+  }
+  if (next_subframe_ < subframe_times_.size() || !truth_taken_) return;
+  CapturedFrame frame{frame_, cv::Mat(), truth_, own_};
+  if (renderer_) {
+    const auto start = RunTiming::Clock::now();
+    frame.image = camera_.expose(subframes_, noise_rng_);
+    timing_.since(RunStage::CameraModel, start);
+  }
+  pending_.push_back(std::move(frame));
+  truth_taken_ = false;
+  startFrame();
+}
+
+std::optional<CapturedFrame> CameraPipeline::nextDelivered(double t) {
+  while (!pending_.empty() && pending_.front().timing.delivery <= t + 1e-9) {
+    CapturedFrame f = std::move(pending_.front());
+    pending_.pop_front();
+    if (!f.timing.dropped) return f;
+  }
+  return std::nullopt;
+}
+
+}  // namespace sim
