@@ -32,8 +32,8 @@ aimloop_sim_stage(links
           tracker_setup.cpp
   DEPS aimloop_sensors aimloop_plant tracker_app tracker_simlink)
 aimloop_sim_stage(run
-  SOURCES scenario_loader.cpp runner.cpp camera_pipeline.cpp run_timing.cpp metrics.cpp expectations.cpp
-          result_file.cpp
+  SOURCES scenario_loader.cpp runner.cpp camera_pipeline.cpp run_timing.cpp metrics.cpp
+          expectations.cpp result_file.cpp
   DEPS aimloop_links aimloop_render nlohmann_json::nlohmann_json)
 aimloop_sim_stage(sweep
   SOURCES command.cpp merge.cpp progress.cpp report.cpp runner.cpp spec.cpp

@@ -105,9 +105,9 @@ const char* toString(TrackerKind k) {
   return "?";
 }
 
-std::unique_ptr<TrackerLink> makeTrackerLink(TrackerKind kind, const Scenario& scenario, const TrackerSetup& setup,
-                                             const World& world, const std::string& executable,
-                                             const std::string& work_dir) {
+std::unique_ptr<TrackerLink> makeTrackerLink(TrackerKind kind, const Scenario& scenario,
+                                             const TrackerSetup& setup, const World& world,
+                                             const std::string& executable, const std::string& work_dir) {
   const uint64_t seed = deriveSeed(scenario.seed, kSerialStream);
   // The match's one color fact: the MCU's status message tells the tracker our color.
   const tracker::Color our_color =
@@ -116,7 +116,8 @@ std::unique_ptr<TrackerLink> makeTrackerLink(TrackerKind kind, const Scenario& s
     case TrackerKind::None: return std::make_unique<NoTracker>();
     case TrackerKind::InProcess:
       return std::make_unique<InProcessTracker>(scenario, seed, setup.config, our_color);
-    case TrackerKind::Oracle: return std::make_unique<OracleTracker>(oracleConfig(scenario, setup.config), world);
+    case TrackerKind::Oracle:
+      return std::make_unique<OracleTracker>(oracleConfig(scenario, setup.config), world);
     case TrackerKind::Executable: {
       ExeLinkOptions exe;
       exe.executable = executable;

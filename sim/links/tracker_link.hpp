@@ -37,8 +37,8 @@ class TrackerLink {
 
 // A link of `kind` running the tracker `setup` (the oracle with the scenario's true loop
 // latencies instead); Executable runs `executable`, its config file and log in `work_dir`.
-std::unique_ptr<TrackerLink> makeTrackerLink(TrackerKind kind, const Scenario& scenario, const TrackerSetup& setup,
-                                             const World& world, const std::string& executable,
-                                             const std::string& work_dir);
+std::unique_ptr<TrackerLink> makeTrackerLink(TrackerKind kind, const Scenario& scenario,
+                                             const TrackerSetup& setup, const World& world,
+                                             const std::string& executable, const std::string& work_dir);
 
 }  // namespace sim

@@ -17,7 +17,8 @@ OwnTruth ownTruth(const World& world) {
   return {imu.R, imu.position};
 }
 
-CameraPipeline::CameraPipeline(const Scenario& scenario, OffscreenRenderer* renderer, RunTiming& timing)
+CameraPipeline::CameraPipeline(const Scenario& scenario, OffscreenRenderer* renderer,
+                               RunTiming& timing)
     : camera_(scenario.camera),
       schedule_(scenario.camera, deriveSeed(scenario.seed, kFrameTimingStream)),
       noise_rng_(deriveSeed(scenario.seed, kCameraNoiseStream)),
@@ -42,7 +43,8 @@ void CameraPipeline::capture(World& world, double t) {
     own_ = ownTruth(world);
     truth_taken_ = true;
   }
-  while (next_subframe_ < subframe_times_.size() && subframe_times_[next_subframe_] <= t + half_step) {
+  while (next_subframe_ < subframe_times_.size() &&
+         subframe_times_[next_subframe_] <= t + half_step) {
     if (renderer_) {
       const auto start = RunTiming::Clock::now();
       subframes_.push_back(renderer_->render(world));

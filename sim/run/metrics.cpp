@@ -180,8 +180,8 @@ nlohmann::json RunMetrics::toJson(double sim_seconds, const std::vector<ShotOutc
 const std::vector<std::string>& metricNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
-    for (const auto& entry : RunMetrics(tracker::BallisticsParams{}, tracker::Color::Red).entries(0.0, {}))
-      out.push_back(entry.first);
+    const RunMetrics empty(tracker::BallisticsParams{}, tracker::Color::Red);
+    for (const auto& entry : empty.entries(0.0, {})) out.push_back(entry.first);
     return out;
   }();
   return names;

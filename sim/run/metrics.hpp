@@ -45,8 +45,8 @@ class RunMetrics {
 
   nlohmann::json toJson(double sim_seconds, const std::vector<ShotOutcome>& outcomes) const;
   // The same, name by name in report order.
-  std::vector<std::pair<std::string, nlohmann::json>> entries(double sim_seconds,
-                                                              const std::vector<ShotOutcome>& outcomes) const;
+  std::vector<std::pair<std::string, nlohmann::json>> entries(
+      double sim_seconds, const std::vector<ShotOutcome>& outcomes) const;
 
  private:
   void addDetections(const FrameGroundTruth& truth, const tracker::FrameDiagnostics& diag);

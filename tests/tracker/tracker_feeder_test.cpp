@@ -49,7 +49,8 @@ struct Frame {
   int64_t capture_ns, delivery_ns;
 };
 
-const std::vector<Frame> kFrames = {{30 * kMs, 50 * kMs}, {80 * kMs, 100 * kMs}, {133 * kMs, 150 * kMs}};
+const std::vector<Frame> kFrames = {
+    {30 * kMs, 50 * kMs}, {80 * kMs, 100 * kMs}, {133 * kMs, 150 * kMs}};
 
 TEST(TrackerFeeder, FrameUsesOnlyImuStampedByItsDelivery) {
   tracker::Tracker tracker(config());
@@ -79,7 +80,8 @@ TEST(TrackerFeeder, AnswersDoNotDependOnArrivalOrder) {
   std::vector<AimCommand> expected;
   std::size_t next = 0;
   for (const Frame& f : kFrames) {
-    while (next < samples.size() && samples[next].t_ns <= f.delivery_ns) in_order.pushImu(samples[next++]);
+    while (next < samples.size() && samples[next].t_ns <= f.delivery_ns)
+      in_order.pushImu(samples[next++]);
     expected.push_back(*in_order.pushFrame(blank(), f.capture_ns, f.delivery_ns));
   }
   // Scrambled: each sample arrives at a random point before the first frame that needs it
@@ -95,7 +97,8 @@ TEST(TrackerFeeder, AnswersDoNotDependOnArrivalOrder) {
   tracker::TrackerFeeder scrambled(scrambled_tracker);
   for (std::size_t k = 0; k < kFrames.size(); ++k) {
     for (const ImuSample& s : shuffled(batches[k])) scrambled.pushImu(s);
-    const std::optional<AimCommand> cmd = scrambled.pushFrame(blank(), kFrames[k].capture_ns, kFrames[k].delivery_ns);
+    const Frame& f = kFrames[k];
+    const std::optional<AimCommand> cmd = scrambled.pushFrame(blank(), f.capture_ns, f.delivery_ns);
     ASSERT_TRUE(cmd);
     EXPECT_EQ(cmd->t_ref_ns, expected[k].t_ref_ns);
     EXPECT_EQ(cmd->yaw_est, expected[k].yaw_est);
