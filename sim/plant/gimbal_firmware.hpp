@@ -7,6 +7,7 @@
 #include <deque>
 #include <optional>
 
+#include "sim/plant/gimbal_torques.hpp"
 #include "tracker/core/types.hpp"
 
 namespace sim {
@@ -29,11 +30,6 @@ struct GimbalFirmwareParams {
 struct AxisState {
   double angle = 0.0;
   double rate = 0.0;
-};
-
-struct GimbalTorques {
-  double yaw = 0.0;
-  double pitch = 0.0;
 };
 
 class GimbalFirmware {

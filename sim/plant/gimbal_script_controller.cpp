@@ -23,9 +23,9 @@ double GimbalScriptController::yawRateReference(double t) const {
   return spec_.sweep_yaw_amplitude * w * std::cos(w * t);
 }
 
-GimbalScriptTorque GimbalScriptController::torque(double t, double yaw, double yaw_rate, double pitch,
+GimbalTorques GimbalScriptController::torque(double t, double yaw, double yaw_rate, double pitch,
                                                   double pitch_rate) const {
-  GimbalScriptTorque out;
+  GimbalTorques out;
   out.yaw = gains_.yaw_kp * (yawReference(t) - yaw) + gains_.yaw_kd * (yawRateReference(t) - yaw_rate);
   out.pitch = gains_.pitch_kp * (pitchReference() - pitch) - gains_.pitch_kd * pitch_rate;
   return out;

@@ -2,6 +2,7 @@
 // sweeping yaw sinusoidally, with a plain PD loop on the joint angles.
 #pragma once
 
+#include "sim/plant/gimbal_torques.hpp"
 #include "sim/world/scenario.hpp"
 
 namespace sim {
@@ -13,11 +14,6 @@ struct GimbalScriptGains {
   double pitch_kd = 1.0;
 };
 
-struct GimbalScriptTorque {
-  double yaw = 0.0;
-  double pitch = 0.0;
-};
-
 class GimbalScriptController {
  public:
   explicit GimbalScriptController(const GimbalSpec& spec, const GimbalScriptGains& gains = {});
@@ -26,7 +22,7 @@ class GimbalScriptController {
   double yawRateReference(double t) const;
   double pitchReference() const { return spec_.pitch; }
   // Torques (unclamped; World::setGimbalTorque clamps) from the measured joint state.
-  GimbalScriptTorque torque(double t, double yaw, double yaw_rate, double pitch, double pitch_rate) const;
+  GimbalTorques torque(double t, double yaw, double yaw_rate, double pitch, double pitch_rate) const;
 
  private:
   GimbalSpec spec_;

@@ -12,12 +12,13 @@
 #include "sim/plant/projectile_field.hpp"
 #include "sim/world/robot_mjcf.hpp"
 #include "sim/world/world.hpp"
+#include "tracker/core/angles.hpp"
 
 namespace sim {
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
+using tracker::kDegToRad;
 constexpr double kLookatHeight = 0.3;     // m, between the chassis tops and the gimbals
 // Look-at candidates: this far along the way from our robot to the enemy.
 constexpr double kLookatFractionMin = 0.3, kLookatFractionMax = 0.9;

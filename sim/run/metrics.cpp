@@ -4,11 +4,13 @@
 #include <cmath>
 #include <limits>
 
+#include "tracker/core/angles.hpp"
+
 namespace sim {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+using tracker::kRadToDeg;
 constexpr int kHitsToKill = 30;  // 17 mm: 10 damage a hit against a 300 HP robot
 
 nlohmann::json rms(const std::vector<double>& squares, double scale) {

@@ -366,7 +366,7 @@ class Run {
 
   void driveGimbal(double t) {
     if (opt_.tracker == TrackerKind::None) {
-      const GimbalScriptTorque tau =
+      const GimbalTorques tau =
           script_.torque(t, world_.gimbalYaw(), world_.gimbalYawRate(), world_.gimbalPitch(), world_.gimbalPitchRate());
       world_.setGimbalTorque(tau.yaw, tau.pitch);
       return;

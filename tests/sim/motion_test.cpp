@@ -5,11 +5,12 @@
 #include <gtest/gtest.h>
 
 #include "sim/world/motion.hpp"
+#include "tracker/core/angles.hpp"
 
 namespace sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using tracker::kPi;
 
 SpinProfile spinOf(SpinProfile::Kind kind, double rate) {
   SpinProfile s;

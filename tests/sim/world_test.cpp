@@ -9,6 +9,7 @@
 #include "sim/plant/gimbal_script_controller.hpp"
 #include "sim/world/robot_mjcf.hpp"
 #include "sim/world/world.hpp"
+#include "tracker/core/angles.hpp"
 
 namespace sim {
 namespace {
@@ -56,7 +57,7 @@ TEST(World, EnemyArmorsFollowTheScript) {
                                      truth.position.y() + m.radius * std::sin(heading), m.height);
       worst_position = std::max(worst_position, (p.center - expected).norm());
       const double normal_heading = std::atan2(p.normal.y(), p.normal.x());
-      worst_heading = std::max(worst_heading, std::abs(std::remainder(normal_heading - heading, 2 * M_PI)));
+      worst_heading = std::max(worst_heading, std::abs(tracker::wrapToPi(normal_heading - heading)));
       // +15 deg: the normal tilts up (top of the plate leans back towards the centre).
       EXPECT_NEAR(std::asin(p.normal.z()), 15.0 * M_PI / 180.0, 1e-9);
     }
@@ -104,7 +105,7 @@ TEST(World, ChassisFollowsItsScriptWithConsistentAcceleration) {
   const int accel_adr = w.model()->sensor_adr[accel];
   double worst_position = 0.0, worst_accel = 0.0;
   for (int i = 0; i < 1500; ++i) {
-    const GimbalScriptTorque tau =
+    const GimbalTorques tau =
         hold.torque(w.time(), w.gimbalYaw(), w.gimbalYawRate(), w.gimbalPitch(), w.gimbalPitchRate());
     w.setGimbalTorque(tau.yaw, tau.pitch);
     w.step();
@@ -169,7 +170,7 @@ TEST(World, SweepControllerTracksTheYawSweep) {
   const GimbalScriptController sweep(s.gimbal);
   double worst_yaw = 0.0, worst_pitch = 0.0;
   for (int i = 0; i < 3000; ++i) {
-    const GimbalScriptTorque tau =
+    const GimbalTorques tau =
         sweep.torque(w.time(), w.gimbalYaw(), w.gimbalYawRate(), w.gimbalPitch(), w.gimbalPitchRate());
     w.setGimbalTorque(tau.yaw, tau.pitch);
     w.step();

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tracker/core/angles.hpp"
+
 namespace {
 
 using tracker::AimController;
@@ -18,10 +20,9 @@ using tracker::ArmorType;
 using tracker::PredictedArmor;
 using tracker::TargetModel;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
-
-double wrap(double a) { return std::remainder(a, 2.0 * kPi); }
+using tracker::kPi;
+using tracker::wrapToPi;
+constexpr double kDeg = tracker::kDegToRad;
 
 // A perfectly known robot: centre moving at constant velocity, spinning at a constant rate,
 // N armors at radius r, armor i heading yaw0 + rate*t + 2*pi*i/N.
@@ -42,7 +43,7 @@ class PerfectRobot : public TargetModel {
       p.id = i;
       p.position = c + radius * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
       p.velocity = velocity + radius * yaw_rate * Eigen::Vector3d(-std::sin(a), std::cos(a), 0.0);
-      p.yaw = wrap(a);
+      p.yaw = wrapToPi(a);
       p.yaw_known = yaw_known;
       out.push_back(p);
     }

@@ -7,11 +7,12 @@
 #include <functional>
 #include <random>
 
+#include "tracker/core/angles.hpp"
+
 namespace tracker {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+constexpr double kDeg = kDegToRad;
 constexpr double kGravity = 9.81;
 constexpr int64_t kImuPeriodNs = 1'000'000;  // 1 kHz
 #ifndef SEEDS

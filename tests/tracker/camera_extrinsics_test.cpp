@@ -6,12 +6,13 @@
 #include <cmath>
 #include <random>
 
+#include "tracker/core/angles.hpp"
 #include "tracker/estimation/measurement_noise.hpp"
 
 namespace tracker {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kDegToRad;
 
 TEST(CameraExtrinsicsTest, NominalPermutationMapsCameraAxesToBody) {
   const CameraExtrinsics extrinsics;  // no mounting error, no translation

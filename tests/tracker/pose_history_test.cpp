@@ -6,10 +6,11 @@
 #include <cmath>
 #include <random>
 
+#include "tracker/core/angles.hpp"
+
 namespace tracker {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int64_t kPeriodNs = 1'000'000;  // 1 kHz IMU
 
 Eigen::Quaterniond zyx(double yaw, double pitch, double roll) {

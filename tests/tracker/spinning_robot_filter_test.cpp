@@ -9,17 +9,18 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tracker/core/angles.hpp"
+
 namespace {
 
 using tracker::ArmorMeasurement;
 using tracker::SpinningRobotFilter;
 using tracker::SpinningRobotFilterParams;
 
-constexpr double kPi = 3.14159265358979323846;
+using tracker::kPi;
+using tracker::wrapToPi;
 constexpr double kFramePeriod = 0.01;  // s, 100 Hz camera
-constexpr double kDeg = kPi / 180.0;
-
-double wrap(double a) { return std::remainder(a, 2.0 * kPi); }
+constexpr double kDeg = tracker::kDegToRad;
 
 // Ground truth: a robot translating at constant velocity with a scripted spin.
 struct TruthRobot {
@@ -68,7 +69,7 @@ std::vector<ArmorMeasurement> observe(const TruthRobot& robot, double t, const P
   for (int i = 0; i < robot.armor_count; ++i) {
     const Eigen::Vector3d p = robot.armorPosition(i, t);
     const double yaw = robot.armorYaw(i, t);
-    if (std::abs(wrap(yaw - std::atan2(-p.y(), -p.x()))) > noise.max_facing) continue;
+    if (std::abs(wrapToPi(yaw - std::atan2(-p.y(), -p.x()))) > noise.max_facing) continue;
     const Eigen::Vector3d los = p.normalized();
     const Eigen::Vector3d e1 = los.cross(Eigen::Vector3d::UnitZ()).normalized();
     const Eigen::Vector3d e2 = los.cross(e1);
@@ -79,7 +80,7 @@ std::vector<ArmorMeasurement> observe(const TruthRobot& robot, double t, const P
     m.covariance = noise.depth_std * noise.depth_std * los * los.transpose() +
                    noise.lateral_std * noise.lateral_std *
                        (Eigen::Matrix3d::Identity() - los * los.transpose());
-    m.yaw = wrap(yaw + noise.yaw_std * gauss(rng));
+    m.yaw = wrapToPi(yaw + noise.yaw_std * gauss(rng));
     out.push_back(m);
   }
   return out;
@@ -232,7 +233,7 @@ TEST(SpinningRobotFilter, ArmorPredictionCarriesVelocityAndFacing) {
           (a.position - robot.armorPosition(nearest, t)).norm())
         nearest = i;
     EXPECT_LT((a.position - robot.armorPosition(nearest, t)).norm(), 0.03);
-    EXPECT_LT(std::abs(wrap(a.yaw - robot.armorYaw(nearest, t))), 5.0 * kDeg);
+    EXPECT_LT(std::abs(wrapToPi(a.yaw - robot.armorYaw(nearest, t))), 5.0 * kDeg);
     // Plate velocity = centre velocity + spin x lever arm (~1.25 m/s at 5 rad/s, 0.25 m).
     const double h = 1e-4;
     const Eigen::Vector3d v_true =

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "tracker/perception/pnp_solver.hpp"
+#include "tracker/core/angles.hpp"
 #include "tracker/core/types.hpp"
 
 namespace synthetic {
@@ -29,8 +30,8 @@ using tracker::CameraCalibration;
 using tracker::Color;
 
 constexpr int kSupersample = 8;
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
+using tracker::kDegToRad;
+using tracker::kPi;
 
 // 1280x1024, fx = fy = 1400 px (fovy ~ 40 deg), principal point at the image centre.
 inline CameraCalibration testCamera() {

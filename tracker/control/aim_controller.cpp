@@ -4,12 +4,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "tracker/core/angles.hpp"
+
 namespace tracker {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double wrapToPi(double a) { return std::remainder(a, 2.0 * kPi); }
 
 void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("AimParams: ") + what);

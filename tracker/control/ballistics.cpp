@@ -6,15 +6,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "tracker/core/angles.hpp"
+
 namespace tracker {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kAngleConvergence = 1e-10;  // rad, outer yaw/pitch fixed point
 constexpr int kMaxOuterIterations = 30;
 constexpr double kMinHorizontalRange = 1e-6;  // m: below this the yaw is undefined
-
-double wrapToPi(double a) { return std::remainder(a, 2.0 * kPi); }
 
 // Planar projectile state in the vertical plane of the shot: [s, z, v_s, v_z].
 using PlanarState = Eigen::Vector4d;

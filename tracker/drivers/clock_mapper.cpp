@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "tracker/drivers/clock_mapper.hpp"
+#include "tracker/protocol/clock_sync.hpp"
 
 namespace tracker::drivers {
 
@@ -26,13 +27,18 @@ ClockMapper::ClockMapper(const ClockMapperParams& params) : params_(params) {}
 
 void ClockMapper::addSyncExchange(int64_t pc_send_ns, int64_t mcu_rx_ns, int64_t mcu_tx_ns,
                                   int64_t pc_recv_ns) {
-  const int64_t round_trip = (pc_recv_ns - pc_send_ns) - (mcu_tx_ns - mcu_rx_ns);
-  if (pc_recv_ns < pc_send_ns || mcu_tx_ns < mcu_rx_ns || round_trip < 0) return;
-  // The NTP estimate: exact when the two directions take equally long.
-  const double offset = 0.5 * (static_cast<double>(mcu_rx_ns - pc_send_ns) +
-                               static_cast<double>(mcu_tx_ns - pc_recv_ns));
+  protocol::SyncReplyMessage reply;
+  reply.pc_t_ns = pc_send_ns;
+  reply.mcu_rx_t_ns = mcu_rx_ns;
+  reply.mcu_tx_t_ns = mcu_tx_ns;
+  // The NTP estimate, exact when the two directions take equally long; the protocol's, so the
+  // tracker and the ClockOffset message sent to the MCU agree.
+  const std::optional<protocol::ClockOffsetSample> sample =
+      protocol::clockOffsetFromSync(reply, pc_recv_ns);
+  if (!sample) return;
   const int64_t mid_host = pc_send_ns + (pc_recv_ns - pc_send_ns) / 2;
-  add(sync_, {mid_host, offset, static_cast<double>(round_trip)}, false);
+  add(sync_, {mid_host, sample->exactMcuMinusPcNs(), static_cast<double>(sample->round_trip_ns)},
+      false);
   have_sync_ = true;
   newest_sync_mcu_ns_ = std::max(newest_sync_mcu_ns_, mcu_tx_ns);
 }

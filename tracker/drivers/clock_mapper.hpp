@@ -30,7 +30,8 @@ class ClockMapper {
   explicit ClockMapper(const ClockMapperParams& params = {});
 
   // One exchange: PC sent at pc_send, MCU received at mcu_rx and answered at mcu_tx, PC
-  // received at pc_recv. Ignored when the timestamps are inconsistent (negative round trip).
+  // received at pc_recv. Ignored when the timestamps are inconsistent (negative round trip,
+  // overflow), as protocol::clockOffsetFromSync judges them.
   void addSyncExchange(int64_t pc_send_ns, int64_t mcu_rx_ns, int64_t mcu_tx_ns,
                        int64_t pc_recv_ns);
   // An IMU sample stamped mcu_stamp_ns that reached the host at host_arrival_ns.

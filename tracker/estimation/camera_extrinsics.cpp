@@ -3,10 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tracker/core/angles.hpp"
+
 namespace tracker {
-namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-}  // namespace
 
 CameraExtrinsicsParams cameraExtrinsicsFromDegrees(double mount_z_deg, double mount_x_deg,
                                                    double mount_y_deg,

@@ -7,15 +7,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "tracker/core/angles.hpp"
+
 namespace tracker {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // State slots.
 enum Slot { CX = 0, CY, CZ, VX, VY, VZ, YAW, YAW_RATE, R1, R2, DZ };
-
-double wrapToPi(double a) { return std::remainder(a, 2.0 * kPi); }
 
 void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("SpinningRobotFilterParams: ") + what);

@@ -5,11 +5,10 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "tracker/core/angles.hpp"
+
 namespace tracker {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadToDeg = 180.0 / kPi;
 
 struct PairCandidate {
   int left;

@@ -6,11 +6,10 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "tracker/core/angles.hpp"
+
 namespace tracker {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadToDeg = 180.0 / kPi;
 
 // A bar before sub-pixel refinement: centre, unit axis (pointing down), extents.
 struct CoarseBar {

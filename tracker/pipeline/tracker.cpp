@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "tracker/core/angles.hpp"
 #include "tracker/estimation/measurement_noise.hpp"
 
 namespace tracker {
@@ -82,7 +83,7 @@ AimCommand makeAimCommand(const AimResult* aim, double t, double lead, const Eig
   }
   // The decision is for the moment the command lands (t + lead); referencing it to t with
   // the feed-forward rate lets the firmware extrapolate consistently (DESIGN.md).
-  cmd.yaw_target = cmd.yaw_est + std::remainder(aim->yaw - cmd.yaw_est, 2.0 * M_PI) - aim->yaw_rate_ff * lead;
+  cmd.yaw_target = cmd.yaw_est + wrapToPi(aim->yaw - cmd.yaw_est) - aim->yaw_rate_ff * lead;
   cmd.pitch_target = aim->pitch - aim->pitch_rate_ff * lead;
   cmd.yaw_rate_ff = aim->yaw_rate_ff;
   cmd.pitch_rate_ff = aim->pitch_rate_ff;

@@ -3,13 +3,13 @@
 #include <cmath>
 #include <fstream>
 
+#include "tracker/core/angles.hpp"
 #include "tracker/core/strict_yaml.hpp"
 
 namespace tracker {
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 const Range kPositive = Range::openMin(0.0, 1e9);
 const Range kNonNegative = Range::closed(0.0, 1e9);
 const Range kProbabilityChi2 = Range::openMin(0.0, 1e4);

@@ -17,7 +17,9 @@ std::optional<ClockOffsetSample> clockOffsetFromSync(const SyncReplyMessage& rep
   if (pc_elapsed < 0 || mcu_turnaround < 0 || mcu_turnaround > pc_elapsed) return std::nullopt;
   // outbound + inbound could overflow; halving each first costs at most 1 ns.
   ClockOffsetSample sample;
-  sample.mcu_minus_pc_ns = outbound / 2 + inbound / 2 + (outbound % 2 + inbound % 2) / 2;
+  const int odd = static_cast<int>(outbound % 2 + inbound % 2);  // -2 .. 2
+  sample.mcu_minus_pc_ns = outbound / 2 + inbound / 2 + odd / 2;
+  sample.half_ns = odd % 2;
   sample.round_trip_ns = pc_elapsed - mcu_turnaround;
   return sample;
 }

@@ -12,8 +12,13 @@ struct ClockOffsetSample {
   // mcu_t = pc_t + mcu_minus_pc_ns, exact when the link delay is the same both ways;
   // the error is at most round_trip_ns / 2.
   int64_t mcu_minus_pc_ns = 0;
+  // -1, 0 or 1: the exact offset is mcu_minus_pc_ns + half_ns / 2 (the wire carries whole ns).
+  int half_ns = 0;
   // Time on the wire (both ways), excluding the MCU's turnaround.
   int64_t round_trip_ns = 0;
+
+  // The unrounded offset, for fits that average many exchanges.
+  double exactMcuMinusPcNs() const { return static_cast<double>(mcu_minus_pc_ns) + 0.5 * half_ns; }
 };
 
 // pc_rx_t_ns: PC clock when the reply arrived. Nullopt when the timestamps are inconsistent
