@@ -11,6 +11,8 @@ function(aimloop_sim_stage name)
   target_link_libraries(aimloop_${name} PUBLIC ${ARG_DEPS})
 endfunction()
 
+# Child processes (the tracker executable, sweep runs, the plot script): POSIX only.
+aimloop_sim_stage(process SOURCES child_process.cpp)
 aimloop_sim_stage(world SOURCES robot_mjcf.cpp robot_types.cpp world.cpp motion.cpp
   DEPS tracker_core mujoco::mujoco)
 # Only the files that read it: other objects stay identical across checkouts (ccache).
@@ -30,14 +32,14 @@ aimloop_sim_stage(render
 aimloop_sim_stage(links
   SOURCES tracker_link.cpp exe_tracker_link.cpp serial_tracker_link.cpp oracle_target.cpp
           tracker_setup.cpp
-  DEPS aimloop_sensors aimloop_plant tracker_app tracker_simlink)
+  DEPS aimloop_sensors aimloop_plant aimloop_process tracker_app tracker_simlink)
 aimloop_sim_stage(run
   SOURCES scenario_loader.cpp runner.cpp metrics.cpp expectations.cpp result_file.cpp
   DEPS aimloop_links aimloop_render nlohmann_json::nlohmann_json)
 target_link_libraries(aimloop_links PUBLIC aimloop_run)
 aimloop_sim_stage(sweep
   SOURCES command.cpp merge.cpp progress.cpp report.cpp runner.cpp spec.cpp
-  DEPS aimloop_run)
+  DEPS aimloop_run aimloop_process)
 
 # Every stage, for tests and benchmarks.
 add_library(aimloop_sim INTERFACE)
