@@ -1,7 +1,6 @@
 #include "sim/links/exe_tracker_link.hpp"
 
 #include <cerrno>
-#include <csignal>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -12,11 +11,11 @@
 #include <poll.h>
 #include <sys/socket.h>
 #include <sys/un.h>
-#include <sys/wait.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include "sim/links/serial_tracker_link.hpp"
+#include "sim/process/child_process.hpp"
 #include "tracker/simlink/diagnostics_wire.hpp"
 #include "tracker/simlink/sim_frame_stream.hpp"
 
@@ -121,20 +120,13 @@ class ExeTracker : public SerialTrackerLink {
     const std::vector<std::string> args = {opt_.executable, "--camera", "sim:" + socket_path_, "--serial",
                                            slave_path_,     "--config", config_path_,           "--log-level",
                                            "info"};
-    pid_ = ::fork();
-    if (pid_ < 0) throw std::runtime_error(errnoText("fork"));
-    if (pid_ == 0) {
-      const int log = ::open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (log >= 0) {
-        ::dup2(log, STDOUT_FILENO);
-        ::dup2(log, STDERR_FILENO);
-      }
-      std::vector<char*> argv;
-      for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      ::execv(argv[0], argv.data());
-      std::fprintf(stderr, "cannot execute %s: %s\n", argv[0], std::strerror(errno));
-      ::_exit(127);
+    ChildOptions child;
+    child.argv = args;
+    child.output_path = log_path_;
+    try {
+      child_ = ChildProcess(child);
+    } catch (const ChildExecError& e) {
+      throw std::runtime_error(std::string("tracker link: ") + e.what());
     }
   }
 
@@ -219,12 +211,13 @@ class ExeTracker : public SerialTrackerLink {
   }
 
   void checkAlive() {
-    int status = 0;
-    if (pid_ <= 0 || ::waitpid(pid_, &status, WNOHANG) != pid_) return;
-    pid_ = -1;
+    if (exit_reported_) return;
+    const std::optional<ExitStatus> status = child_.poll();
+    if (!status) return;
+    exit_reported_ = true;
     std::ostringstream why;
-    if (WIFEXITED(status)) why << "exited with status " << WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) why << "was killed by signal " << WTERMSIG(status);
+    if (status->exited) why << "exited with status " << status->code;
+    if (status->signal != 0) why << "was killed by signal " << status->signal;
     throw std::runtime_error("tracker " + opt_.executable + " " + why.str() + "; its last log lines:" +
                              logTail(log_path_, 8));
   }
@@ -238,14 +231,8 @@ class ExeTracker : public SerialTrackerLink {
     if (socket_ >= 0) ::close(socket_);
     if (listen_ >= 0) ::close(listen_);
     ::unlink(socket_path_.c_str());
-    if (pid_ > 0) {
-      // Closing the stream ends the tracker; give it a moment, then insist.
-      for (int i = 0; i < 50 && ::waitpid(pid_, nullptr, WNOHANG) == 0; ++i) ::usleep(20000);
-      if (::waitpid(pid_, nullptr, WNOHANG) == 0) {
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, nullptr, 0);
-      }
-    }
+    // Closing the stream ends the tracker; give it a moment, then insist (its whole group).
+    if (child_.started() && !child_.waitFor(std::chrono::seconds(1))) child_.terminate();
     if (slave_ >= 0) ::close(slave_);
     if (master_ >= 0) ::close(master_);
   }
@@ -253,7 +240,8 @@ class ExeTracker : public SerialTrackerLink {
   ExeLinkOptions opt_;
   std::string log_path_, config_path_, socket_path_, slave_path_;
   int master_ = -1, slave_ = -1, listen_ = -1, socket_ = -1;
-  pid_t pid_ = -1;
+  ChildProcess child_;
+  bool exit_reported_ = false;
   uint8_t seq_ = 0;
   uint32_t frame_seq_ = 0;
   uint32_t serial_bytes_ = 0;     // written to the pty, mod 2^32

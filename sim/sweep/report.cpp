@@ -1,16 +1,13 @@
 #include "sim/sweep/report.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
 #include <fmt/format.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
+#include "sim/process/child_process.hpp"
 #include "sim/run/runner.hpp"
 
 namespace fs = std::filesystem;
@@ -81,17 +78,10 @@ std::string plotScriptPath() {
 
 void runPlotScript(const std::string& dir) {
   const std::string script = plotScriptPath();
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-  if (pid == 0) {
-    ::execl(script.c_str(), script.c_str(), dir.c_str(), static_cast<char*>(nullptr));
-    std::fprintf(stderr, "cannot execute %s: %s\n", script.c_str(), std::strerror(errno));
-    ::_exit(127);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error(std::string("waitpid failed: ") + std::strerror(errno));
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  ChildOptions o;
+  o.argv = {script, dir};
+  const ExitStatus status = ChildProcess(o).wait();
+  if (!status.exited || status.code != 0)
     throw std::runtime_error(script + " " + dir + " failed (its messages are above)");
 }
 

@@ -1,19 +1,14 @@
 #include "sim/sweep/runner.hpp"
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
+#include "sim/process/child_process.hpp"
 #include "sim/run/result_file.hpp"
 #include "sim/sweep/progress.hpp"
 #include "tracker/core/strict_yaml.hpp"
@@ -48,29 +43,12 @@ void removeStaleTempFiles(const std::string& dir) {
 
 // Starts `exe args...` with stdout and stderr into `log_path`. The child dies with the
 // sweep (PR_SET_PDEATHSIG), so a killed sweep leaves no orphan runs behind.
-pid_t spawnRun(const std::string& exe, const std::vector<std::string>& args, const std::string& log_path) {
-  std::vector<std::string> argv_storage = {exe};
-  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t parent = ::getpid();
-
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-  if (pid == 0) {
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) ::_exit(127);  // the sweep died before prctl took effect
-    const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (log >= 0) {
-      ::dup2(log, STDOUT_FILENO);
-      ::dup2(log, STDERR_FILENO);
-    }
-    ::execv(exe.c_str(), argv.data());
-    std::fprintf(stderr, "cannot execute %s: %s\n", exe.c_str(), std::strerror(errno));
-    ::_exit(127);
-  }
-  return pid;
+ChildProcess spawnRun(const std::string& exe, const std::vector<std::string>& args, const std::string& log_path) {
+  ChildOptions o;
+  o.argv = {exe};
+  o.argv.insert(o.argv.end(), args.begin(), args.end());
+  o.output_path = log_path;
+  return ChildProcess(o);
 }
 
 std::string lastLine(const std::string& path) {
@@ -79,12 +57,6 @@ std::string lastLine(const std::string& path) {
   while (std::getline(in, line))
     if (!line.empty()) last = line;
   return last;
-}
-
-std::string describeStatus(int status) {
-  if (WIFEXITED(status)) return "exit status " + std::to_string(WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return std::string("killed by signal ") + ::strsignal(WTERMSIG(status));
-  return "stopped";
 }
 
 }  // namespace
@@ -143,7 +115,11 @@ SweepRunReport runSweep(const SweepPlan& plan, const SweepRunOptions& options) {
   progress.addFinished(shots, hits);
   if (!options.quiet) progress.start();
 
-  std::map<pid_t, const SweepJob*> running;
+  struct Running {
+    ChildProcess child;
+    const SweepJob* job;
+  };
+  std::map<pid_t, Running> running;
   std::size_t next = 0;
   const std::size_t max_running = static_cast<std::size_t>(std::max(1, options.jobs));
   while (next < pending.size() || !running.empty()) {
@@ -158,20 +134,21 @@ SweepRunReport runSweep(const SweepPlan& plan, const SweepRunOptions& options) {
         args.push_back(std::to_string(options.egl_device));
       }
       if (options.video) args.push_back("--video");
-      running[spawnRun(options.aimloop_exe, args, (fs::path(dir) / "run.log").string())] = &job;
+      ChildProcess child = spawnRun(options.aimloop_exe, args, (fs::path(dir) / "run.log").string());
+      const pid_t pid = child.pid();
+      running.emplace(pid, Running{std::move(child), &job});
     }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error(std::string("waitpid failed: ") + std::strerror(errno));
-    }
+    const pid_t pid = waitForAnyChild();
     const auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const SweepJob& job = *it->second;
+    if (it == running.end()) {
+      ::waitpid(pid, nullptr, 0);  // not one of ours
+      continue;
+    }
+    const ExitStatus status = it->second.child.wait();
+    const SweepJob& job = *it->second.job;
     running.erase(it);
     // Exit 0 or 1: the run finished (its expectations held or not); anything else failed.
-    const bool exited_ran = WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 1);
+    const bool exited_ran = status.exited && (status.code == 0 || status.code == 1);
     const std::optional<nlohmann::json> result = exited_ran ? finishedResult(options.out_dir, job) : std::nullopt;
     if (result) {
       ++report.ran;
@@ -179,7 +156,7 @@ SweepRunReport runSweep(const SweepPlan& plan, const SweepRunOptions& options) {
       report.failed.push_back(job.id);
       const std::string log = (fs::path(jobDir(options.out_dir, job)) / "run.log").string();
       if (options.progress_terminal && !options.quiet) std::fputc('\n', stderr);
-      std::fprintf(stderr, "sweep: run %s failed (%s): %s (log: %s)\n", job.id.c_str(), describeStatus(status).c_str(),
+      std::fprintf(stderr, "sweep: run %s failed (%s): %s (log: %s)\n", job.id.c_str(), status.describe().c_str(),
                    lastLine(log).c_str(), log.c_str());
     }
     if (!options.quiet)

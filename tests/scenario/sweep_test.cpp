@@ -5,7 +5,6 @@
 // plots come out as PNGs, bad arguments exit 2.
 #include <signal.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
@@ -23,6 +22,7 @@
 #include "../support/run_command.hpp"
 #include <gtest/gtest.h>
 
+#include "sim/process/child_process.hpp"
 #include "sim/sweep/spec.hpp"
 #include "tracker/core/strict_yaml.hpp"
 
@@ -284,23 +284,16 @@ FileStamp stampOf(const fs::path& path) {
 
 TEST_F(SweepCommandTest, KilledSweepResumesToTheSameResultsWithoutRecomputing) {
   const fs::path dir = root_ / "killed";
-  // The sweep in a process group of its own, so SIGKILL takes it and its runs at once.
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    ::setpgid(0, 0);
-    const std::string command = "exec " + sweepCommand(dir, "--jobs 1") + " >/dev/null 2>&1";
-    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  ::setpgid(pid, pid);
+  // The sweep in a process group of its own; its runs die with it (PR_SET_PDEATHSIG).
+  sim::ChildOptions options;
+  options.argv = {"/bin/sh", "-c", "exec " + sweepCommand(dir, "--jobs 1")};
+  options.output_path = "/dev/null";
+  sim::ChildProcess sweep(options);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(90);
   while (finishedResults(dir).size() < 3 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ::kill(-pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep ended before it was killed";
+  sweep.signalGroup(SIGKILL);
+  ASSERT_EQ(sweep.wait().signal, SIGKILL) << "the sweep ended before it was killed";
 
   const std::vector<fs::path> before = finishedResults(dir);
   ASSERT_GE(before.size(), 3u);

@@ -2,11 +2,14 @@
 // the command-line programs (aimloop, armor_tracker).
 #pragma once
 
-#include <sys/wait.h>
+#include <unistd.h>
 
-#include <array>
-#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
+
+#include "sim/process/child_process.hpp"
 
 namespace test_support {
 
@@ -17,12 +20,25 @@ struct Outcome {
 
 inline Outcome runCommand(const std::string& command) {
   Outcome o;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return o;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), pipe)) o.output += buf.data();
-  const int raw = ::pclose(pipe);
-  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  char path[] = "/tmp/run_command.XXXXXX";
+  const int fd = ::mkstemp(path);
+  if (fd < 0) return o;
+  ::close(fd);
+  sim::ChildOptions options;
+  options.argv = {"/bin/sh", "-c", command};
+  options.output_path = path;
+  try {
+    const sim::ExitStatus status = sim::ChildProcess(options).wait();
+    o.status = status.exited ? status.code : -1;
+  } catch (const std::exception&) {
+    ::unlink(path);
+    return o;
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  o.output = text.str();
+  ::unlink(path);
   return o;
 }
 
