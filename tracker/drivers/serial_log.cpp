@@ -3,24 +3,14 @@
 
 #include "tracker/drivers/camera_driver.hpp"
 #include "tracker/drivers/serial_log.hpp"
+#include "tracker/protocol/byte_io.hpp"
 
 namespace tracker::drivers {
 
 namespace {
 
 constexpr uint32_t kMaxRecordBytes = 1u << 24;  // a larger length means a corrupt log
-
-void putLe(std::ofstream& out, uint64_t v, int bytes) {
-  char b[8];
-  for (int i = 0; i < bytes; ++i) b[i] = static_cast<char>(v >> (8 * i));
-  out.write(b, bytes);
-}
-
-uint64_t getLe(const unsigned char* b, int bytes) {
-  uint64_t v = 0;
-  for (int i = 0; i < bytes; ++i) v |= static_cast<uint64_t>(b[i]) << (8 * i);
-  return v;
-}
+constexpr size_t kRecordHeaderBytes = 12;       // host_t_ns i64, size u32
 
 }  // namespace
 
@@ -33,8 +23,10 @@ SerialLogWriter::SerialLogWriter(const std::string& path)
 }
 
 void SerialLogWriter::writeBytes(int64_t host_t_ns, const uint8_t* data, size_t size) {
-  putLe(bytes_, static_cast<uint64_t>(host_t_ns), 8);
-  putLe(bytes_, size, 4);
+  protocol::ByteWriter head(kRecordHeaderBytes);
+  head.i64(host_t_ns);
+  head.u32(static_cast<uint32_t>(size));
+  bytes_.write(reinterpret_cast<const char*>(head.written().data()), kRecordHeaderBytes);
   bytes_.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   bytes_.flush();  // a crash or power cut keeps everything up to the last read
 }
@@ -64,13 +56,14 @@ SerialLogReader::SerialLogReader(const std::string& path)
 }
 
 bool SerialLogReader::next(SerialLogRecord& record) {
-  unsigned char head[12];
+  uint8_t head[kRecordHeaderBytes];
   in_.read(reinterpret_cast<char*>(head), sizeof(head));
   if (in_.gcount() == 0) return false;
   if (in_.gcount() != sizeof(head))
     throw DriverError("--replay " + path_ + ": truncated record header");
-  record.host_t_ns = static_cast<int64_t>(getLe(head, 8));
-  const uint32_t size = static_cast<uint32_t>(getLe(head + 8, 4));
+  protocol::ByteReader fields(head, sizeof(head));
+  record.host_t_ns = fields.i64();
+  const uint32_t size = fields.u32();
   if (size > kMaxRecordBytes) throw DriverError("--replay " + path_ + ": corrupt record length");
   record.bytes.resize(size);
   in_.read(reinterpret_cast<char*>(record.bytes.data()), size);

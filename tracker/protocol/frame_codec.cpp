@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "tracker/protocol/little_endian.hpp"
+#include "tracker/protocol/byte_io.hpp"
 #include "tracker/protocol/crc.hpp"
 #include "tracker/protocol/frame_codec.hpp"
 
@@ -14,6 +14,13 @@ constexpr size_t kHeaderCrcCoverage = kHeaderSize - 1;  // SOF, data_length, seq
 // Input is copied into the working buffer this much at a time, so a huge push never
 // makes the decoder hold more than one frame plus this.
 constexpr size_t kPushSliceSize = 1024;
+
+// The u16 at `offset` of the `available` bytes at `start` (the callers checked the size).
+uint16_t u16At(const uint8_t* start, size_t available, size_t offset) {
+  ByteReader in(start, available);
+  in.skip(offset);
+  return in.u16();
+}
 
 }  // namespace
 
@@ -27,16 +34,15 @@ std::vector<uint8_t> encodeFrame(uint16_t cmd_id, uint8_t seq, const uint8_t* pa
     throw std::length_error("protocol: payload of " + std::to_string(size) +
                             " bytes exceeds the frame limit of " + std::to_string(kMaxWirePayload));
   }
-  std::vector<uint8_t> frame;
-  frame.reserve(size + kFrameOverhead);
-  detail::putU8(frame, kStartOfFrame);
-  detail::putU16(frame, static_cast<uint16_t>(size));
-  detail::putU8(frame, seq);
-  detail::putU8(frame, crc8(frame.data(), kHeaderCrcCoverage));
-  detail::putU16(frame, cmd_id);
-  if (size > 0) frame.insert(frame.end(), payload, payload + size);
-  detail::putU16(frame, crc16(frame.data(), frame.size()));
-  return frame;
+  ByteWriter frame(size + kFrameOverhead);
+  frame.u8(kStartOfFrame);
+  frame.u16(static_cast<uint16_t>(size));
+  frame.u8(seq);
+  frame.u8(crc8(frame.written().data(), kHeaderCrcCoverage));
+  frame.u16(cmd_id);
+  frame.bytes(payload, size);
+  frame.u16(crc16(frame.written().data(), frame.size()));
+  return frame.take();
 }
 
 std::vector<uint8_t> encodeFrame(uint16_t cmd_id, uint8_t seq,
@@ -100,7 +106,7 @@ size_t FrameDecoder::decodeAt(size_t pos) {
     ++counters_.garbage_bytes;
     return 1;
   }
-  const size_t payload_size = detail::readU16(start + 1);
+  const size_t payload_size = u16At(start, available, 1);
   if (payload_size > max_payload_) {
     ++counters_.oversize_lengths;
     ++counters_.garbage_bytes;
@@ -109,7 +115,7 @@ size_t FrameDecoder::decodeAt(size_t pos) {
   const size_t frame_size = payload_size + kFrameOverhead;
   if (available < frame_size) return 0;
   const size_t crc_offset = frame_size - kCrc16Size;
-  if (crc16(start, crc_offset) != detail::readU16(start + crc_offset)) {
+  if (crc16(start, crc_offset) != u16At(start, available, crc_offset)) {
     ++counters_.crc16_failures;
     ++counters_.garbage_bytes;
     return 1;
@@ -122,7 +128,7 @@ void FrameDecoder::accept(size_t pos, size_t frame_size) {
   const uint8_t* start = buffer_.data() + pos;
   Frame frame;
   frame.seq = start[3];
-  frame.cmd_id = detail::readU16(start + kHeaderSize);
+  frame.cmd_id = u16At(start, frame_size, kHeaderSize);
   const uint8_t* payload = start + kHeaderSize + kCmdIdSize;
   frame.payload.assign(payload, payload + (frame_size - kFrameOverhead));
 

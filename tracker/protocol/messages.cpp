@@ -1,29 +1,22 @@
 #include <cmath>
 #include <initializer_list>
 
-#include "tracker/protocol/little_endian.hpp"
+#include "tracker/protocol/byte_io.hpp"
 #include "tracker/protocol/messages.hpp"
 
 namespace tracker::protocol {
 namespace {
 
-using detail::LittleEndianReader;
-using detail::putF32;
-using detail::putI64;
-using detail::putU8;
-
 template <typename M>
-std::vector<uint8_t> startPayload() {
-  std::vector<uint8_t> out;
-  out.reserve(M::kPayloadSize);
-  return out;
+ByteWriter startPayload() {
+  return ByteWriter(M::kPayloadSize);
 }
 
 // Null unless the frame carries M's id and exactly M's payload size.
 template <typename M>
-std::optional<LittleEndianReader> readerFor(const Frame& frame) {
+std::optional<ByteReader> readerFor(const Frame& frame) {
   if (frame.cmd_id != M::kCmdId || frame.payload.size() != M::kPayloadSize) return std::nullopt;
-  return LittleEndianReader(frame.payload.data());
+  return ByteReader(frame.payload);
 }
 
 bool allFinite(std::initializer_list<float> values) {
@@ -79,61 +72,61 @@ bool operator==(const ClockOffsetMessage& a, const ClockOffsetMessage& b) {
 
 std::vector<uint8_t> encodePayload(const ImuSampleMessage& m) {
   auto out = startPayload<ImuSampleMessage>();
-  putI64(out, m.t_ns);
-  for (float g : m.gyro) putF32(out, g);
-  for (float a : m.accel) putF32(out, a);
-  return out;
+  out.i64(m.t_ns);
+  for (float g : m.gyro) out.f32(g);
+  for (float a : m.accel) out.f32(a);
+  return out.take();
 }
 
 std::vector<uint8_t> encodePayload(const GimbalStateMessage& m) {
   auto out = startPayload<GimbalStateMessage>();
-  putI64(out, m.t_ns);
-  putF32(out, m.yaw);
-  putF32(out, m.pitch);
-  putF32(out, m.projectile_speed);
-  return out;
+  out.i64(m.t_ns);
+  out.f32(m.yaw);
+  out.f32(m.pitch);
+  out.f32(m.projectile_speed);
+  return out.take();
 }
 
 std::vector<uint8_t> encodePayload(const StatusMessage& m) {
   auto out = startPayload<StatusMessage>();
-  putI64(out, m.t_ns);
-  putU8(out, static_cast<uint8_t>(m.our_color));
-  putU8(out, static_cast<uint8_t>(m.mode));
-  putU8(out, m.protocol_version);
-  return out;
+  out.i64(m.t_ns);
+  out.u8(static_cast<uint8_t>(m.our_color));
+  out.u8(static_cast<uint8_t>(m.mode));
+  out.u8(m.protocol_version);
+  return out.take();
 }
 
 std::vector<uint8_t> encodePayload(const SyncReplyMessage& m) {
   auto out = startPayload<SyncReplyMessage>();
-  putI64(out, m.pc_t_ns);
-  putI64(out, m.mcu_rx_t_ns);
-  putI64(out, m.mcu_tx_t_ns);
-  return out;
+  out.i64(m.pc_t_ns);
+  out.i64(m.mcu_rx_t_ns);
+  out.i64(m.mcu_tx_t_ns);
+  return out.take();
 }
 
 std::vector<uint8_t> encodePayload(const AimCommandMessage& m) {
   auto out = startPayload<AimCommandMessage>();
-  putI64(out, m.t_ref_ns);
+  out.i64(m.t_ref_ns);
   for (float v :
        {m.yaw_target, m.pitch_target, m.yaw_est, m.pitch_est, m.yaw_rate_ff, m.pitch_rate_ff}) {
-    putF32(out, v);
+    out.f32(v);
   }
-  putU8(out, m.fire ? 1 : 0);
-  putU8(out, static_cast<uint8_t>(m.state));
-  return out;
+  out.u8(m.fire ? 1 : 0);
+  out.u8(static_cast<uint8_t>(m.state));
+  return out.take();
 }
 
 std::vector<uint8_t> encodePayload(const SyncRequestMessage& m) {
   auto out = startPayload<SyncRequestMessage>();
-  putI64(out, m.pc_t_ns);
-  return out;
+  out.i64(m.pc_t_ns);
+  return out.take();
 }
 
 std::vector<uint8_t> encodePayload(const ClockOffsetMessage& m) {
   auto out = startPayload<ClockOffsetMessage>();
-  putI64(out, m.mcu_minus_pc_ns);
-  putI64(out, m.round_trip_ns);
-  return out;
+  out.i64(m.mcu_minus_pc_ns);
+  out.i64(m.round_trip_ns);
+  return out.take();
 }
 
 std::vector<uint8_t> encode(const Message& message, uint8_t seq) {

@@ -1,7 +1,8 @@
 #include "tracker/simlink/diagnostics_wire.hpp"
 
-#include <cstring>
 #include <string>
+
+#include "tracker/protocol/byte_io.hpp"
 
 namespace tracker::drivers {
 
@@ -10,59 +11,23 @@ namespace {
 constexpr uint8_t kDiagnosticsVersion = 1;
 constexpr uint32_t kMaxItems = 4096;  // armors per frame; more means corrupt data
 
-class Writer {
+class Writer : public protocol::ByteWriter {
  public:
-  void u8(uint8_t v) { out_.push_back(v); }
-  void u32(uint32_t v) { le(v, 4); }
-  void i32(int32_t v) { le(static_cast<uint32_t>(v), 4); }
-  void i64(int64_t v) { le(static_cast<uint64_t>(v), 8); }
-  void f32(float v) {
-    uint32_t bits = 0;
-    std::memcpy(&bits, &v, sizeof bits);
-    le(bits, 4);
-  }
-  void f64(double v) {
-    uint64_t bits = 0;
-    std::memcpy(&bits, &v, sizeof bits);
-    le(bits, 8);
-  }
   void vec3(const Eigen::Vector3d& v) {
     for (int i = 0; i < 3; ++i) f64(v[i]);
   }
   void mat3(const Eigen::Matrix3d& m) {
     for (int i = 0; i < 9; ++i) f64(m.data()[i]);
   }
-  std::vector<uint8_t> take() { return std::move(out_); }
-
- private:
-  void le(uint64_t v, int bytes) {
-    for (int i = 0; i < bytes; ++i) out_.push_back(static_cast<uint8_t>(v >> (8 * i)));
-  }
-  std::vector<uint8_t> out_;
 };
 
-// Bounds-checked reads; every failure names the offset it happened at.
-class Reader {
+// Bounds-checked reads; every failure names the offset it happened at (a read past the end
+// throws protocol::ByteReadError, which decodeDiagnostics turns into its own error).
+class Reader : public protocol::ByteReader {
  public:
-  Reader(const uint8_t* data, size_t size) : data_(data), size_(size) {}
-  uint8_t u8() { return static_cast<uint8_t>(le(1)); }
-  uint32_t u32() { return static_cast<uint32_t>(le(4)); }
-  int32_t i32() { return static_cast<int32_t>(u32()); }
-  int64_t i64() { return static_cast<int64_t>(le(8)); }
-  float f32() {
-    const uint32_t bits = u32();
-    float v = 0;
-    std::memcpy(&v, &bits, sizeof v);
-    return v;
-  }
-  double f64() {
-    const uint64_t bits = le(8);
-    double v = 0;
-    std::memcpy(&v, &bits, sizeof v);
-    return v;
-  }
+  using protocol::ByteReader::ByteReader;
   bool flag() {
-    const size_t at = pos_;
+    const size_t at = pos();
     const uint8_t v = u8();
     if (v > 1) fail(at, "a flag (0 or 1), got " + std::to_string(v));
     return v == 1;
@@ -70,13 +35,13 @@ class Reader {
   // An enum stored as a byte, at most max_value.
   template <typename E>
   E enumeration(uint8_t max_value, const char* what) {
-    const size_t at = pos_;
+    const size_t at = pos();
     const uint8_t v = u8();
     if (v > max_value) fail(at, std::string(what) + " code <= " + std::to_string(max_value) + ", got " + std::to_string(v));
     return static_cast<E>(v);
   }
   uint32_t count() {
-    const size_t at = pos_;
+    const size_t at = pos();
     const uint32_t n = u32();
     if (n > kMaxItems) fail(at, "an item count <= " + std::to_string(kMaxItems) + ", got " + std::to_string(n));
     return n;
@@ -92,25 +57,11 @@ class Reader {
     return m;
   }
   void expectEnd() const {
-    if (pos_ != size_) fail(pos_, "the end of the diagnostics, " + std::to_string(size_ - pos_) + " bytes remain");
+    if (remaining() != 0) fail(pos(), "the end of the diagnostics, " + std::to_string(remaining()) + " bytes remain");
   }
-  size_t pos() const { return pos_; }
   [[noreturn]] static void fail(size_t at, const std::string& expected) {
     throw DiagnosticsDecodeError("diagnostics byte " + std::to_string(at) + ": expected " + expected);
   }
-
- private:
-  uint64_t le(int bytes) {
-    if (size_ - pos_ < static_cast<size_t>(bytes))
-      fail(pos_, std::to_string(bytes) + " more bytes, the data ends (" + std::to_string(size_) + " bytes)");
-    uint64_t v = 0;
-    for (int i = 0; i < bytes; ++i) v |= static_cast<uint64_t>(data_[pos_ + i]) << (8 * i);
-    pos_ += static_cast<size_t>(bytes);
-    return v;
-  }
-  const uint8_t* data_;
-  size_t size_;
-  size_t pos_ = 0;
 };
 
 void put(Writer& w, const ArmorDetection& d) {
@@ -224,6 +175,30 @@ std::vector<T> getAll(Reader& r, Get get) {
   return items;
 }
 
+FrameDiagnostics decodeFields(const uint8_t* data, size_t size) {
+  Reader r(data, size);
+  const uint8_t version = r.u8();
+  if (version != kDiagnosticsVersion)
+    Reader::fail(0, "diagnostics version " + std::to_string(kDiagnosticsVersion) + ", got " + std::to_string(version));
+  FrameDiagnostics diag;
+  diag.t_capture_ns = r.i64();
+  diag.t_imu_ns = r.i64();
+  diag.attitude_valid = r.flag();
+  const double w = r.f64(), x = r.f64(), y = r.f64(), z = r.f64();
+  diag.q_nb = Eigen::Quaterniond(w, x, y, z);
+  diag.detections = getAll<ArmorDetection>(r, getDetection);
+  diag.targets = getAll<SolvedArmor>(r, getSolved);
+  diag.predicted = getAll<PredictedArmor>(r, getPredicted);
+  diag.estimator_initialized = r.flag();
+  diag.estimator_reset = r.flag();
+  diag.state = r.enumeration<TrackState>(static_cast<uint8_t>(TrackState::TempLost), "track state");
+  if (r.flag()) diag.aim = getAim(r);
+  StageTimesMs& t = diag.timing_ms;
+  for (double* v : {&t.detect, &t.pnp, &t.filter, &t.aim, &t.total}) *v = r.f64();
+  r.expectEnd();
+  return diag;
+}
+
 }  // namespace
 
 std::vector<uint8_t> encodeDiagnostics(const FrameDiagnostics& diag) {
@@ -247,27 +222,11 @@ std::vector<uint8_t> encodeDiagnostics(const FrameDiagnostics& diag) {
 }
 
 FrameDiagnostics decodeDiagnostics(const uint8_t* data, size_t size) {
-  Reader r(data, size);
-  const uint8_t version = r.u8();
-  if (version != kDiagnosticsVersion)
-    Reader::fail(0, "diagnostics version " + std::to_string(kDiagnosticsVersion) + ", got " + std::to_string(version));
-  FrameDiagnostics diag;
-  diag.t_capture_ns = r.i64();
-  diag.t_imu_ns = r.i64();
-  diag.attitude_valid = r.flag();
-  const double w = r.f64(), x = r.f64(), y = r.f64(), z = r.f64();
-  diag.q_nb = Eigen::Quaterniond(w, x, y, z);
-  diag.detections = getAll<ArmorDetection>(r, getDetection);
-  diag.targets = getAll<SolvedArmor>(r, getSolved);
-  diag.predicted = getAll<PredictedArmor>(r, getPredicted);
-  diag.estimator_initialized = r.flag();
-  diag.estimator_reset = r.flag();
-  diag.state = r.enumeration<TrackState>(static_cast<uint8_t>(TrackState::TempLost), "track state");
-  if (r.flag()) diag.aim = getAim(r);
-  StageTimesMs& t = diag.timing_ms;
-  for (double* v : {&t.detect, &t.pnp, &t.filter, &t.aim, &t.total}) *v = r.f64();
-  r.expectEnd();
-  return diag;
+  try {
+    return decodeFields(data, size);
+  } catch (const protocol::ByteReadError& e) {
+    throw DiagnosticsDecodeError(std::string("diagnostics ") + e.what());
+  }
 }
 
 }  // namespace tracker::drivers

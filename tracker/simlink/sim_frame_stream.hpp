@@ -14,14 +14,19 @@
 // width u32 @12, height u32 @16, serial_bytes u32 @20, stamp_ns i64 @24, host_now_ns i64 @32,
 // arrivals u32 @40, reserved u32 @44 (0). Arrival: bytes_end u32 @0, reserved u32 @4 (0),
 // host_ns i64 @8. Ack: magic u32 @0, seq u32 @4, serial_bytes u32 @8, diagnostics_bytes u32
-// @12. All fields little-endian. Plain C++: the simulator includes this header as is.
+// @12. All fields little-endian (protocol/byte_io.hpp). Plain C++: the simulator includes this
+// header as is.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <vector>
+
+#include "tracker/protocol/byte_io.hpp"
 
 namespace tracker::simstream {
 
@@ -63,44 +68,49 @@ struct SimFrameAck {
 };
 
 namespace detail {
-inline void putLe(uint8_t* out, uint64_t value, size_t bytes) {
-  for (size_t i = 0; i < bytes; ++i) out[i] = static_cast<uint8_t>(value >> (8 * i));
-}
-inline uint64_t getLe(const uint8_t* in, size_t bytes) {
-  uint64_t v = 0;
-  for (size_t i = 0; i < bytes; ++i) v |= static_cast<uint64_t>(in[i]) << (8 * i);
-  return v;
+// The bytes written, as the fixed-size record they must add up to.
+template <size_t N>
+std::array<uint8_t, N> record(const protocol::ByteWriter& w) {
+  if (w.size() != N) throw std::logic_error("sim frame stream: a record of the wrong size");
+  std::array<uint8_t, N> out{};
+  std::copy(w.written().begin(), w.written().end(), out.begin());
+  return out;
 }
 }  // namespace detail
 
 inline std::array<uint8_t, kHeaderSize> encodeHeader(const SimFrameHeader& h) {
-  std::array<uint8_t, kHeaderSize> out{};
-  detail::putLe(&out[0], kFrameMagic, 4);
-  detail::putLe(&out[4], kVersion, 2);
-  detail::putLe(&out[8], h.seq, 4);
-  detail::putLe(&out[12], h.width, 4);
-  detail::putLe(&out[16], h.height, 4);
-  detail::putLe(&out[20], h.serial_bytes, 4);
-  detail::putLe(&out[24], static_cast<uint64_t>(h.stamp_ns), 8);
-  detail::putLe(&out[32], static_cast<uint64_t>(h.host_now_ns), 8);
-  detail::putLe(&out[40], h.arrivals, 4);
-  return out;  // the reserved fields stay 0
+  protocol::ByteWriter w(kHeaderSize);
+  w.u32(kFrameMagic);
+  w.u16(kVersion);
+  w.zeros(2);
+  w.u32(h.seq);
+  w.u32(h.width);
+  w.u32(h.height);
+  w.u32(h.serial_bytes);
+  w.i64(h.stamp_ns);
+  w.i64(h.host_now_ns);
+  w.u32(h.arrivals);
+  w.zeros(4);
+  return detail::record<kHeaderSize>(w);
 }
 
 // nullopt unless magic, version and reserved fields match, 0 < width, height <=
 // kMaxDimension and arrivals <= kMaxArrivals.
 inline std::optional<SimFrameHeader> decodeHeader(const uint8_t* in) {
-  if (detail::getLe(&in[0], 4) != kFrameMagic || detail::getLe(&in[4], 2) != kVersion ||
-      detail::getLe(&in[6], 2) != 0 || detail::getLe(&in[44], 4) != 0)
-    return std::nullopt;
+  protocol::ByteReader r(in, kHeaderSize);
+  const uint32_t magic = r.u32();
+  const uint16_t version = r.u16();
+  const uint16_t reserved = r.u16();
   SimFrameHeader h;
-  h.seq = static_cast<uint32_t>(detail::getLe(&in[8], 4));
-  h.width = static_cast<uint32_t>(detail::getLe(&in[12], 4));
-  h.height = static_cast<uint32_t>(detail::getLe(&in[16], 4));
-  h.serial_bytes = static_cast<uint32_t>(detail::getLe(&in[20], 4));
-  h.stamp_ns = static_cast<int64_t>(detail::getLe(&in[24], 8));
-  h.host_now_ns = static_cast<int64_t>(detail::getLe(&in[32], 8));
-  h.arrivals = static_cast<uint32_t>(detail::getLe(&in[40], 4));
+  h.seq = r.u32();
+  h.width = r.u32();
+  h.height = r.u32();
+  h.serial_bytes = r.u32();
+  h.stamp_ns = r.i64();
+  h.host_now_ns = r.i64();
+  h.arrivals = r.u32();
+  if (magic != kFrameMagic || version != kVersion || reserved != 0 || r.u32() != 0)
+    return std::nullopt;
   if (h.width == 0 || h.height == 0 || h.width > kMaxDimension || h.height > kMaxDimension ||
       h.arrivals > kMaxArrivals)
     return std::nullopt;
@@ -108,17 +118,21 @@ inline std::optional<SimFrameHeader> decodeHeader(const uint8_t* in) {
 }
 
 inline std::array<uint8_t, kArrivalSize> encodeArrival(const SerialArrival& a) {
-  std::array<uint8_t, kArrivalSize> out{};
-  detail::putLe(&out[0], a.bytes_end, 4);
-  detail::putLe(&out[8], static_cast<uint64_t>(a.host_ns), 8);
-  return out;
+  protocol::ByteWriter w(kArrivalSize);
+  w.u32(a.bytes_end);
+  w.zeros(4);
+  w.i64(a.host_ns);
+  return detail::record<kArrivalSize>(w);
 }
 
 // nullopt unless the reserved word is 0.
 inline std::optional<SerialArrival> decodeArrival(const uint8_t* in) {
-  if (detail::getLe(&in[4], 4) != 0) return std::nullopt;
-  return SerialArrival{static_cast<uint32_t>(detail::getLe(&in[0], 4)),
-                       static_cast<int64_t>(detail::getLe(&in[8], 8))};
+  protocol::ByteReader r(in, kArrivalSize);
+  SerialArrival a;
+  a.bytes_end = r.u32();
+  if (r.u32() != 0) return std::nullopt;
+  a.host_ns = r.i64();
+  return a;
 }
 
 // Everything a frame sends before its pixels: the header (with `arrivals` set from the
@@ -135,21 +149,22 @@ inline std::vector<uint8_t> encodeFramePrefix(SimFrameHeader header, const std::
 }
 
 inline std::array<uint8_t, kAckSize> encodeAck(const SimFrameAck& a) {
-  std::array<uint8_t, kAckSize> out{};
-  detail::putLe(&out[0], kAckMagic, 4);
-  detail::putLe(&out[4], a.seq, 4);
-  detail::putLe(&out[8], a.serial_bytes, 4);
-  detail::putLe(&out[12], a.diagnostics_bytes, 4);
-  return out;
+  protocol::ByteWriter w(kAckSize);
+  w.u32(kAckMagic);
+  w.u32(a.seq);
+  w.u32(a.serial_bytes);
+  w.u32(a.diagnostics_bytes);
+  return detail::record<kAckSize>(w);
 }
 
 // nullopt unless magic matches and diagnostics_bytes <= kMaxDiagnosticsBytes.
 inline std::optional<SimFrameAck> decodeAck(const uint8_t* in) {
-  if (detail::getLe(&in[0], 4) != kAckMagic) return std::nullopt;
+  protocol::ByteReader r(in, kAckSize);
+  if (r.u32() != kAckMagic) return std::nullopt;
   SimFrameAck a;
-  a.seq = static_cast<uint32_t>(detail::getLe(&in[4], 4));
-  a.serial_bytes = static_cast<uint32_t>(detail::getLe(&in[8], 4));
-  a.diagnostics_bytes = static_cast<uint32_t>(detail::getLe(&in[12], 4));
+  a.seq = r.u32();
+  a.serial_bytes = r.u32();
+  a.diagnostics_bytes = r.u32();
   if (a.diagnostics_bytes > kMaxDiagnosticsBytes) return std::nullopt;
   return a;
 }
