@@ -612,6 +612,28 @@ TEST(ProtocolClockSync, AsymmetricDelayErrorIsHalfTheAsymmetry) {
   EXPECT_EQ(sample->round_trip_ns, 600'000);
 }
 
+TEST(ProtocolClockSync, KeepsTheHalfNanosecondTheWireRoundsAway) {
+  // outbound + inbound odd: the exact offset ends in .5 ns; the wire carries whole ns.
+  struct Case {
+    int64_t outbound, inbound;  // mcu_rx - pc_t, mcu_tx - pc_rx
+  };
+  // 1 us round trip on the PC; the MCU's turnaround is what remains (0 .. 1000 ns).
+  for (const Case c : {Case{3, 0}, Case{-3, -4}, Case{1, -2}, Case{3, 1}, Case{-5, -6}, Case{7, 7},
+                       Case{0, -1}}) {
+    SyncReplyMessage reply;
+    reply.pc_t_ns = 1'000'000;
+    const int64_t pc_rx = reply.pc_t_ns + 1000;
+    reply.mcu_rx_t_ns = reply.pc_t_ns + c.outbound;
+    reply.mcu_tx_t_ns = pc_rx + c.inbound;
+    const auto sample = clockOffsetFromSync(reply, pc_rx);
+    ASSERT_TRUE(sample) << c.outbound << " " << c.inbound;
+    EXPECT_EQ(sample->exactMcuMinusPcNs(), 0.5 * static_cast<double>(c.outbound + c.inbound))
+        << c.outbound << " " << c.inbound;
+    EXPECT_LE(std::abs(static_cast<double>(sample->mcu_minus_pc_ns) - sample->exactMcuMinusPcNs()), 0.5);
+    EXPECT_EQ(std::abs(sample->half_ns), (c.outbound + c.inbound) % 2 != 0 ? 1 : 0);
+  }
+}
+
 TEST(ProtocolClockSync, RejectsInconsistentOrOverflowingStamps) {
   SyncReplyMessage reply;
   reply.pc_t_ns = 1000;
