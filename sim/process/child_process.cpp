@@ -107,7 +107,8 @@ ChildProcess::~ChildProcess() {
   if (started() && (!status_ || groupAlive())) terminate();
 }
 
-ChildProcess::ChildProcess(ChildProcess&& other) noexcept : pid_(other.pid_), status_(other.status_) {
+ChildProcess::ChildProcess(ChildProcess&& other) noexcept
+    : pid_(other.pid_), status_(other.status_) {
   other.pid_ = -1;
   other.status_.reset();
 }

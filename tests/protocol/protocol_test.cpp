@@ -629,7 +629,8 @@ TEST(ProtocolClockSync, KeepsTheHalfNanosecondTheWireRoundsAway) {
     ASSERT_TRUE(sample) << c.outbound << " " << c.inbound;
     EXPECT_EQ(sample->exactMcuMinusPcNs(), 0.5 * static_cast<double>(c.outbound + c.inbound))
         << c.outbound << " " << c.inbound;
-    EXPECT_LE(std::abs(static_cast<double>(sample->mcu_minus_pc_ns) - sample->exactMcuMinusPcNs()), 0.5);
+    EXPECT_LE(std::abs(static_cast<double>(sample->mcu_minus_pc_ns) - sample->exactMcuMinusPcNs()),
+              0.5);
     EXPECT_EQ(std::abs(sample->half_ns), (c.outbound + c.inbound) % 2 != 0 ? 1 : 0);
   }
 }

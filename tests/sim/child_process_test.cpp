@@ -44,7 +44,11 @@ class ChildProcessTest : public ::testing::Test {
     s << in.rdbuf();
     return s.str();
   }
-  // The pid a script wrote to `p`, once it has (the file is renamed in whole).
+  // The pid such a line wrote to `p`, once it has.
+  // A script line that writes the pid of the background job it just started to `p`, in whole.
+  static std::string publishPid(const fs::path& p) {
+    return "echo $! > " + p.string() + ".tmp; mv " + p.string() + ".tmp " + p.string();
+  }
   static pid_t waitForPid(const fs::path& p) {
     for (int i = 0; i < 500 && !fs::exists(p); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -87,7 +91,8 @@ TEST_F(ChildProcessTest, ExecFailureIsAnErrorNotAnExitStatus) {
     ChildProcess child(o);
     FAIL() << "started a program that does not exist";
   } catch (const ChildExecError& e) {
-    EXPECT_NE(std::string(e.what()).find("no-such-program: No such file or directory"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("no-such-program: No such file or directory"),
+              std::string::npos)
         << e.what();
   }
   // A program that runs and exits 127 is just that.
@@ -106,8 +111,7 @@ TEST_F(ChildProcessTest, ChildLeadsItsOwnProcessGroup) {
 TEST_F(ChildProcessTest, TerminateKillsAGroupThatIgnoresSigterm) {
   // The shell and its background grandchild both ignore SIGTERM (the trap is inherited).
   const fs::path gc = dir_ / "grandchild";
-  ChildProcess child(shell("trap '' TERM; sleep 60 & echo $! > " + gc.string() + ".tmp; mv " + gc.string() +
-                           ".tmp " + gc.string() + "; wait"));
+  ChildProcess child(shell("trap '' TERM; sleep 60 & " + publishPid(gc) + "; wait"));
   const pid_t grandchild = waitForPid(gc);
   ASSERT_GT(grandchild, 0);
   ASSERT_EQ(::getpgid(grandchild), child.pid());
@@ -131,8 +135,7 @@ TEST_F(ChildProcessTest, DestructionLeavesNoProcessOfTheGroup) {
   const fs::path gc = dir_ / "grandchild";
   pid_t pgid = -1;
   {
-    ChildProcess child(shell("sleep 60 & echo $! > " + gc.string() + ".tmp; mv " + gc.string() + ".tmp " +
-                             gc.string() + "; wait"));
+    ChildProcess child(shell("sleep 60 & " + publishPid(gc) + "; wait"));
     pgid = child.pid();
     ASSERT_GT(waitForPid(gc), 0);
   }
@@ -144,8 +147,7 @@ TEST_F(ChildProcessTest, DestructionAfterExitEndsALeftoverGrandchild) {
   const fs::path gc = dir_ / "grandchild";
   pid_t pgid = -1;
   {
-    ChildProcess child(shell("sleep 60 & echo $! > " + gc.string() + ".tmp; mv " + gc.string() + ".tmp " +
-                             gc.string()));
+    ChildProcess child(shell("sleep 60 & " + publishPid(gc)));
     pgid = child.pid();
     ASSERT_EQ(child.wait().code, 0);
     ASSERT_GT(waitForPid(gc), 0);
