@@ -18,7 +18,7 @@ endfunction()
 
 # Wire protocol: no OpenCV or Eigen (the fuzzer compiles just these sources).
 aimloop_tracker_stage(protocol SOURCES crc.cpp frame_codec.cpp messages.cpp clock_sync.cpp)
-aimloop_tracker_stage(core SOURCES types.cpp strict_yaml.cpp
+aimloop_tracker_stage(core SOURCES types.cpp strict_yaml.cpp checked_number.cpp
   DEPS ${OpenCV_LIBS} Eigen3::Eigen yaml-cpp fmt::fmt)
 aimloop_tracker_stage(perception
   SOURCES light_bar.cpp armor_detector.cpp number_classifier.cpp pnp_solver.cpp

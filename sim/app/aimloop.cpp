@@ -17,6 +17,7 @@
 #include "sim/run/scenario_loader.hpp"
 #include "sim/sweep/command.hpp"
 #include "sim/links/tracker_setup.hpp"
+#include "tracker/app/cli_numbers.hpp"
 #include "tracker/core/strict_yaml.hpp"
 
 #include <unistd.h>
@@ -151,6 +152,7 @@ int main(int argc, char** argv) {
                 "Write OUT/video.mp4 but keep it only when an expectation fails (CI artifacts)");
   run->add_option("--video-window", args.video_window, "Only this span of simulated time in the video, T0:T1 s");
   run->add_option("--egl-device", args.egl_device, "EGL device index (-1: first that works)")
+      ->transform(tracker::cli::integer(-1, 255))
       ->capture_default_str();
   run->add_flag("--quiet", args.quiet, "No progress line and no summary");
 
@@ -167,8 +169,10 @@ int main(int argc, char** argv) {
   sweep->add_option("--random", sweep_args.random, "Key drawn uniformly per sample: key=lo:hi (repeatable)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  sweep->add_option("--samples", sweep_args.samples, "Random samples per grid point (with --random)");
+  sweep->add_option("--samples", sweep_args.samples, "Random samples per grid point (with --random)")
+      ->transform(tracker::cli::integer(0, 1000000));
   sweep->add_option("--repeats,--repeat", sweep_args.repeats, "Runs per point, each with its own seed")
+      ->transform(tracker::cli::integer(1, 1000000))
       ->capture_default_str();
   sweep->add_option("--compare", sweep_args.compare,
                     "Variants run on the same points and seeds: key=v1,v2 (repeatable; cartesian product)")
@@ -183,11 +187,14 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sweep->add_option("--tracker-config", sweep_args.tracker_config, "Tracker config YAML for every run");
   sweep->add_option("--out", sweep_args.out, "Sweep folder (resumes the sweep already there)")->required();
-  sweep->add_option("--jobs,-j", sweep_args.jobs, "Runs in parallel (0: one per core)")->capture_default_str();
+  sweep->add_option("--jobs,-j", sweep_args.jobs, "Runs in parallel (0: one per core)")
+      ->transform(tracker::cli::integer(0, 1024))
+      ->capture_default_str();
   sweep->add_option("--shard", sweep_args.shard, "Run only share K of N: K/N")->capture_default_str();
   sweep->add_flag("--plot", sweep_args.plot, "Also draw the plots (tools/plot_sweep) into OUT/plots");
   sweep->add_flag("--quiet", sweep_args.quiet, "No progress output");
   sweep->add_option("--egl-device", sweep_args.egl_device, "EGL device index for every run (-1: first that works)")
+      ->transform(tracker::cli::integer(-1, 255))
       ->capture_default_str();
   sweep->add_flag("--video", sweep_args.video, "Each run also writes its video.mp4");
 

@@ -15,6 +15,7 @@
 #include "sim/run/runner.hpp"
 #include "sim/run/scenario_loader.hpp"
 #include "sim/links/tracker_setup.hpp"
+#include "tracker/core/checked_number.hpp"
 #include "tracker/core/strict_yaml.hpp"
 
 namespace sim {
@@ -255,13 +256,12 @@ SweepShard parseShard(const std::string& text) {
   };
   if (slash == std::string::npos) throw bad();
   const std::string k = trim(text.substr(0, slash)), n = trim(text.substr(slash + 1));
-  const auto digits = [](const std::string& s) {
-    return !s.empty() && s.size() < 10 && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-  };
-  if (!digits(k) || !digits(n)) throw bad();
-  SweepShard shard{std::stoi(k), std::stoi(n)};
-  if (shard.count < 1 || shard.index >= shard.count) throw bad();
-  return shard;
+  constexpr int64_t kMaxShards = 999999999;
+  int64_t index = 0, count = 0;
+  if (!tracker::parseCheckedInteger(k, 0, kMaxShards, index).empty() ||
+      !tracker::parseCheckedInteger(n, 1, kMaxShards, count).empty() || index >= count)
+    throw bad();
+  return SweepShard{static_cast<int>(index), static_cast<int>(count)};
 }
 
 std::vector<SweepVariant> makeVariants(const std::vector<std::string>& tracker_links,

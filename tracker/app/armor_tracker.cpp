@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "tracker/drivers/source_registry.hpp"
+#include "tracker/app/cli_numbers.hpp"
 #include "tracker/app/tracker_loop.hpp"
 #include "tracker/core/strict_yaml.hpp"
 #include "tracker/pipeline/tracker_config.hpp"
@@ -97,30 +98,37 @@ int main(int argc, char** argv) {
       ->required();
   app.add_option("--serial", options.source.serial_path,
                  "MCU serial port (tty path); without it commands are only logged");
-  app.add_option("--baud", options.source.baud, "serial baud rate")->capture_default_str();
+  app.add_option("--baud", options.source.baud, "serial baud rate")
+      ->transform(tracker::cli::integer(9600, 4000000))
+      ->capture_default_str();
   app.add_option(
       "--config", config_path,
       "tracker config YAML (default: " + tracker::defaultTrackerConfigPath() + " when present)");
   app.add_option("--set", overrides,
                  "override one config key, KEY.PATH=VALUE (repeatable), e.g. enemy_color=blue");
-  auto* exposure = app.add_option("--exposure-ms", exposure_ms, "camera exposure time, ms");
-  auto* gain_opt = app.add_option("--gain", gain, "camera gain (driver units)");
-  auto* width_opt =
-      app.add_option("--width", width, "camera frame width, px")->check(CLI::PositiveNumber);
-  auto* height_opt =
-      app.add_option("--height", height, "camera frame height, px")->check(CLI::PositiveNumber);
-  auto* fps_opt = app.add_option("--fps", fps, "camera frame rate, Hz")->check(CLI::PositiveNumber);
+  // Every numeric option is checked: finite, in range, the whole text (tracker::cli).
+  auto* exposure = app.add_option("--exposure-ms", exposure_ms, "camera exposure time, ms")
+                       ->transform(tracker::cli::number(tracker::Range::openMin(0, 1000)));
+  auto* gain_opt = app.add_option("--gain", gain, "camera gain (driver units)")
+                       ->transform(tracker::cli::number(tracker::Range::closed(0, 10000)));
+  auto* width_opt = app.add_option("--width", width, "camera frame width, px")
+                        ->transform(tracker::cli::integer(1, 16384));
+  auto* height_opt = app.add_option("--height", height, "camera frame height, px")
+                         ->transform(tracker::cli::integer(1, 16384));
+  auto* fps_opt = app.add_option("--fps", fps, "camera frame rate, Hz")
+                      ->transform(tracker::cli::number(tracker::Range::openMin(0, 10000)));
   app.add_option("--stamp-delay-ms", camera_options.stamp_delay_ms,
                  "subtracted from driver frame stamps to get mid-exposure, ms")
+      ->transform(tracker::cli::number(tracker::Range::closed(-1000, 1000)))
       ->capture_default_str();
   app.add_option("--sync-period-ms", options.processing.sync_period_ms,
                  "period of clock-sync requests to the MCU, ms")
-      ->check(CLI::PositiveNumber)
+      ->transform(tracker::cli::number(tracker::Range::openMin(0, 60000)))
       ->capture_default_str();
   app.add_option(
          "--imu-latency-ms", options.processing.clock.imu_latency_ms,
          "assumed fastest IMU transport delay, for the clock fallback without sync replies, ms")
-      ->check(CLI::NonNegativeNumber)
+      ->transform(tracker::cli::number(tracker::Range::closed(0, 1000)))
       ->capture_default_str();
   app.add_option("--record", options.source.record_path,
                  "write received serial bytes to LOG (and frame times to LOG.frames)");
