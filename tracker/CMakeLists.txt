@@ -32,8 +32,12 @@ aimloop_tracker_stage(control SOURCES ballistics.cpp aim_controller.cpp track_st
 aimloop_tracker_stage(pipeline SOURCES tracker_config.cpp tracker.cpp tracker_feeder.cpp
   DEPS tracker_perception tracker_estimation tracker_control)
 # Only the file that reads them: other objects stay identical across checkouts (ccache).
+# The config relative to the binary's folder finds the packaged copy under any prefix
+# (CPack installs under /usr, not CMAKE_INSTALL_PREFIX).
+file(RELATIVE_PATH _config_from_bindir ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/armor_tracker/default.yaml)
 set_source_files_properties(pipeline/tracker_config.cpp PROPERTIES COMPILE_DEFINITIONS
-  "TRACKER_DEFAULT_CONFIG=\"${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml\";TRACKER_INSTALLED_CONFIG=\"${CMAKE_INSTALL_FULL_DATADIR}/armor_tracker/default.yaml\"")
+  "TRACKER_DEFAULT_CONFIG=\"${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml\";TRACKER_INSTALLED_CONFIG=\"${CMAKE_INSTALL_FULL_DATADIR}/armor_tracker/default.yaml\";TRACKER_CONFIG_FROM_BINDIR=\"${_config_from_bindir}\"")
 aimloop_tracker_stage(drivers
   SOURCES camera_registry.cpp v4l2_camera.cpp file_camera.cpp serial_port.cpp serial_log.cpp
           mcu_link.cpp clock_mapper.cpp message_conversions.cpp source_registry.cpp

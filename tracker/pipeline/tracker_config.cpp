@@ -1,7 +1,9 @@
 #include "tracker/pipeline/tracker_config.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 
 #include "tracker/core/strict_yaml.hpp"
 
@@ -193,7 +195,15 @@ TrackerConfig loadTrackerConfig(const std::string& path) {
 }
 
 std::string defaultTrackerConfigPath() {
-  // A build tree uses the repository's file; an installed tracker (the .deb) its own copy.
+  // An installed tracker uses the copy installed beside it: BINDIR/../share/armor_tracker,
+  // whatever the prefix (the .deb's /usr, /usr/local, a staging root). A build tree has no
+  // such copy and uses the repository's file.
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec && exe.is_absolute()) {
+    const std::string beside = (exe.parent_path() / TRACKER_CONFIG_FROM_BINDIR).lexically_normal();
+    if (std::ifstream(beside).good()) return beside;
+  }
   if (std::ifstream(TRACKER_DEFAULT_CONFIG).good()) return TRACKER_DEFAULT_CONFIG;
   return TRACKER_INSTALLED_CONFIG;
 }

@@ -52,8 +52,9 @@ void applyTrackerConfig(const YAML::Node& node, const std::string& file, Tracker
 // Loads a whole config file over the built-in defaults.
 TrackerConfig loadTrackerConfig(const std::string& path);
 
-// The repository's tracker/config/default.yaml when it exists (build trees, tools, tests),
-// else the installed copy (share/armor_tracker/default.yaml under the install prefix).
+// The installed copy beside the running executable (../share/armor_tracker/default.yaml from
+// its bin/) when it exists, else the repository's tracker/config/default.yaml when it exists
+// (build trees, tools, tests), else the configured install prefix's copy.
 std::string defaultTrackerConfigPath();
 
 }  // namespace tracker
