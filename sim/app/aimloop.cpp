@@ -1,5 +1,6 @@
 // aimloop: the harness CLI. Exit status: 0 all expectations hold, 1 one failed,
-// 2 bad input (scenario, config or command line), 3 the run itself failed.
+// 2 bad input (scenario, config or command line), 3 the run itself failed; a `run --tracker
+// exe:` ended by SIGINT or SIGTERM exits 128 + the signal (130, 143) once its tracker is gone.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include "sim/run/scenario_loader.hpp"
 #include "sim/sweep/command.hpp"
 #include "sim/links/tracker_setup.hpp"
+#include "sim/process/child_process.hpp"
 #include "tracker/core/strict_yaml.hpp"
 
 #include <unistd.h>
@@ -105,8 +107,12 @@ int runCommand(const RunArgs& args) {
   sim::RunOptions options;
   options.tracker = parseTrackerKind(args.tracker);
   options.tracker_setup = sim::trackerSetupFor(scenario, args.tracker_config);
-  if (options.tracker == sim::TrackerKind::Executable)
+  if (options.tracker == sim::TrackerKind::Executable) {
     options.tracker_executable = args.tracker.substr(std::string(kExePrefix).size());
+    // The tracker runs in a process group of its own, out of reach of a terminal's Ctrl-C: the
+    // link sees the signal, gives up, and ends the tracker and removes its socket on the way out.
+    sim::installStopSignalHandler();
+  }
   options.out_dir = args.out;
   options.video = args.video;
   options.video_on_fail = args.video_on_fail;
@@ -116,6 +122,7 @@ int runCommand(const RunArgs& args) {
 
   createOutputFolder(args.out);
   const sim::RunResult result = sim::runScenario(scenario, options);
+  if (sim::stopSignal() != 0) return 128 + sim::stopSignal();
   const std::string result_path = (std::filesystem::path(args.out) / "result.json").string();
   sim::writeJsonAtomically(result_path, sim::resultJson(scenario, options, result));
   if (!args.quiet) {
@@ -227,6 +234,7 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "aimloop: error: %s\n", e.what());
+    if (sim::stopSignal() != 0) return 128 + sim::stopSignal();
     return kExitRunFailed;
   }
 }

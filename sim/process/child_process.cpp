@@ -15,6 +15,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+void recordStopSignal(int sig) { g_stop_signal = sig; }
+
 std::string errnoText(const std::string& what) { return what + ": " + std::strerror(errno); }
 
 ExitStatus decode(int raw) {
@@ -170,6 +174,7 @@ ExitStatus ChildProcess::terminate(std::chrono::milliseconds grace) {
   reapGroupMembers();
   if (status_ && !groupAlive()) return *status_;
   signalGroup(SIGTERM);
+  signalGroup(SIGCONT);  // a stopped process acts on SIGTERM only once continued
   const auto deadline = Clock::now() + grace;
   while (Clock::now() < deadline) {
     poll();
@@ -195,5 +200,16 @@ pid_t waitForAnyChild() {
     if (errno != EINTR) throw std::runtime_error(errnoText("waitid"));
   return info.si_pid;
 }
+
+void installStopSignalHandler() {
+  struct sigaction action {};
+  action.sa_handler = recordStopSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;  // poll() still returns EINTR, other calls carry on
+  ::sigaction(SIGINT, &action, nullptr);
+  ::sigaction(SIGTERM, &action, nullptr);
+}
+
+int stopSignal() { return g_stop_signal; }
 
 }  // namespace sim

@@ -63,7 +63,8 @@ class ChildProcess {
   std::optional<ExitStatus> waitFor(std::chrono::milliseconds timeout);
   // Sends `sig` to every process of the child's group; false when none is left.
   bool signalGroup(int sig) const;
-  // SIGTERM to the group; after `grace`, SIGKILL to whatever is left of it. Returns once the
+  // SIGTERM (and SIGCONT, so a stopped member gets it) to the group; after `grace`, SIGKILL to
+  // whatever is left of it. Returns once the
   // child is reaped and no process of the group is alive (members that were reparented to this
   // process, as a child subreaper, are reaped too; elsewhere their new parent reaps them).
   ExitStatus terminate(std::chrono::milliseconds grace = std::chrono::milliseconds(1000));
@@ -79,5 +80,12 @@ class ChildProcess {
 // Blocks until some child of this process has ended, without reaping it; returns its pid
 // (then reap it through its ChildProcess, or waitpid for one started otherwise).
 pid_t waitForAnyChild();
+
+// SIGINT and SIGTERM to this process only record the signal (no SA_RESETHAND): code that waits on
+// a child (the exe tracker link) checks stopSignal() and gives up, so the child is ended and
+// cleaned up on the way out instead of being left behind.
+void installStopSignalHandler();
+// The SIGINT or SIGTERM received since installStopSignalHandler(); 0 when none.
+int stopSignal();
 
 }  // namespace sim

@@ -1,0 +1,216 @@
+// `aimloop run --tracker exe:SCRIPT` against trackers that misbehave: one that never connects
+// (sleeps, writes garbage to the pty, ignores SIGTERM, exits 1 at once), connects and never
+// reads, reads and never answers, answers garbage, crashes after 3 frames, stops itself
+// (SIGSTOP) after 3 frames. Each must fail the run with status 3 within 15 s (the link's 10 s
+// limit plus 1 s for SIGTERM to be ignored), and leave no process of the tracker's group
+// alive and nothing in TMPDIR (the socket folder). SIGTERM and SIGINT to aimloop mid-run end it
+// with 143 / 130, the same way clean. The cases run in parallel threads (most only wait).
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sim/process/child_process.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kAimloop = std::string(AIMLOOP_BIN_DIR) + "/aimloop";
+const std::string kSmoke = std::string(AIMLOOP_SOURCE_DIR) + "/scenarios/smoke.yaml";
+
+// A minimal frame-stream client (docs/simlink.md) with one way of misbehaving, MODE.
+const char* kFakeTracker = R"(#!/usr/bin/python3
+import os, signal, socket, struct, sys, time
+MODE, PID_FILE = sys.argv[1], sys.argv[2]
+with open(PID_FILE + ".tmp", "w") as f:
+    f.write(str(os.getpid()))
+os.rename(PID_FILE + ".tmp", PID_FILE)
+args = sys.argv[3:]
+path = args[args.index("--camera") + 1][len("sim:"):]
+serial = args[args.index("--serial") + 1]
+HEADER = struct.Struct("<IHHIIIIqqII")
+if MODE == "garbage":
+    fd = os.open(serial, os.O_RDWR | os.O_NOCTTY)
+    os.write(fd, bytes(range(256)) * 4)
+s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+s.connect(path)
+if MODE == "noread":
+    time.sleep(60)
+def read(n):
+    out = b""
+    while len(out) < n:
+        chunk = s.recv(n - len(out))
+        if not chunk:
+            sys.exit(0)
+        out += chunk
+    return out
+frames = 0
+while True:
+    h = HEADER.unpack(read(HEADER.size))
+    read(h[9] * 16 + h[4] * h[5] * 3)
+    if MODE == "noanswer":
+        continue
+    if MODE == "garbage":
+        s.sendall(b"\xde\xad\xbe\xef" * 4)
+        time.sleep(60)
+    s.sendall(struct.pack("<IIII", 0x4B4D4941, h[3], 0, 0))
+    frames += 1
+    if frames == 3 and MODE == "crash":
+        sys.exit(1)
+    if frames == 3 and MODE == "stop":
+        os.kill(os.getpid(), signal.SIGSTOP)
+)";
+
+struct Case {
+  std::string name;
+  std::string script;  // the tracker: sh, or the fake tracker with a mode
+};
+
+struct Run {
+  std::string name;
+  int status = -1;  // exit code; -1: did not exit on its own
+  double seconds = 0;
+  pid_t tracker = 0;  // the tracker's pid, also its process group's id
+  pid_t aimloop = 0;
+  std::string output;
+  fs::path tmpdir;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool gone(pid_t pid_or_group) { return ::kill(pid_or_group, 0) == -1 && errno == ESRCH; }
+
+class MisbehavingTrackerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/misbehaving_tracker_test.XXXXXX";
+    ASSERT_NE(::mkdtemp(tmpl), nullptr);
+    dir_ = tmpl;
+    std::ofstream(dir_ / "fake_tracker.py") << kFakeTracker;
+    fs::permissions(dir_ / "fake_tracker.py", fs::perms::owner_all);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path caseDir(const std::string& name) const { return dir_ / name; }
+
+  // The script `exe:` points at; pid_file gets the tracker's pid ($$ then exec: no grandchild).
+  std::string shellTracker(const std::string& name, const std::string& body) const {
+    const fs::path pid = caseDir(name) / "pid";
+    return "#!/bin/sh\necho $$ > " + pid.string() + ".tmp; mv " + pid.string() + ".tmp " +
+           pid.string() + "\n" + body + "\n";
+  }
+  std::string fakeTracker(const std::string& name, const std::string& mode) const {
+    return "#!/bin/sh\nexec " + (dir_ / "fake_tracker.py").string() + " " + mode + " " +
+           (caseDir(name) / "pid").string() + " \"$@\"\n";
+  }
+
+  // Starts aimloop on the case's tracker with TMPDIR a fresh empty folder; `signal_after`
+  // (non-zero) sends that signal to aimloop 1 s after the tracker has written its pid.
+  Run run(const Case& c, int signal_after = 0) const {
+    Run r;
+    r.name = c.name;
+    const fs::path d = caseDir(c.name);
+    fs::create_directories(d / "tmp");
+    r.tmpdir = d / "tmp";
+    const fs::path script = d / "tracker.sh";
+    std::ofstream(script) << c.script;
+    fs::permissions(script, fs::perms::owner_all);
+    sim::ChildOptions o;
+    o.argv = {"/usr/bin/env",  "TMPDIR=" + r.tmpdir.string(), kAimloop, "run", kSmoke, "--quiet",
+              "--tracker",     "exe:" + script.string(),      "--out",   (d / "out").string(),
+              "--set",         "duration=1"};
+    o.output_path = (d / "aimloop.log").string();
+    const auto t0 = std::chrono::steady_clock::now();
+    sim::ChildProcess aimloop(o);
+    r.aimloop = aimloop.pid();
+    if (signal_after != 0) {
+      for (int i = 0; i < 1000 && !fs::exists(d / "pid"); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      std::this_thread::sleep_for(std::chrono::seconds(1));
+      ::kill(aimloop.pid(), signal_after);
+    }
+    // Far beyond the limit, so a hang fails the test instead of blocking it.
+    const std::optional<sim::ExitStatus> s = aimloop.waitFor(std::chrono::seconds(60));
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (s && s->exited) r.status = s->code;
+    r.tracker = static_cast<pid_t>(std::atoi(slurp(d / "pid").c_str()));
+    r.output = slurp(d / "aimloop.log");
+    return r;
+  }
+
+  void expectCleanFailure(const Run& r, int status) const {
+    SCOPED_TRACE(r.name + ":\n" + r.output);
+    EXPECT_EQ(r.status, status);
+    EXPECT_LT(r.seconds, 15.0);
+    ASSERT_GT(r.tracker, 0) << "the tracker never wrote its pid";
+    EXPECT_TRUE(gone(r.tracker)) << "tracker " << r.tracker << " still alive";
+    EXPECT_TRUE(gone(-r.tracker)) << "a process of group " << r.tracker << " still alive";
+    EXPECT_TRUE(fs::is_empty(r.tmpdir))
+        << "left in TMPDIR: " << fs::directory_iterator(r.tmpdir)->path();
+    // Nor anything where the socket used to go.
+    const std::string prefix = "aimloop-" + std::to_string(r.aimloop) + "-";
+    for (const fs::directory_entry& e : fs::directory_iterator("/tmp"))
+      EXPECT_NE(e.path().filename().string().rfind(prefix, 0), 0u) << "left behind: " << e.path();
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(MisbehavingTrackerTest, EachFailsTheRunWithStatus3AndLeavesNoProcessNorSocket) {
+  const std::vector<Case> cases = {
+      {"never_connects", shellTracker("never_connects", "exec sleep 60")},
+      {"garbage_on_pty", shellTracker("garbage_on_pty",
+                                      "head -c 4096 /dev/urandom > \"$4\"; exec sleep 60")},
+      {"ignores_sigterm", shellTracker("ignores_sigterm", "trap '' TERM; exec sleep 60")},
+      {"exits_at_once", shellTracker("exits_at_once", "exit 1")},
+      {"connects_never_reads", fakeTracker("connects_never_reads", "noread")},
+      {"reads_never_answers", fakeTracker("reads_never_answers", "noanswer")},
+      {"answers_garbage", fakeTracker("answers_garbage", "garbage")},
+      {"crashes_after_3_frames", fakeTracker("crashes_after_3_frames", "crash")},
+      {"stops_after_3_frames", fakeTracker("stops_after_3_frames", "stop")},
+  };
+  std::vector<std::future<Run>> runs;
+  for (const Case& c : cases)
+    runs.push_back(std::async(std::launch::async, [this, c] { return run(c); }));
+  for (auto& f : runs) {
+    const Run r = f.get();
+    expectCleanFailure(r, 3);
+    if (r.name == "exits_at_once" || r.name == "crashes_after_3_frames") {
+      EXPECT_NE(r.output.find("exited with status 1"), std::string::npos) << r.output;
+    } else if (r.name != "answers_garbage") {
+      EXPECT_NE(r.output.find("within 10 s"), std::string::npos) << r.name << ": " << r.output;
+    }
+  }
+}
+
+TEST_F(MisbehavingTrackerTest, SigtermOrSigintToAimloopEndsTheTrackerAndRemovesTheSocket) {
+  // Mid-run: the tracker reads frames and never answers, aimloop waits for the ack.
+  const Case term{"sigterm", fakeTracker("sigterm", "noanswer")};
+  const Case intr{"sigint", fakeTracker("sigint", "noanswer")};
+  auto a = std::async(std::launch::async, [&] { return run(term, SIGTERM); });
+  auto b = std::async(std::launch::async, [&] { return run(intr, SIGINT); });
+  const Run rt = a.get(), ri = b.get();
+  expectCleanFailure(rt, 128 + SIGTERM);
+  expectCleanFailure(ri, 128 + SIGINT);
+  EXPECT_NE(rt.output.find("stopped by SIGTERM"), std::string::npos) << rt.output;
+  EXPECT_NE(ri.output.find("stopped by SIGINT"), std::string::npos) << ri.output;
+}
+
+}  // namespace
