@@ -309,6 +309,8 @@ class ExeTracker : public SerialTrackerLink {
 
   [[noreturn]] void fail(const std::string& problem) {
     failed_ = true;
+    // A closed stream (EOF, EPIPE) is usually a tracker that is exiting: report its status.
+    if (!exit_reported_) child_.waitFor(std::chrono::milliseconds(200));
     checkAlive();
     throw std::runtime_error("tracker link: " + problem + "; last tracker log lines:" + logTail(log_path_, 8));
   }

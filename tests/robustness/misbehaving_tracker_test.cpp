@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -78,7 +79,7 @@ struct Case {
   std::string script;  // the tracker: sh, or the fake tracker with a mode
 };
 
-struct Run {
+struct TrackerRun {
   std::string name;
   int status = -1;  // exit code; -1: did not exit on its own
   double seconds = 0;
@@ -123,8 +124,8 @@ class MisbehavingTrackerTest : public ::testing::Test {
 
   // Starts aimloop on the case's tracker with TMPDIR a fresh empty folder; `signal_after`
   // (non-zero) sends that signal to aimloop 1 s after the tracker has written its pid.
-  Run run(const Case& c, int signal_after = 0) const {
-    Run r;
+  TrackerRun run(const Case& c, int signal_after = 0) const {
+    TrackerRun r;
     r.name = c.name;
     const fs::path d = caseDir(c.name);
     fs::create_directories(d / "tmp");
@@ -133,29 +134,37 @@ class MisbehavingTrackerTest : public ::testing::Test {
     std::ofstream(script) << c.script;
     fs::permissions(script, fs::perms::owner_all);
     sim::ChildOptions o;
-    o.argv = {"/usr/bin/env",  "TMPDIR=" + r.tmpdir.string(), kAimloop, "run", kSmoke, "--quiet",
-              "--tracker",     "exe:" + script.string(),      "--out",   (d / "out").string(),
-              "--set",         "duration=1"};
+    // 320 x 256: a frame (240 KiB) still outgrows the socket's buffer (208 KiB by default).
+    o.argv = {"/usr/bin/env", "TMPDIR=" + r.tmpdir.string(), kAimloop, "run", kSmoke, "--quiet",
+              "--tracker", "exe:" + script.string(), "--out", (d / "out").string(),
+              "--set", "duration=1", "--set", "camera.width=320", "--set", "camera.height=256"};
     o.output_path = (d / "aimloop.log").string();
-    const auto t0 = std::chrono::steady_clock::now();
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point t0 = Clock::now();
     sim::ChildProcess aimloop(o);
     r.aimloop = aimloop.pid();
-    if (signal_after != 0) {
-      for (int i = 0; i < 1000 && !fs::exists(d / "pid"); ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      std::this_thread::sleep_for(std::chrono::seconds(1));
-      ::kill(aimloop.pid(), signal_after);
-    }
+    // Timed from the tracker's start: loading the scenario is no part of the limit (and
+    // slow with every case starting at once on 2 cores).
+    std::optional<Clock::time_point> tracker_started, signalled;
+    std::optional<sim::ExitStatus> s;
     // Far beyond the limit, so a hang fails the test instead of blocking it.
-    const std::optional<sim::ExitStatus> s = aimloop.waitFor(std::chrono::seconds(60));
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    while (!(s = aimloop.waitFor(std::chrono::milliseconds(10))) &&
+           Clock::now() - t0 < std::chrono::seconds(60)) {
+      if (!tracker_started && fs::exists(d / "pid")) tracker_started = Clock::now();
+      if (signal_after != 0 && tracker_started && !signalled &&
+          Clock::now() - *tracker_started > std::chrono::seconds(1)) {
+        ::kill(aimloop.pid(), signal_after);
+        signalled = Clock::now();
+      }
+    }
+    r.seconds = std::chrono::duration<double>(Clock::now() - tracker_started.value_or(t0)).count();
     if (s && s->exited) r.status = s->code;
     r.tracker = static_cast<pid_t>(std::atoi(slurp(d / "pid").c_str()));
     r.output = slurp(d / "aimloop.log");
     return r;
   }
 
-  void expectCleanFailure(const Run& r, int status) const {
+  void expectCleanFailure(const TrackerRun& r, int status) const {
     SCOPED_TRACE(r.name + ":\n" + r.output);
     EXPECT_EQ(r.status, status);
     EXPECT_LT(r.seconds, 15.0);
@@ -186,14 +195,18 @@ TEST_F(MisbehavingTrackerTest, EachFailsTheRunWithStatus3AndLeavesNoProcessNorSo
       {"crashes_after_3_frames", fakeTracker("crashes_after_3_frames", "crash")},
       {"stops_after_3_frames", fakeTracker("stops_after_3_frames", "stop")},
   };
-  std::vector<std::future<Run>> runs;
+  std::vector<std::future<TrackerRun>> runs;
   for (const Case& c : cases)
     runs.push_back(std::async(std::launch::async, [this, c] { return run(c); }));
   for (auto& f : runs) {
-    const Run r = f.get();
+    const TrackerRun r = f.get();
+    std::printf("%-24s status %d, %.1f s after the tracker started\n", r.name.c_str(), r.status,
+                r.seconds);
     expectCleanFailure(r, 3);
     if (r.name == "exits_at_once" || r.name == "crashes_after_3_frames") {
       EXPECT_NE(r.output.find("exited with status 1"), std::string::npos) << r.output;
+    } else if (r.name == "connects_never_reads" || r.name == "stops_after_3_frames") {
+      EXPECT_NE(r.output.find("stopped reading its frame stream"), std::string::npos) << r.output;
     } else if (r.name != "answers_garbage") {
       EXPECT_NE(r.output.find("within 10 s"), std::string::npos) << r.name << ": " << r.output;
     }
@@ -206,7 +219,7 @@ TEST_F(MisbehavingTrackerTest, SigtermOrSigintToAimloopEndsTheTrackerAndRemovesT
   const Case intr{"sigint", fakeTracker("sigint", "noanswer")};
   auto a = std::async(std::launch::async, [&] { return run(term, SIGTERM); });
   auto b = std::async(std::launch::async, [&] { return run(intr, SIGINT); });
-  const Run rt = a.get(), ri = b.get();
+  const TrackerRun rt = a.get(), ri = b.get();
   expectCleanFailure(rt, 128 + SIGTERM);
   expectCleanFailure(ri, 128 + SIGINT);
   EXPECT_NE(rt.output.find("stopped by SIGTERM"), std::string::npos) << rt.output;
