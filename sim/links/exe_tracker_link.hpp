@@ -20,7 +20,7 @@ struct ExeLinkOptions {
   std::string work_dir;     // where its config and log go
   YAML::Node config;        // the full tracker config it runs with
   tracker::Color our_color = tracker::Color::Blue;
-  double timeout_s = 10.0;  // a tracker silent this long fails the run
+  double timeout_s = 10.0;  // a read or write on the pty or socket stalled this long fails the run
 };
 
 // `seed` drives the simulated serial link's jitter (SerialTrackerLink).

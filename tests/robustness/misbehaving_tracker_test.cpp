@@ -4,7 +4,8 @@
 // (SIGSTOP) after 3 frames. Each must fail the run with status 3 within 15 s (the link's 10 s
 // limit plus 1 s for SIGTERM to be ignored), and leave no process of the tracker's group
 // alive and nothing in TMPDIR (the socket folder). SIGTERM and SIGINT to aimloop mid-run end it
-// with 143 / 130, the same way clean. The cases run in parallel threads (most only wait).
+// with 143 / 130, the same way clean. And a tracker whose serial bytes run ahead of its acks
+// still completes the run. The cases run in parallel threads (most only wait).
 #include <unistd.h>
 
 #include <cerrno>
@@ -45,6 +46,9 @@ HEADER = struct.Struct("<IHHIIIIqqII")
 if MODE == "garbage":
     fd = os.open(serial, os.O_RDWR | os.O_NOCTTY)
     os.write(fd, bytes(range(256)) * 4)
+if MODE == "late":
+    fd = os.open(serial, os.O_RDWR | os.O_NOCTTY | os.O_NONBLOCK)
+    written = 0
 s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
 s.connect(path)
 if MODE == "noread":
@@ -66,7 +70,18 @@ while True:
     if MODE == "garbage":
         s.sendall(b"\xde\xad\xbe\xef" * 4)
         time.sleep(60)
-    s.sendall(struct.pack("<IIII", 0x4B4D4941, h[3], 0, 0))
+    counted = 0
+    if MODE == "late":
+        try:
+            while os.read(fd, 4096):
+                pass
+        except BlockingIOError:
+            pass
+        # 10 bytes (no 0xA5: nothing the MCU decodes), the last 5 for the next ack: as if
+        # written after this one.
+        written += os.write(fd, b"\x00" * 10)
+        counted = written - 5
+    s.sendall(struct.pack("<IIII", 0x4B4D4941, h[3], counted, 0))
     frames += 1
     if frames == 3 and MODE == "crash":
         sys.exit(1)
@@ -224,6 +239,18 @@ TEST_F(MisbehavingTrackerTest, SigtermOrSigintToAimloopEndsTheTrackerAndRemovesT
   expectCleanFailure(ri, 128 + SIGINT);
   EXPECT_NE(rt.output.find("stopped by SIGTERM"), std::string::npos) << rt.output;
   EXPECT_NE(ri.output.find("stopped by SIGINT"), std::string::npos) << ri.output;
+}
+
+// The simulator reads the pty up to the ack's count and no further: bytes beyond it (here 5
+// of every 10, which the next ack counts) wait for the next frame instead of failing the run.
+TEST_F(MisbehavingTrackerTest, BytesBeyondTheAcksCountGoWithTheNextFrame) {
+  const TrackerRun r = run({"late_bytes", fakeTracker("late_bytes", "late")});
+  SCOPED_TRACE(r.output);
+  EXPECT_TRUE(r.status == 0 || r.status == 1) << r.status;  // it never aims: expectations may fail
+  const std::string result = slurp(caseDir("late_bytes") / "out" / "result.json");
+  EXPECT_NE(result.find("\"frames\": 100"), std::string::npos) << result.substr(0, 400);
+  EXPECT_TRUE(gone(-r.tracker));
+  EXPECT_TRUE(fs::is_empty(r.tmpdir));
 }
 
 }  // namespace
