@@ -16,11 +16,15 @@ option(AIMLOOP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(AIMLOOP_BUILD_SIM "Build the simulator harness (needs MuJoCo and EGL)" ON)
 option(AIMLOOP_BUILD_TESTS "Build tests" ON)
 option(AIMLOOP_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(AIMLOOP_WERROR "Treat compiler warnings in project code as errors" ON)
 if(AIMLOOP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-add_compile_options(-Wall -Wextra)
+add_compile_options(-Wall -Wextra -Wshadow)
+if(AIMLOOP_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 # Tracker dependencies: the production side needs only these.
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc calib3d videoio imgcodecs dnn)

@@ -34,7 +34,7 @@ else()
     set(_fuzz_exe ${_fuzz_bin_dir}/protocol_decoder_fuzz)
     add_custom_command(
       OUTPUT ${_fuzz_exe}
-      COMMAND ${AIMLOOP_CLANGXX} -std=c++17 -Wall -Wextra ${_fuzz_compile_flags}
+      COMMAND ${AIMLOOP_CLANGXX} -std=c++17 -Wall -Wextra -Wshadow -Werror ${_fuzz_compile_flags}
               -I${CMAKE_SOURCE_DIR} ${_fuzz_sources} -o ${_fuzz_exe}
       DEPENDS ${_fuzz_sources} ${_fuzz_headers}
       COMMENT "Building protocol_decoder_fuzz with ${AIMLOOP_CLANGXX} (libFuzzer)"

@@ -76,8 +76,8 @@ TEST_P(PnpMethods, ExactKeypointsGivePositionWithinATenthOfAPercent) {
 
 INSTANTIATE_TEST_SUITE_P(AllMethods, PnpMethods,
                          ::testing::Values(PnpMethod::Ippe, PnpMethod::Ap3p, PnpMethod::Iterative),
-                         [](const auto& info) {
-                           return std::string(tracker::toString(info.param));
+                         [](const ::testing::TestParamInfo<PnpMethod>& method) {
+                           return std::string(tracker::toString(method.param));
                          });
 
 // Depth noise model. Depth comes from the image size of the plate: the bar spacing d_px =
