@@ -137,17 +137,26 @@ class MisbehavingTrackerTest : public ::testing::Test {
            (caseDir(name) / "pid").string() + " \"$@\"\n";
   }
 
-  // Starts aimloop on the case's tracker with TMPDIR a fresh empty folder; `signal_after`
-  // (non-zero) sends that signal to aimloop 1 s after the tracker has written its pid.
+  // Writes every case's script before any case starts: a script still open for writing in
+  // one thread while another forks would be inherited, and exec fails with ETXTBSY.
+  void prepare(const std::vector<Case>& cases) const {
+    for (const Case& c : cases) {
+      fs::create_directories(caseDir(c.name) / "tmp");
+      const fs::path script = caseDir(c.name) / "tracker.sh";
+      std::ofstream(script) << c.script;
+      fs::permissions(script, fs::perms::owner_all);
+    }
+  }
+
+  // Starts aimloop on the (prepared) case's tracker with TMPDIR a fresh empty folder;
+  // `signal_after` (non-zero) sends that signal to aimloop 1 s after the tracker has written
+  // its pid.
   TrackerRun run(const Case& c, int signal_after = 0) const {
     TrackerRun r;
     r.name = c.name;
     const fs::path d = caseDir(c.name);
-    fs::create_directories(d / "tmp");
     r.tmpdir = d / "tmp";
     const fs::path script = d / "tracker.sh";
-    std::ofstream(script) << c.script;
-    fs::permissions(script, fs::perms::owner_all);
     sim::ChildOptions o;
     // 320 x 256: a frame (240 KiB) still outgrows the socket's buffer (208 KiB by default).
     o.argv = {"/usr/bin/env", "TMPDIR=" + r.tmpdir.string(), kAimloop, "run", kSmoke, "--quiet",
@@ -210,6 +219,7 @@ TEST_F(MisbehavingTrackerTest, EachFailsTheRunWithStatus3AndLeavesNoProcessNorSo
       {"crashes_after_3_frames", fakeTracker("crashes_after_3_frames", "crash")},
       {"stops_after_3_frames", fakeTracker("stops_after_3_frames", "stop")},
   };
+  prepare(cases);
   std::vector<std::future<TrackerRun>> runs;
   for (const Case& c : cases)
     runs.push_back(std::async(std::launch::async, [this, c] { return run(c); }));
@@ -232,6 +242,7 @@ TEST_F(MisbehavingTrackerTest, SigtermOrSigintToAimloopEndsTheTrackerAndRemovesT
   // Mid-run: the tracker reads frames and never answers, aimloop waits for the ack.
   const Case term{"sigterm", fakeTracker("sigterm", "noanswer")};
   const Case intr{"sigint", fakeTracker("sigint", "noanswer")};
+  prepare({term, intr});
   auto a = std::async(std::launch::async, [&] { return run(term, SIGTERM); });
   auto b = std::async(std::launch::async, [&] { return run(intr, SIGINT); });
   const TrackerRun rt = a.get(), ri = b.get();
@@ -244,7 +255,9 @@ TEST_F(MisbehavingTrackerTest, SigtermOrSigintToAimloopEndsTheTrackerAndRemovesT
 // The simulator reads the pty up to the ack's count and no further: bytes beyond it (here 5
 // of every 10, which the next ack counts) wait for the next frame instead of failing the run.
 TEST_F(MisbehavingTrackerTest, BytesBeyondTheAcksCountGoWithTheNextFrame) {
-  const TrackerRun r = run({"late_bytes", fakeTracker("late_bytes", "late")});
+  const Case late{"late_bytes", fakeTracker("late_bytes", "late")};
+  prepare({late});
+  const TrackerRun r = run(late);
   SCOPED_TRACE(r.output);
   EXPECT_TRUE(r.status == 0 || r.status == 1) << r.status;  // it never aims: expectations may fail
   const std::string result = slurp(caseDir("late_bytes") / "out" / "result.json");

@@ -68,10 +68,10 @@ TEST_F(McuLinkTest, StatusSetsTheEnemyColor) {
   status.our_color = proto::TeamColor::Blue;
   receive(status, 0);
   EXPECT_EQ(link_.counters().status, 1u);
-  EXPECT_EQ(tracker_.config().enemy_color, tracker::Color::Red);
+  EXPECT_EQ(tracker_.enemyColor(), tracker::Color::Red);
   status.our_color = proto::TeamColor::Red;
   receive(status, 1);
-  EXPECT_EQ(tracker_.config().enemy_color, tracker::Color::Blue);
+  EXPECT_EQ(tracker_.enemyColor(), tracker::Color::Blue);
   EXPECT_FALSE(mapper_.valid());  // a status says nothing about the clock
 }
 
