@@ -15,10 +15,10 @@
 
 namespace {
 
-constexpr int kWidth = 96;    // px; the sticker is taller than wide (about 60 x 80 mm)
-constexpr int kHeight = 128;  // px
-const cv::Scalar kField(40, 40, 40);    // BGR, dark grey background
-const cv::Scalar kDigit(215, 215, 215); // BGR, light grey digit
+constexpr int kWidth = 96;               // px; the sticker is taller than wide (about 60 x 80 mm)
+constexpr int kHeight = 128;             // px
+const cv::Scalar kField(40, 40, 40);     // BGR, dark grey background
+const cv::Scalar kDigit(215, 215, 215);  // BGR, light grey digit
 
 cv::Mat drawSticker(int number) {
   cv::Mat img(kHeight, kWidth, CV_8UC3, kField);

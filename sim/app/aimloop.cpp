@@ -9,17 +9,17 @@
 #include <system_error>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
+#include "sim/links/tracker_setup.hpp"
+#include "sim/process/child_process.hpp"
 #include "sim/render/egl_context.hpp"
 #include "sim/run/result_file.hpp"
 #include "sim/run/runner.hpp"
 #include "sim/run/scenario_loader.hpp"
 #include "sim/sweep/command.hpp"
-#include "sim/links/tracker_setup.hpp"
-#include "sim/process/child_process.hpp"
 #include "tracker/app/cli_numbers.hpp"
 #include "tracker/core/strict_yaml.hpp"
 
@@ -74,8 +74,9 @@ void checkEglDeviceIndex(int index) {
   const auto devices = sim::listEglDevices();
   if (index >= static_cast<int>(devices.size()))
     throw tracker::ConfigError("--egl-device", "",
-                               "expected -1 or a device index below " + std::to_string(devices.size()) +
-                                   ", got " + std::to_string(index) + " (see `aimloop devices`)");
+                               "expected -1 or a device index below " +
+                                   std::to_string(devices.size()) + ", got " +
+                                   std::to_string(index) + " (see `aimloop devices`)");
 }
 
 // --video-window T0:T1 (simulated seconds).
@@ -84,10 +85,13 @@ void parseVideoWindow(const std::string& text, sim::RunOptions& options) {
   const auto colon = text.find(':');
   char* end0 = nullptr;
   char* end1 = nullptr;
-  const std::string a = text.substr(0, colon), b = colon == std::string::npos ? "" : text.substr(colon + 1);
+  const std::string a = text.substr(0, colon),
+                    b = colon == std::string::npos ? "" : text.substr(colon + 1);
   const double t0 = std::strtod(a.c_str(), &end0), t1 = std::strtod(b.c_str(), &end1);
-  if (colon == std::string::npos || a.empty() || b.empty() || *end0 || *end1 || !(t0 >= 0) || !(t1 > t0))
-    throw tracker::ConfigError("--video-window", "", "expected T0:T1 with 0 <= T0 < T1 (seconds), got \"" + text + "\"");
+  if (colon == std::string::npos || a.empty() || b.empty() || *end0 || *end1 || !(t0 >= 0) ||
+      !(t1 > t0))
+    throw tracker::ConfigError("--video-window", "",
+                               "expected T0:T1 with 0 <= T0 < T1 (seconds), got \"" + text + "\"");
   options.video_from = t0;
   options.video_to = t1;
 }
@@ -97,8 +101,9 @@ void createOutputFolder(const std::string& out) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec || !std::filesystem::is_directory(out, ec))
-    throw tracker::ConfigError("--out", "", "cannot create the output folder \"" + out + "\"" +
-                                                (ec ? ": " + ec.message() : ""));
+    throw tracker::ConfigError(
+        "--out", "",
+        "cannot create the output folder \"" + out + "\"" + (ec ? ": " + ec.message() : ""));
 }
 
 int runCommand(const RunArgs& args) {
@@ -127,12 +132,12 @@ int runCommand(const RunArgs& args) {
   const std::string result_path = (std::filesystem::path(args.out) / "result.json").string();
   sim::writeJsonAtomically(result_path, sim::resultJson(scenario, options, result));
   if (!args.quiet) {
-    std::fprintf(stderr, "%s: %s (%s)\n", scenario.name.c_str(), result.passed ? "passed" : "FAILED",
-                 result_path.c_str());
+    std::fprintf(stderr, "%s: %s (%s)\n", scenario.name.c_str(),
+                 result.passed ? "passed" : "FAILED", result_path.c_str());
     for (const sim::ExpectationResult& e : result.expectations) {
       if (e.passed) continue;
-      std::fprintf(stderr, "  expectation failed: %s %s %g, actual %s\n", e.expectation.metric.c_str(),
-                   e.expectation.op.c_str(), e.expectation.value,
+      std::fprintf(stderr, "  expectation failed: %s %s %g, actual %s\n",
+                   e.expectation.metric.c_str(), e.expectation.op.c_str(), e.expectation.value,
                    e.actual ? std::to_string(*e.actual).c_str() : "null");
     }
   }
@@ -157,20 +162,23 @@ int main(int argc, char** argv) {
   RunArgs args;
   CLI::App* run = app.add_subcommand("run", "Run one scenario and write OUT/result.json");
   run->add_option("scenario", args.scenario, "Scenario YAML file")->required();
-  run->add_option("--tracker", args.tracker,
-                  "Tracker link: none (open loop), inproc, oracle, exe:PATH (the tracker binary, lockstep)")
+  run->add_option(
+         "--tracker", args.tracker,
+         "Tracker link: none (open loop), inproc, oracle, exe:PATH (the tracker binary, lockstep)")
       ->check(CLI::Validator(checkTrackerOption, "TRACKER"))
       ->capture_default_str();
   run->add_option("--tracker-config", args.tracker_config,
                   "Tracker config YAML (default: tracker/config/default.yaml)");
   run->add_option("--out", args.out, "Output folder")->capture_default_str();
-  run->add_option("--set", args.sets, "Override a scenario key: --set enemy.spin.rate=7 (repeatable)")
+  run->add_option("--set", args.sets,
+                  "Override a scenario key: --set enemy.spin.rate=7 (repeatable)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run->add_flag("--video", args.video, "Also write OUT/video.mp4 with overlays");
   run->add_flag("--video-on-fail", args.video_on_fail,
                 "Write OUT/video.mp4 but keep it only when an expectation fails (CI artifacts)");
-  run->add_option("--video-window", args.video_window, "Only this span of simulated time in the video, T0:T1 s");
+  run->add_option("--video-window", args.video_window,
+                  "Only this span of simulated time in the video, T0:T1 s");
   run->add_option("--egl-device", args.egl_device, "EGL device index (-1: first that works)")
       ->transform(tracker::cli::integer(-1, 255))
       ->capture_default_str();
@@ -180,49 +188,70 @@ int main(int argc, char** argv) {
 
   // Sweeps: docs/sweeps.md.
   sim::SweepCommandArgs sweep_args;
-  CLI::App* sweep = app.add_subcommand("sweep", "Run a scenario over a grid of keys, variants and repeats");
+  CLI::App* sweep =
+      app.add_subcommand("sweep", "Run a scenario over a grid of keys, variants and repeats");
   sweep->add_option("scenario", sweep_args.base, "Base scenario YAML")->required();
-  sweep->add_option("--grid,--param", sweep_args.grid,
-                    "Swept key: key=v1,v2,... (YAML values) or key=lo:hi:step (repeatable; cartesian product)")
+  sweep
+      ->add_option("--grid,--param", sweep_args.grid,
+                   "Swept key: key=v1,v2,... (YAML values) or key=lo:hi:step (repeatable; "
+                   "cartesian product)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  sweep->add_option("--random", sweep_args.random, "Key drawn uniformly per sample: key=lo:hi (repeatable)")
+  sweep
+      ->add_option("--random", sweep_args.random,
+                   "Key drawn uniformly per sample: key=lo:hi (repeatable)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  sweep->add_option("--samples", sweep_args.samples, "Random samples per grid point (with --random)")
+  sweep
+      ->add_option("--samples", sweep_args.samples, "Random samples per grid point (with --random)")
       ->transform(tracker::cli::integer(0, 1000000));
-  sweep->add_option("--repeats,--repeat", sweep_args.repeats, "Runs per point, each with its own seed")
+  sweep
+      ->add_option("--repeats,--repeat", sweep_args.repeats,
+                   "Runs per point, each with its own seed")
       ->transform(tracker::cli::integer(1, 1000000))
       ->capture_default_str();
-  sweep->add_option("--compare", sweep_args.compare,
-                    "Variants run on the same points and seeds: key=v1,v2 (repeatable; cartesian product)")
+  sweep
+      ->add_option(
+          "--compare", sweep_args.compare,
+          "Variants run on the same points and seeds: key=v1,v2 (repeatable; cartesian product)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  sweep->add_option("--tracker", sweep_args.trackers, "Tracker links, each a variant: none, inproc, oracle")
+  sweep
+      ->add_option("--tracker", sweep_args.trackers,
+                   "Tracker links, each a variant: none, inproc, oracle")
       ->delimiter(',')
       ->capture_default_str();
-  sweep->add_flag("--oracle", sweep_args.oracle, "Add the oracle (ground-truth target) as a variant: the ceiling");
+  sweep->add_flag("--oracle", sweep_args.oracle,
+                  "Add the oracle (ground-truth target) as a variant: the ceiling");
   sweep->add_option("--set", sweep_args.sets, "Override a scenario key in every run (repeatable)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  sweep->add_option("--tracker-config", sweep_args.tracker_config, "Tracker config YAML for every run");
-  sweep->add_option("--out", sweep_args.out, "Sweep folder (resumes the sweep already there)")->required();
+  sweep->add_option("--tracker-config", sweep_args.tracker_config,
+                    "Tracker config YAML for every run");
+  sweep->add_option("--out", sweep_args.out, "Sweep folder (resumes the sweep already there)")
+      ->required();
   sweep->add_option("--jobs,-j", sweep_args.jobs, "Runs in parallel (0: one per core)")
       ->transform(tracker::cli::integer(0, 1024))
       ->capture_default_str();
-  sweep->add_option("--shard", sweep_args.shard, "Run only share K of N: K/N")->capture_default_str();
-  sweep->add_flag("--plot", sweep_args.plot, "Also draw the plots (tools/plot_sweep) into OUT/plots");
+  sweep->add_option("--shard", sweep_args.shard, "Run only share K of N: K/N")
+      ->capture_default_str();
+  sweep->add_flag("--plot", sweep_args.plot,
+                  "Also draw the plots (tools/plot_sweep) into OUT/plots");
   sweep->add_flag("--quiet", sweep_args.quiet, "No progress output");
-  sweep->add_option("--egl-device", sweep_args.egl_device, "EGL device index for every run (-1: first that works)")
+  sweep
+      ->add_option("--egl-device", sweep_args.egl_device,
+                   "EGL device index for every run (-1: first that works)")
       ->transform(tracker::cli::integer(-1, 255))
       ->capture_default_str();
   sweep->add_flag("--video", sweep_args.video, "Each run also writes its video.mp4");
 
   sim::MergeCommandArgs merge_args;
-  CLI::App* merge = app.add_subcommand("merge", "Combine sweep folders (shards) into results.csv and summary.json");
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Combine sweep folders (shards) into results.csv and summary.json");
   merge->add_option("dirs", merge_args.dirs, "Sweep folders of one sweep")->required();
   merge->add_option("--out", merge_args.out, "Output folder (default: the first folder)");
-  merge->add_flag("--plot", merge_args.plot, "Also draw the plots (tools/plot_sweep) into OUT/plots");
+  merge->add_flag("--plot", merge_args.plot,
+                  "Also draw the plots (tools/plot_sweep) into OUT/plots");
 
   try {
     app.parse(argc, argv);

@@ -41,7 +41,8 @@ std::string logTail(const std::string& path, int lines) {
   std::vector<std::string> all;
   for (std::string line; std::getline(in, line);) all.push_back(line);
   std::string out;
-  for (std::size_t i = all.size() > static_cast<std::size_t>(lines) ? all.size() - lines : 0; i < all.size(); ++i)
+  for (std::size_t i = all.size() > static_cast<std::size_t>(lines) ? all.size() - lines : 0;
+       i < all.size(); ++i)
     out += "\n  | " + all[i];
   return out;
 }
@@ -77,7 +78,8 @@ class ExeTracker : public SerialTrackerLink {
     arrivals_.push_back({serial_bytes_, host_ns});
   }
 
-  FrameReply exchangeFrame(const cv::Mat& frame, int64_t stamp_host_ns, int64_t host_now_ns) override {
+  FrameReply exchangeFrame(const cv::Mat& frame, int64_t stamp_host_ns,
+                           int64_t host_now_ns) override {
     checkStop();
     stream::SimFrameHeader header;
     header.seq = ++frame_seq_;
@@ -92,8 +94,9 @@ class ExeTracker : public SerialTrackerLink {
     writeAll(socket_, continuous.data, continuous.total() * continuous.elemSize(), "frame stream");
 
     const stream::SimFrameAck ack = readAck();
-    if (ack.seq != header.seq) fail("tracker acked frame " + std::to_string(ack.seq) + ", expected " +
-                                    std::to_string(header.seq));
+    if (ack.seq != header.seq)
+      fail("tracker acked frame " + std::to_string(ack.seq) + ", expected " +
+           std::to_string(header.seq));
     FrameReply reply;
     if (ack.diagnostics_bytes > 0) reply.diagnostics = readDiagnostics(ack.diagnostics_bytes);
     reply.serial = readSerialUpTo(ack.serial_bytes);
@@ -124,7 +127,8 @@ class ExeTracker : public SerialTrackerLink {
 
   void openPty() {
     master_ = ::posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);
-    if (master_ < 0 || ::grantpt(master_) != 0 || ::unlockpt(master_) != 0) throw std::runtime_error(errnoText("pty"));
+    if (master_ < 0 || ::grantpt(master_) != 0 || ::unlockpt(master_) != 0)
+      throw std::runtime_error(errnoText("pty"));
     slave_path_ = ::ptsname(master_);
     // Raw before the tracker opens it, so nothing we write is echoed or translated.
     slave_ = ::open(slave_path_.c_str(), O_RDWR | O_NOCTTY);
@@ -146,9 +150,9 @@ class ExeTracker : public SerialTrackerLink {
   }
 
   void spawn() {
-    const std::vector<std::string> args = {opt_.executable, "--camera", "sim:" + socket_path_, "--serial",
-                                           slave_path_,     "--config", config_path_,           "--log-level",
-                                           "info"};
+    const std::vector<std::string> args = {opt_.executable, "--camera",    "sim:" + socket_path_,
+                                           "--serial",      slave_path_,   "--config",
+                                           config_path_,    "--log-level", "info"};
     ChildOptions child;
     child.argv = args;
     child.output_path = log_path_;
@@ -294,8 +298,8 @@ class ExeTracker : public SerialTrackerLink {
     std::ostringstream why;
     if (status->exited) why << "exited with status " << status->code;
     if (status->signal != 0) why << "was killed by signal " << status->signal;
-    throw std::runtime_error("tracker " + opt_.executable + " " + why.str() + "; its last log lines:" +
-                             logTail(log_path_, 8));
+    throw std::runtime_error("tracker " + opt_.executable + " " + why.str() +
+                             "; its last log lines:" + logTail(log_path_, 8));
   }
 
   // SIGINT or SIGTERM to aimloop: give up, the destructor ends the tracker.
@@ -312,7 +316,8 @@ class ExeTracker : public SerialTrackerLink {
     // A closed stream (EOF, EPIPE) is usually a tracker that is exiting: report its status.
     if (!exit_reported_) child_.waitFor(std::chrono::milliseconds(200));
     checkAlive();
-    throw std::runtime_error("tracker link: " + problem + "; last tracker log lines:" + logTail(log_path_, 8));
+    throw std::runtime_error("tracker link: " + problem +
+                             "; last tracker log lines:" + logTail(log_path_, 8));
   }
 
   // Whatever way the run ends: the tracker's whole group ended, every fd closed, the socket
@@ -343,15 +348,15 @@ class ExeTracker : public SerialTrackerLink {
   bool failed_ = false;  // the run failed: end the tracker at once
   uint8_t seq_ = 0;
   uint32_t frame_seq_ = 0;
-  uint32_t serial_bytes_ = 0;     // written to the pty, mod 2^32
-  uint32_t serial_received_ = 0;  // read from it, mod 2^32
+  uint32_t serial_bytes_ = 0;                    // written to the pty, mod 2^32
+  uint32_t serial_received_ = 0;                 // read from it, mod 2^32
   std::vector<stream::SerialArrival> arrivals_;  // since the last frame
 };
 
 }  // namespace
 
-std::unique_ptr<TrackerLink> makeExeTrackerLink(const ExeLinkOptions& options, const Scenario& scenario,
-                                                uint64_t seed) {
+std::unique_ptr<TrackerLink> makeExeTrackerLink(const ExeLinkOptions& options,
+                                                const Scenario& scenario, uint64_t seed) {
   return std::make_unique<ExeTracker>(options, scenario, seed);
 }
 

@@ -16,15 +16,15 @@
 namespace sim {
 
 struct ExeLinkOptions {
-  std::string executable;   // path of armor_tracker (or a compatible binary)
-  std::string work_dir;     // where its config and log go
-  YAML::Node config;        // the full tracker config it runs with
+  std::string executable;  // path of armor_tracker (or a compatible binary)
+  std::string work_dir;    // where its config and log go
+  YAML::Node config;       // the full tracker config it runs with
   tracker::Color our_color = tracker::Color::Blue;
   double timeout_s = 10.0;  // a read or write on the pty or socket stalled this long fails the run
 };
 
 // `seed` drives the simulated serial link's jitter (SerialTrackerLink).
-std::unique_ptr<TrackerLink> makeExeTrackerLink(const ExeLinkOptions& options, const Scenario& scenario,
-                                                uint64_t seed);
+std::unique_ptr<TrackerLink> makeExeTrackerLink(const ExeLinkOptions& options,
+                                                const Scenario& scenario, uint64_t seed);
 
 }  // namespace sim

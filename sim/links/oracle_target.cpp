@@ -8,7 +8,9 @@ namespace sim {
 
 namespace {
 
-Eigen::Matrix3d yawRotation(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+Eigen::Matrix3d yawRotation(double yaw) {
+  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
 
 Eigen::Vector3d bodyOrigin(const PlanarState& s) { return {s.position.x(), s.position.y(), 0.0}; }
 

@@ -24,7 +24,8 @@ class OracleTarget : public tracker::TargetModel {
   tracker::ArmorType armorType() const override { return type_; }
 
   // World-frame plate centres and outward normals at time t.
-  void platesAt(double t, std::vector<Eigen::Vector3d>& centers, std::vector<Eigen::Vector3d>& normals) const;
+  void platesAt(double t, std::vector<Eigen::Vector3d>& centers,
+                std::vector<Eigen::Vector3d>& normals) const;
 
  private:
   const ScriptedMotion& motion_;

@@ -5,10 +5,13 @@ namespace sim {
 SerialTrackerLink::SerialTrackerLink(const Scenario& scenario, uint64_t seed)
     : mcu_(scenario, scenario.imu.latency_ms * 1e-3, seed) {}
 
-void SerialTrackerLink::start(tracker::Color our_color) { toTracker(mcu_.statusMessage(our_color), mcu_.hostNs(0)); }
+void SerialTrackerLink::start(tracker::Color our_color) {
+  toTracker(mcu_.statusMessage(our_color), mcu_.hostNs(0));
+}
 
 void SerialTrackerLink::deliverRepliesDue(double t) {
-  for (const SerialDelivery& d : mcu_.takeDue(t)) toTracker(d.bytes, mcu_.hostNs(std::llround(d.t * 1e9)));
+  for (const SerialDelivery& d : mcu_.takeDue(t))
+    toTracker(d.bytes, mcu_.hostNs(std::llround(d.t * 1e9)));
 }
 
 void SerialTrackerLink::onImu(const tracker::ImuSample& sample, int64_t t_delivery_ns) {
@@ -16,7 +19,8 @@ void SerialTrackerLink::onImu(const tracker::ImuSample& sample, int64_t t_delive
   toTracker(mcu_.imuMessage(sample), mcu_.hostNs(t_delivery_ns));
 }
 
-std::optional<tracker::AimCommand> SerialTrackerLink::onFrame(const cv::Mat& frame, int64_t t_capture_ns,
+std::optional<tracker::AimCommand> SerialTrackerLink::onFrame(const cv::Mat& frame,
+                                                              int64_t t_capture_ns,
                                                               int64_t t_delivery_ns) {
   const double t = t_delivery_ns * 1e-9;
   deliverRepliesDue(t);

@@ -7,14 +7,14 @@
 #include <optional>
 #include <vector>
 
-#include "sim/plant/simulated_mcu.hpp"
 #include "sim/links/tracker_link.hpp"
+#include "sim/plant/simulated_mcu.hpp"
 
 namespace sim {
 
 // The tracker's answer to one frame.
 struct FrameReply {
-  std::vector<uint8_t> serial;                      // what it wrote to the MCU
+  std::vector<uint8_t> serial;                           // what it wrote to the MCU
   std::optional<tracker::FrameDiagnostics> diagnostics;  // none: the frame was skipped
 };
 
@@ -25,7 +25,9 @@ class SerialTrackerLink : public TrackerLink {
   void onImu(const tracker::ImuSample& sample, int64_t t_delivery_ns) override;
   std::optional<tracker::AimCommand> onFrame(const cv::Mat& frame, int64_t t_capture_ns,
                                              int64_t t_delivery_ns) override;
-  const tracker::FrameDiagnostics* diagnostics() const override { return diagnostics_ ? &*diagnostics_ : nullptr; }
+  const tracker::FrameDiagnostics* diagnostics() const override {
+    return diagnostics_ ? &*diagnostics_ : nullptr;
+  }
 
  protected:
   // Sends the status message; call once the transport is up.
@@ -33,7 +35,8 @@ class SerialTrackerLink : public TrackerLink {
   // Serial bytes that reach the tracker at simulated time t; host_ns is t on the host clock.
   virtual void toTracker(const std::vector<uint8_t>& bytes, int64_t host_ns) = 0;
   // One frame, stamped and delivered on the host clock; returns the tracker's answer.
-  virtual FrameReply exchangeFrame(const cv::Mat& frame, int64_t stamp_host_ns, int64_t host_now_ns) = 0;
+  virtual FrameReply exchangeFrame(const cv::Mat& frame, int64_t stamp_host_ns,
+                                   int64_t host_now_ns) = 0;
 
  private:
   void deliverRepliesDue(double t);

@@ -14,7 +14,9 @@ constexpr uint64_t kSerialStream = 0x73657269;  // "seri": clock-sync jitter
 class NoTracker : public TrackerLink {
  public:
   void onImu(const tracker::ImuSample&, int64_t) override {}
-  std::optional<tracker::AimCommand> onFrame(const cv::Mat&, int64_t, int64_t) override { return std::nullopt; }
+  std::optional<tracker::AimCommand> onFrame(const cv::Mat&, int64_t, int64_t) override {
+    return std::nullopt;
+  }
   const tracker::FrameDiagnostics* diagnostics() const override { return nullptr; }
 };
 
@@ -23,7 +25,8 @@ class InProcessTracker : public SerialTrackerLink {
  public:
   InProcessTracker(const Scenario& scenario, uint64_t seed, const tracker::TrackerConfig& config,
                    tracker::Color our_color)
-      : SerialTrackerLink(scenario, seed), processor_(tracker::drivers::FrameProcessorParams{}, config) {
+      : SerialTrackerLink(scenario, seed),
+        processor_(tracker::drivers::FrameProcessorParams{}, config) {
     start(our_color);
   }
 
@@ -32,7 +35,8 @@ class InProcessTracker : public SerialTrackerLink {
     processor_.onBytes(bytes.data(), bytes.size(), host_ns);
   }
 
-  FrameReply exchangeFrame(const cv::Mat& frame, int64_t stamp_host_ns, int64_t host_now_ns) override {
+  FrameReply exchangeFrame(const cv::Mat& frame, int64_t stamp_host_ns,
+                           int64_t host_now_ns) override {
     FrameReply reply;
     reply.serial = processor_.syncRequestIfDue(host_now_ns);
     tracker::drivers::CameraFrame camera_frame;
@@ -60,7 +64,8 @@ class OracleTracker : public TrackerLink {
   bool needsImages() const override { return false; }
   const tracker::FrameDiagnostics* diagnostics() const override { return &diag_; }
 
-  std::optional<tracker::AimCommand> onFrame(const cv::Mat&, int64_t, int64_t t_delivery_ns) override {
+  std::optional<tracker::AimCommand> onFrame(const cv::Mat&, int64_t,
+                                             int64_t t_delivery_ns) override {
     const double t = t_delivery_ns * 1e-9;
     const Pose imu = world_.imuPose();
     target_.setFrame(Eigen::Matrix3d::Identity(), imu.position);
@@ -97,23 +102,29 @@ tracker::TrackerConfig oracleConfig(const Scenario& scenario, tracker::TrackerCo
 
 const char* toString(TrackerKind k) {
   switch (k) {
-    case TrackerKind::None: return "none";
-    case TrackerKind::InProcess: return "inproc";
-    case TrackerKind::Oracle: return "oracle";
-    case TrackerKind::Executable: return "exe";
+    case TrackerKind::None:
+      return "none";
+    case TrackerKind::InProcess:
+      return "inproc";
+    case TrackerKind::Oracle:
+      return "oracle";
+    case TrackerKind::Executable:
+      return "exe";
   }
   return "?";
 }
 
 std::unique_ptr<TrackerLink> makeTrackerLink(TrackerKind kind, const Scenario& scenario,
                                              const TrackerSetup& setup, const World& world,
-                                             const std::string& executable, const std::string& work_dir) {
+                                             const std::string& executable,
+                                             const std::string& work_dir) {
   const uint64_t seed = deriveSeed(scenario.seed, kSerialStream);
   // The match's one color fact: the MCU's status message tells the tracker our color.
   const tracker::Color our_color =
       scenario.enemy.color == tracker::Color::Red ? tracker::Color::Blue : tracker::Color::Red;
   switch (kind) {
-    case TrackerKind::None: return std::make_unique<NoTracker>();
+    case TrackerKind::None:
+      return std::make_unique<NoTracker>();
     case TrackerKind::InProcess:
       return std::make_unique<InProcessTracker>(scenario, seed, setup.config, our_color);
     case TrackerKind::Oracle:

@@ -39,6 +39,7 @@ class TrackerLink {
 // latencies instead); Executable runs `executable`, its config file and log in `work_dir`.
 std::unique_ptr<TrackerLink> makeTrackerLink(TrackerKind kind, const Scenario& scenario,
                                              const TrackerSetup& setup, const World& world,
-                                             const std::string& executable, const std::string& work_dir);
+                                             const std::string& executable,
+                                             const std::string& work_dir);
 
 }  // namespace sim

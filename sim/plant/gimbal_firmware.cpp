@@ -33,13 +33,14 @@ std::optional<GimbalFirmware::Sample> GimbalFirmware::ownAt(double t) const {
 
 double GimbalFirmware::yawSetpoint(double t) const {
   if (!command_ || !offsets_ready_) return hold_yaw_;
-  return command_->yaw_target + yaw_offset_ + command_->yaw_rate_ff * (t - command_->t_ref_ns * 1e-9);
+  return command_->yaw_target + yaw_offset_ +
+         command_->yaw_rate_ff * (t - command_->t_ref_ns * 1e-9);
 }
 
 double GimbalFirmware::pitchSetpoint(double t) const {
   if (!command_ || !offsets_ready_) return hold_pitch_;
-  const double sp =
-      command_->pitch_target + pitch_offset_ + command_->pitch_rate_ff * (t - command_->t_ref_ns * 1e-9);
+  const double sp = command_->pitch_target + pitch_offset_ +
+                    command_->pitch_rate_ff * (t - command_->t_ref_ns * 1e-9);
   return std::clamp(sp, params_.pitch_min, params_.pitch_max);
 }
 

@@ -13,17 +13,17 @@
 namespace sim {
 
 struct AxisGains {
-  double kp_position = 25.0;   // 1/s: angle error -> rate setpoint
-  double kp_velocity = 0.6;    // N·m·s/rad
-  double ki_velocity = 6.0;    // N·m/rad
-  double torque_limit = 3.0;   // N·m
+  double kp_position = 25.0;  // 1/s: angle error -> rate setpoint
+  double kp_velocity = 0.6;   // N·m·s/rad
+  double ki_velocity = 6.0;   // N·m/rad
+  double torque_limit = 3.0;  // N·m
 };
 
 struct GimbalFirmwareParams {
   AxisGains yaw;
   AxisGains pitch{25.0, 0.4, 4.0, 2.0};
   double pitch_min = -0.35, pitch_max = 0.60;  // rad: setpoint clamp
-  double history_s = 1.0;                       // own-angle history kept for t_ref lookups
+  double history_s = 1.0;                      // own-angle history kept for t_ref lookups
 };
 
 // The firmware's own view of one axis at one tick: angle in its own reference, and rate.
@@ -52,8 +52,8 @@ class GimbalFirmware {
     double integral = 0.0;
   };
   std::optional<Sample> ownAt(double t) const;
-  double axisTorque(const AxisGains& g, Axis& axis, double setpoint, double rate_ff, const AxisState& s,
-                    double dt);
+  double axisTorque(const AxisGains& g, Axis& axis, double setpoint, double rate_ff,
+                    const AxisState& s, double dt);
 
   GimbalFirmwareParams params_;
   std::deque<Sample> history_;

@@ -5,7 +5,8 @@
 
 namespace sim {
 
-GimbalScriptController::GimbalScriptController(const GimbalSpec& spec, const GimbalScriptGains& gains)
+GimbalScriptController::GimbalScriptController(const GimbalSpec& spec,
+                                               const GimbalScriptGains& gains)
     : spec_(spec), gains_(gains) {
   if (spec.sweep_yaw_amplitude != 0.0 && !(spec.sweep_period > 0.0)) {
     throw std::invalid_argument("gimbal.sweep_period must be > 0 when sweep_yaw_amplitude is set");
@@ -24,9 +25,10 @@ double GimbalScriptController::yawRateReference(double t) const {
 }
 
 GimbalTorques GimbalScriptController::torque(double t, double yaw, double yaw_rate, double pitch,
-                                                  double pitch_rate) const {
+                                             double pitch_rate) const {
   GimbalTorques out;
-  out.yaw = gains_.yaw_kp * (yawReference(t) - yaw) + gains_.yaw_kd * (yawRateReference(t) - yaw_rate);
+  out.yaw =
+      gains_.yaw_kp * (yawReference(t) - yaw) + gains_.yaw_kd * (yawRateReference(t) - yaw_rate);
   out.pitch = gains_.pitch_kp * (pitchReference() - pitch) - gains_.pitch_kd * pitch_rate;
   return out;
 }

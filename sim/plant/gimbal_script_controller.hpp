@@ -8,8 +8,8 @@
 namespace sim {
 
 struct GimbalScriptGains {
-  double yaw_kp = 30.0;    // N·m/rad
-  double yaw_kd = 1.5;     // N·m·s/rad
+  double yaw_kp = 30.0;  // N·m/rad
+  double yaw_kd = 1.5;   // N·m·s/rad
   double pitch_kp = 20.0;
   double pitch_kd = 1.0;
 };
@@ -22,7 +22,8 @@ class GimbalScriptController {
   double yawRateReference(double t) const;
   double pitchReference() const { return spec_.pitch; }
   // Torques (unclamped; World::setGimbalTorque clamps) from the measured joint state.
-  GimbalTorques torque(double t, double yaw, double yaw_rate, double pitch, double pitch_rate) const;
+  GimbalTorques torque(double t, double yaw, double yaw_rate, double pitch,
+                       double pitch_rate) const;
 
  private:
   GimbalSpec spec_;

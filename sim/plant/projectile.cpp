@@ -6,7 +6,9 @@ namespace {
 
 const Eigen::Vector3d kGravity(0.0, 0.0, -9.81);
 
-Eigen::Vector3d acceleration(const Eigen::Vector3d& v, double k) { return kGravity - k * v.norm() * v; }
+Eigen::Vector3d acceleration(const Eigen::Vector3d& v, double k) {
+  return kGravity - k * v.norm() * v;
+}
 
 }  // namespace
 

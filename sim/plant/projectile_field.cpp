@@ -9,7 +9,8 @@ namespace sim {
 
 namespace {
 
-double distanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+double distanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                         const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
   const double len2 = ab.squaredNorm();
   const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
@@ -25,7 +26,8 @@ ProjectileField::ProjectileField(const World& world, double drag_k, double max_f
     if (p.body_id >= 0) plate_of_body_[p.body_id] = p.id;
 }
 
-void ProjectileField::launch(double t, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity) {
+void ProjectileField::launch(double t, const Eigen::Vector3d& position,
+                             const Eigen::Vector3d& velocity) {
   Flying f;
   f.state.position = position;
   f.state.velocity = velocity;
@@ -34,10 +36,12 @@ void ProjectileField::launch(double t, const Eigen::Vector3d& position, const Ei
   flying_.push_back(f);
 }
 
-bool ProjectileField::traceSegment(Flying& f, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+bool ProjectileField::traceSegment(Flying& f, const Eigen::Vector3d& from,
+                                   const Eigen::Vector3d& to,
                                    const std::vector<ArmorPlateState>& plates) const {
   for (const ArmorPlateState& p : plates)
-    f.outcome.closest_approach = std::min(f.outcome.closest_approach, distanceToSegment(p.center, from, to));
+    f.outcome.closest_approach =
+        std::min(f.outcome.closest_approach, distanceToSegment(p.center, from, to));
 
   const Eigen::Vector3d seg = to - from;
   const double length = seg.norm();
@@ -48,13 +52,15 @@ bool ProjectileField::traceSegment(Flying& f, const Eigen::Vector3d& from, const
   groups[mjcf::kArenaGroup] = 1;
   groups[mjcf::kEnemyGroup] = 1;
   int geom = -1;
-  const double d = mj_ray(world_.model(), world_.data(), from.data(), dir.data(), groups, 1, -1, &geom);
+  const double d =
+      mj_ray(world_.model(), world_.data(), from.data(), dir.data(), groups, 1, -1, &geom);
   if (d < 0.0 || d > length) return false;
 
   const int body = world_.model()->geom_bodyid[geom];
   const int plate = body >= 0 ? plate_of_body_[body] : -1;
   if (plate >= 0) {
-    const auto it = std::find_if(plates.begin(), plates.end(), [&](const ArmorPlateState& p) { return p.id == plate; });
+    const auto it = std::find_if(plates.begin(), plates.end(),
+                                 [&](const ArmorPlateState& p) { return p.id == plate; });
     const double cos_incidence = -dir.dot(it->normal);
     // Only the plate's front face registers a hit (the referee system's sensor is there).
     if (cos_incidence > 0.0) {
@@ -90,8 +96,8 @@ void ProjectileField::step(double t, double dt, const std::vector<ArmorPlateStat
       f.trail_count = std::min(f.trail_count + 1, kTrailLength);
     }
     f.state = stepProjectile(f.state, drag_k_, dt);
-    const bool ended = traceSegment(f, from, f.state.position, plates) || f.state.position.z() < 0.0 ||
-                       t + dt - f.outcome.t_exit > max_flight_s_;
+    const bool ended = traceSegment(f, from, f.state.position, plates) ||
+                       f.state.position.z() < 0.0 || t + dt - f.outcome.t_exit > max_flight_s_;
     if (ended) {
       f.outcome.t_end = t + dt;
       outcomes_.push_back(f.outcome);

@@ -17,9 +17,9 @@ struct ShotOutcome {
   double t_exit = 0.0;
   double t_end = 0.0;
   bool hit = false;
-  int plate = -1;                // armor id when hit
-  double incidence_rad = 0.0;    // angle between the path and the plate's inward normal
-  double closest_approach = 1e9; // m, to the nearest plate centre over the flight
+  int plate = -1;                 // armor id when hit
+  double incidence_rad = 0.0;     // angle between the path and the plate's inward normal
+  double closest_approach = 1e9;  // m, to the nearest plate centre over the flight
 };
 
 // A projectile in flight as the video shows it: where it is and where it recently was.

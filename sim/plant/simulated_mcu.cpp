@@ -28,7 +28,8 @@ int64_t SimulatedMcu::hostNs(int64_t mcu_ns) const {
 
 std::vector<uint8_t> SimulatedMcu::statusMessage(tracker::Color our_color) {
   proto::StatusMessage status;
-  status.our_color = our_color == tracker::Color::Red ? proto::TeamColor::Red : proto::TeamColor::Blue;
+  status.our_color =
+      our_color == tracker::Color::Red ? proto::TeamColor::Red : proto::TeamColor::Blue;
   status.mode = proto::RobotMode::AutoAim;
   return proto::encode(status, seq_++);
 }
@@ -49,7 +50,8 @@ double SimulatedMcu::serialDelay(double latency_s) {
   return latency_s + std::abs(jitter(rng_));
 }
 
-std::vector<tracker::AimCommand> SimulatedMcu::receive(const std::vector<uint8_t>& bytes, double t) {
+std::vector<tracker::AimCommand> SimulatedMcu::receive(const std::vector<uint8_t>& bytes,
+                                                       double t) {
   std::vector<tracker::AimCommand> commands;
   decoder_.push(bytes.data(), bytes.size());
   while (const auto frame = decoder_.pop()) {
@@ -60,8 +62,9 @@ std::vector<tracker::AimCommand> SimulatedMcu::receive(const std::vector<uint8_t
       const double mcu_rx = t + serialDelay(command_latency_s_);
       const proto::SyncReplyMessage reply{request->pc_t_ns, toNs(mcu_rx), toNs(mcu_rx)};
       SerialDelivery delivery{mcu_rx + serialDelay(imu_latency_s_), proto::encode(reply, seq_++)};
-      const auto at = std::upper_bound(replies_.begin(), replies_.end(), delivery.t,
-                                       [](double when, const SerialDelivery& d) { return when < d.t; });
+      const auto at =
+          std::upper_bound(replies_.begin(), replies_.end(), delivery.t,
+                           [](double when, const SerialDelivery& d) { return when < d.t; });
       replies_.insert(at, std::move(delivery));
     }
   }

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "sim/world/scenario.hpp"
-#include "tracker/protocol/frame_codec.hpp"
 #include "tracker/core/types.hpp"
+#include "tracker/protocol/frame_codec.hpp"
 
 namespace sim {
 

@@ -8,8 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "sim/render/offscreen_renderer.hpp"
 #include "sim/plant/projectile_field.hpp"
+#include "sim/render/offscreen_renderer.hpp"
 #include "sim/world/robot_mjcf.hpp"
 #include "sim/world/world.hpp"
 #include "tracker/core/angles.hpp"
@@ -19,7 +19,7 @@ namespace sim {
 namespace {
 
 using tracker::kDegToRad;
-constexpr double kLookatHeight = 0.3;     // m, between the chassis tops and the gimbals
+constexpr double kLookatHeight = 0.3;  // m, between the chassis tops and the gimbals
 // Look-at candidates: this far along the way from our robot to the enemy.
 constexpr double kLookatFractionMin = 0.3, kLookatFractionMax = 0.9;
 constexpr int kLookatCandidates = 13;
@@ -28,21 +28,22 @@ constexpr int kLookatCandidates = 13;
 constexpr float kHeadlightAmbient = 0.35f, kHeadlightDiffuse = 0.55f;
 constexpr float kRedBody[4] = {0.62f, 0.32f, 0.3f, 1.0f};
 constexpr float kBlueBody[4] = {0.3f, 0.4f, 0.68f, 1.0f};
-constexpr double kFrameFraction = 0.9;    // key points stay inside 90 % of the half-image
-constexpr double kDistanceStep = 0.05;    // m, pull-back step while framing
+constexpr double kFrameFraction = 0.9;  // key points stay inside 90 % of the half-image
+constexpr double kDistanceStep = 0.05;  // m, pull-back step while framing
 constexpr int kMaxPullBackSteps = 400;
 constexpr int kTrailStride = 4;  // trail samples per drawn segment
 
 // Points that must be in frame: a box around each robot (floor to top, +-radius sideways).
-void robotKeyPoints(const Eigen::Vector2d& xy, double radius, double top, std::vector<Eigen::Vector3d>& out) {
+void robotKeyPoints(const Eigen::Vector2d& xy, double radius, double top,
+                    std::vector<Eigen::Vector3d>& out) {
   for (const double dx : {-radius, radius})
     for (const double dy : {-radius, radius})
       for (const double z : {0.0, top}) out.emplace_back(xy.x() + dx, xy.y() + dy, z);
 }
 
 // The next free geom of the scene, initialised as a self-lit decoration; null when full.
-mjvGeom* addDecoration(mjvScene& scene, int type, const mjtNum size[3], const mjtNum pos[3], const mjtNum mat[9],
-                       const float rgba[4]) {
+mjvGeom* addDecoration(mjvScene& scene, int type, const mjtNum size[3], const mjtNum pos[3],
+                       const mjtNum mat[9], const float rgba[4]) {
   if (scene.ngeom >= scene.maxgeom) return nullptr;
   mjvGeom* g = scene.geoms + scene.ngeom++;
   mjv_initGeom(g, type, size, pos, mat, rgba);
@@ -75,9 +76,10 @@ bool ChaseCameraPose::project(const Eigen::Vector3d& p, cv::Size size, cv::Point
 
 ChaseView::ChaseView(const World& world, cv::Size size) : size_(size) {
   if (size.width < 16 || size.height < 16 || size.width % 4 != 0) {
-    throw std::invalid_argument(fmt::format(
-        "chase view: size must be at least 16x16 px with a width that is a multiple of 4, got {}x{}", size.width,
-        size.height));
+    throw std::invalid_argument(
+        fmt::format("chase view: size must be at least 16x16 px with a width that is a multiple of "
+                    "4, got {}x{}",
+                    size.width, size.height));
   }
   chassis_body_ = mj_name2id(world.model(), mjOBJ_BODY, mjcf::kChassisBody);
   if (chassis_body_ < 0) throw std::invalid_argument("chase view: model has no body 'chassis'");
@@ -117,11 +119,13 @@ ChaseCameraPose ChaseView::pose(const World& world) const {
   pose.fovy_deg = fovy_deg_;
   // MuJoCo's free camera: forward from azimuth/elevation, up perpendicular in the same
   // vertical plane, eye = lookat - distance * forward.
-  const double ca = std::cos(pose.camera.azimuth * kDegToRad), sa = std::sin(pose.camera.azimuth * kDegToRad);
+  const double ca = std::cos(pose.camera.azimuth * kDegToRad),
+               sa = std::sin(pose.camera.azimuth * kDegToRad);
   const double ce = std::cos(kElevationDeg * kDegToRad), se = std::sin(kElevationDeg * kDegToRad);
   pose.forward = {ce * ca, ce * sa, se};
   pose.up = {-se * ca, -se * sa, ce};
-  const double half_w = 0.5 * size_.width * kFrameFraction, half_h = 0.5 * size_.height * kFrameFraction;
+  const double half_w = 0.5 * size_.width * kFrameFraction,
+               half_h = 0.5 * size_.height * kFrameFraction;
 
   const auto framed = [&](const ChaseCameraPose& p) {
     for (const Eigen::Vector3d& k : keys) {
@@ -138,7 +142,8 @@ ChaseCameraPose ChaseView::pose(const World& world) const {
   double best_distance = -1.0;
   Eigen::Vector3d best_lookat = Eigen::Vector3d::Zero();
   for (int f = 0; f < kLookatCandidates; ++f) {
-    const double fraction = kLookatFractionMin + (kLookatFractionMax - kLookatFractionMin) * f / (kLookatCandidates - 1);
+    const double fraction = kLookatFractionMin +
+                            (kLookatFractionMax - kLookatFractionMin) * f / (kLookatCandidates - 1);
     const Eigen::Vector2d xy = ours + fraction * separation * along;
     const Eigen::Vector3d lookat(xy.x(), xy.y(), kLookatHeight);
     ChaseCameraPose trial = pose;
@@ -147,7 +152,8 @@ ChaseCameraPose ChaseView::pose(const World& world) const {
       trial.eye = lookat - distance * pose.forward;
       if (framed(trial)) break;
     }
-    if (best_distance < 0.0 || distance < best_distance) best_distance = distance, best_lookat = lookat;
+    if (best_distance < 0.0 || distance < best_distance)
+      best_distance = distance, best_lookat = lookat;
   }
   for (int c = 0; c < 3; ++c) pose.camera.lookat[c] = best_lookat[c];
   pose.camera.distance = best_distance;
@@ -155,7 +161,8 @@ ChaseCameraPose ChaseView::pose(const World& world) const {
   return pose;
 }
 
-void ChaseView::decorate(mjvScene& scene, const World& world, const ProjectileField& projectiles) const {
+void ChaseView::decorate(mjvScene& scene, const World& world,
+                         const ProjectileField& projectiles) const {
   for (int i = 0; i < scene.nlight; ++i) {
     if (!scene.lights[i].headlight) continue;
     for (int c = 0; c < 3; ++c) {
@@ -188,10 +195,12 @@ void ChaseView::decorate(mjvScene& scene, const World& world, const ProjectileFi
   const double t = world.time();
   const std::vector<ShotOutcome>& outcomes = projectiles.outcomes();
   std::vector<ArmorPlateState> plates;
-  for (auto it = outcomes.rbegin(); it != outcomes.rend() && t - it->t_end <= kFlashSeconds + 1e-9; ++it) {
+  for (auto it = outcomes.rbegin(); it != outcomes.rend() && t - it->t_end <= kFlashSeconds + 1e-9;
+       ++it) {
     if (!it->hit || it->t_end > t + 1e-9) continue;
     if (plates.empty()) plates = world.armorPlates();
-    const auto plate = std::find_if(plates.begin(), plates.end(), [&](const ArmorPlateState& p) { return p.id == it->plate; });
+    const auto plate = std::find_if(plates.begin(), plates.end(),
+                                    [&](const ArmorPlateState& p) { return p.id == it->plate; });
     if (plate == plates.end()) continue;
     const PlateDimensions d = plateDimensions(plate->type);
     const mjtNum size[3] = {0.003, 0.5 * d.plate_width + 0.01, 0.5 * d.plate_height + 0.01};
@@ -203,15 +212,17 @@ void ChaseView::decorate(mjvScene& scene, const World& world, const ProjectileFi
   }
 }
 
-void ChaseView::render(World& world, const ProjectileField& projectiles, OffscreenRenderer& renderer,
-                       cv::Mat& out, const std::function<void(mjvScene&)>& edit) const {
+void ChaseView::render(World& world, const ProjectileField& projectiles,
+                       OffscreenRenderer& renderer, cv::Mat& out,
+                       const std::function<void(mjvScene&)>& edit) const {
   const ChaseCameraPose p = pose(world);
-  renderer.renderView(world.mutableData(), p.camera, size_,
-                      [&](mjvScene& scene) {
-                        decorate(scene, world, projectiles);
-                        if (edit) edit(scene);
-                      },
-                      out);
+  renderer.renderView(
+      world.mutableData(), p.camera, size_,
+      [&](mjvScene& scene) {
+        decorate(scene, world, projectiles);
+        if (edit) edit(scene);
+      },
+      out);
 }
 
 }  // namespace sim

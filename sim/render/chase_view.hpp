@@ -8,8 +8,8 @@
 #include <functional>
 #include <map>
 
-#include <Eigen/Core>
 #include <mujoco/mujoco.h>
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 namespace sim {
@@ -20,11 +20,11 @@ class World;
 
 // The chase camera's pose (world frame) and projection, as MuJoCo's free camera uses them.
 struct ChaseCameraPose {
-  mjvCamera camera;          // mjCAMERA_FREE: lookat, distance, azimuth, elevation
-  Eigen::Vector3d eye;       // = lookat - distance * forward
-  Eigen::Vector3d forward;   // unit, the viewing direction
-  Eigen::Vector3d up;        // unit, image up
-  double fovy_deg = 45.0;    // vertical field of view (the model's vis.global.fovy)
+  mjvCamera camera;         // mjCAMERA_FREE: lookat, distance, azimuth, elevation
+  Eigen::Vector3d eye;      // = lookat - distance * forward
+  Eigen::Vector3d forward;  // unit, the viewing direction
+  Eigen::Vector3d up;       // unit, image up
+  double fovy_deg = 45.0;   // vertical field of view (the model's vis.global.fovy)
 
   // Image coordinates (u right, v down; the image's top-left corner is (0, 0), so pixel
   // (floor(u), floor(v)) holds the point) of a world point in a `size` image; false when the
@@ -50,8 +50,8 @@ class ChaseView {
   ChaseCameraPose pose(const World& world) const;
   // Renders the current state (world time) into `out` (BGR, size()). `edit`, when given,
   // runs on the finished scene just before it is drawn (e.g. to hide geoms in tests).
-  void render(World& world, const ProjectileField& projectiles, OffscreenRenderer& renderer, cv::Mat& out,
-              const std::function<void(mjvScene&)>& edit = {}) const;
+  void render(World& world, const ProjectileField& projectiles, OffscreenRenderer& renderer,
+              cv::Mat& out, const std::function<void(mjvScene&)>& edit = {}) const;
 
   cv::Size size() const { return size_; }
   // The largest valid view no bigger than `bound` (width rounded down to a multiple of 4).

@@ -21,11 +21,12 @@ struct EglDeviceApi {
 const EglDeviceApi& deviceApi() {
   static const EglDeviceApi api = [] {
     EglDeviceApi a;
-    a.queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-    a.queryDeviceString =
-        reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
-    a.getPlatformDisplay =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    a.queryDevices =
+        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    a.queryDeviceString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
+        eglGetProcAddress("eglQueryDeviceStringEXT"));
+    a.getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+        eglGetProcAddress("eglGetPlatformDisplayEXT"));
     return a;
   }();
   if (!api.queryDevices || !api.getPlatformDisplay) {
@@ -39,7 +40,8 @@ const EglDeviceApi& deviceApi() {
 std::vector<EGLDeviceEXT> queryDevices() {
   const EglDeviceApi& api = deviceApi();
   EGLint count = 0;
-  if (!api.queryDevices(0, nullptr, &count)) throw std::runtime_error("EGL: eglQueryDevicesEXT failed");
+  if (!api.queryDevices(0, nullptr, &count))
+    throw std::runtime_error("EGL: eglQueryDevicesEXT failed");
   std::vector<EGLDeviceEXT> devices(static_cast<size_t>(count));
   if (count > 0 && !api.queryDevices(count, devices.data(), &count)) {
     throw std::runtime_error("EGL: eglQueryDevicesEXT failed");
@@ -81,9 +83,21 @@ struct CreatedContext {
 // Desktop-GL context plus a 1x1 pbuffer on an initialised display; empty result on failure
 // (with the reason in *why).
 CreatedContext createContext(EGLDisplay display, std::string* why) {
-  const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                   EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
-                                   EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_NONE};
+  const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
+                                   EGL_PBUFFER_BIT,
+                                   EGL_RENDERABLE_TYPE,
+                                   EGL_OPENGL_BIT,
+                                   EGL_RED_SIZE,
+                                   8,
+                                   EGL_GREEN_SIZE,
+                                   8,
+                                   EGL_BLUE_SIZE,
+                                   8,
+                                   EGL_ALPHA_SIZE,
+                                   8,
+                                   EGL_DEPTH_SIZE,
+                                   24,
+                                   EGL_NONE};
   EGLConfig config = nullptr;
   EGLint num_configs = 0;
   if (!eglChooseConfig(display, config_attribs, &config, 1, &num_configs) || num_configs < 1) {
@@ -156,13 +170,15 @@ std::string describeEglDevices(const std::vector<EglDeviceInfo>& devices) {
 EglContext::EglContext(int device_index) {
   const std::vector<EGLDeviceEXT> devices = queryDevices();
   if (devices.empty()) throw std::runtime_error("EGL: no EGL devices found");
-  if (device_index != kAutoDevice && (device_index < 0 || device_index >= static_cast<int>(devices.size()))) {
+  if (device_index != kAutoDevice &&
+      (device_index < 0 || device_index >= static_cast<int>(devices.size()))) {
     std::ostringstream s;
     s << "EGL device " << device_index << " requested but only " << devices.size() << " found";
     throw std::runtime_error(s.str());
   }
   const int first = device_index == kAutoDevice ? 0 : device_index;
-  const int last = device_index == kAutoDevice ? static_cast<int>(devices.size()) - 1 : device_index;
+  const int last =
+      device_index == kAutoDevice ? static_cast<int>(devices.size()) - 1 : device_index;
   std::string failures;
   for (int i = first; i <= last; ++i) {
     EGLDisplay display = acquireDisplay(devices[static_cast<size_t>(i)]);

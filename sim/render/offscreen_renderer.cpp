@@ -14,10 +14,12 @@ namespace {
 constexpr int kMaxGeoms = 1000;  // the scene has a few dozen; the rest is room for decoration
 }  // namespace
 
-OffscreenRenderer::OffscreenRenderer(const mjModel* model, const EglContext& context, const char* camera_name)
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, const EglContext& context,
+                                     const char* camera_name)
     : model_(model), context_(context) {
   const int camera_id = mj_name2id(model, mjOBJ_CAMERA, camera_name);
-  if (camera_id < 0) throw std::invalid_argument(fmt::format("renderer: model has no camera '{}'", camera_name));
+  if (camera_id < 0)
+    throw std::invalid_argument(fmt::format("renderer: model has no camera '{}'", camera_name));
   width_ = model->vis.global.offwidth;
   height_ = model->vis.global.offheight;
   context_.makeCurrent();
@@ -39,8 +41,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const EglContext& con
   if (gl_.currentBuffer != mjFB_OFFSCREEN || gl_.offWidth != width_ || gl_.offHeight != height_) {
     mjr_freeContext(&gl_);
     mjv_freeScene(&scene_);
-    throw std::runtime_error(fmt::format("renderer: offscreen framebuffer {}x{} unavailable (got {}x{})", width_,
-                                         height_, gl_.offWidth, gl_.offHeight));
+    throw std::runtime_error(
+        fmt::format("renderer: offscreen framebuffer {}x{} unavailable (got {}x{})", width_,
+                    height_, gl_.offWidth, gl_.offHeight));
   }
   rgb_.resize(static_cast<size_t>(width_) * height_ * 3);
 }
@@ -58,19 +61,23 @@ OffscreenRenderer::~OffscreenRenderer() {
   mjv_freeScene(&scene_);
 }
 
-void OffscreenRenderer::render(mjData* data, cv::Mat& out) { draw(data, camera_, {width_, height_}, nullptr, out); }
+void OffscreenRenderer::render(mjData* data, cv::Mat& out) {
+  draw(data, camera_, {width_, height_}, nullptr, out);
+}
 
-void OffscreenRenderer::renderView(mjData* data, const mjvCamera& camera, cv::Size size, const SceneHook& hook,
-                                   cv::Mat& out) {
+void OffscreenRenderer::renderView(mjData* data, const mjvCamera& camera, cv::Size size,
+                                   const SceneHook& hook, cv::Mat& out) {
   if (size.width < 1 || size.height < 1 || size.width > width_ || size.height > height_) {
-    throw std::invalid_argument(fmt::format("renderer: view {}x{} does not fit the {}x{} offscreen buffer",
-                                            size.width, size.height, width_, height_));
+    throw std::invalid_argument(
+        fmt::format("renderer: view {}x{} does not fit the {}x{} offscreen buffer", size.width,
+                    size.height, width_, height_));
   }
   mjvCamera view = camera;  // mjv_updateScene takes it non-const (it may clamp a free camera)
   draw(data, view, size, hook ? &hook : nullptr, out);
 }
 
-void OffscreenRenderer::draw(mjData* data, mjvCamera& camera, cv::Size size, const SceneHook* hook, cv::Mat& out) {
+void OffscreenRenderer::draw(mjData* data, mjvCamera& camera, cv::Size size, const SceneHook* hook,
+                             cv::Mat& out) {
   context_.makeCurrent();
   mjv_updateScene(model_, data, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
   if (hook) (*hook)(scene_);

@@ -20,7 +20,8 @@ class OffscreenRenderer {
  public:
   // Renders `camera_name` at the model's offscreen size (<visual><global offwidth/offheight>).
   // The context must outlive the renderer; it is made current here and in every render().
-  OffscreenRenderer(const mjModel* model, const EglContext& context, const char* camera_name = "gimbal_cam");
+  OffscreenRenderer(const mjModel* model, const EglContext& context,
+                    const char* camera_name = "gimbal_cam");
   explicit OffscreenRenderer(const World& world, const EglContext& context);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
@@ -38,7 +39,8 @@ class OffscreenRenderer {
   // Renders `camera` (any mjvCamera type; fixed cameras keep their own fovy, free ones use
   // the model's vis.global.fovy) into the bottom-left `size` of the offscreen buffer.
   // `size` must fit in width() x height(); the gimbal camera's render() is unaffected.
-  void renderView(mjData* data, const mjvCamera& camera, cv::Size size, const SceneHook& hook, cv::Mat& out);
+  void renderView(mjData* data, const mjvCamera& camera, cv::Size size, const SceneHook& hook,
+                  cv::Mat& out);
   // Scene geometry capacity (the model's geoms use a few dozen of it).
   int maxGeoms() const { return scene_.maxgeom; }
 

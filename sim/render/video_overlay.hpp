@@ -21,14 +21,16 @@ struct HudInfo {
 
 class VideoOverlay {
  public:
-  VideoOverlay(const tracker::CameraCalibration& calibration, const tracker::CameraExtrinsicsParams& extrinsics);
+  VideoOverlay(const tracker::CameraCalibration& calibration,
+               const tracker::CameraExtrinsicsParams& extrinsics);
   // Draws on `image` (BGR) in place.
   void draw(cv::Mat& image, const FrameGroundTruth& truth, const tracker::FrameDiagnostics* diag,
             const HudInfo& hud) const;
 
  private:
   // Pixel of an n-frame point seen through the tracker's own attitude and extrinsics.
-  bool projectNav(const Eigen::Vector3d& r_n, const Eigen::Quaterniond& q_nb, cv::Point2f& px) const;
+  bool projectNav(const Eigen::Vector3d& r_n, const Eigen::Quaterniond& q_nb,
+                  cv::Point2f& px) const;
 
   tracker::CameraCalibration calibration_;
   tracker::CameraExtrinsics extrinsics_;

@@ -6,9 +6,11 @@
 
 namespace sim {
 
-VideoWriter::VideoWriter(const std::string& path, double fps, cv::Size size) : path_(path), size_(size) {
+VideoWriter::VideoWriter(const std::string& path, double fps, cv::Size size)
+    : path_(path), size_(size) {
   writer_.open(path, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, size, true);
-  if (!writer_.isOpened()) throw std::runtime_error("cannot open video file " + path + " for writing");
+  if (!writer_.isOpened())
+    throw std::runtime_error("cannot open video file " + path + " for writing");
 }
 
 void VideoWriter::write(const cv::Mat& bgr) {

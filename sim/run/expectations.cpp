@@ -21,11 +21,14 @@ bool holds(double actual, const std::string& op, double value) {
 
 }  // namespace
 
-void validateExpectationNames(const Scenario& scenario, const std::vector<std::string>& known_metrics) {
+void validateExpectationNames(const Scenario& scenario,
+                              const std::vector<std::string>& known_metrics) {
   for (const Expectation& e : scenario.expect) {
-    if (std::find(known_metrics.begin(), known_metrics.end(), e.metric) != known_metrics.end()) continue;
-    throw tracker::ConfigError(scenario.file, "expect." + e.metric,
-                               fmt::format("a metric name (one of: {})", fmt::join(known_metrics, ", ")));
+    if (std::find(known_metrics.begin(), known_metrics.end(), e.metric) != known_metrics.end())
+      continue;
+    throw tracker::ConfigError(
+        scenario.file, "expect." + e.metric,
+        fmt::format("a metric name (one of: {})", fmt::join(known_metrics, ", ")));
   }
 }
 

@@ -19,7 +19,8 @@ struct ExpectationResult {
 
 // Throws tracker::ConfigError naming `file` and `expect.<metric>` when a metric is not
 // one of `known_metrics`. Run before the simulation so bad input fails fast.
-void validateExpectationNames(const Scenario& scenario, const std::vector<std::string>& known_metrics);
+void validateExpectationNames(const Scenario& scenario,
+                              const std::vector<std::string>& known_metrics);
 
 std::vector<ExpectationResult> checkExpectations(const std::vector<Expectation>& expectations,
                                                  const nlohmann::json& metrics);

@@ -23,7 +23,8 @@ nlohmann::json rms(const std::vector<double>& squares, double scale) {
 nlohmann::json percentile(std::vector<double> values, double q) {
   if (values.empty()) return nullptr;
   std::sort(values.begin(), values.end());
-  const std::size_t k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size()))) - 1;
+  const std::size_t k =
+      static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size()))) - 1;
   return values[std::min(k, values.size() - 1)];
 }
 
@@ -32,14 +33,17 @@ nlohmann::json ratio(int num, int den) {
   return static_cast<double>(num) / static_cast<double>(den);
 }
 
-cv::Point2f mean(const std::array<cv::Point2f, 4>& k) { return (k[0] + k[1] + k[2] + k[3]) * 0.25f; }
+cv::Point2f mean(const std::array<cv::Point2f, 4>& k) {
+  return (k[0] + k[1] + k[2] + k[3]) * 0.25f;
+}
 
 // A detection belongs to a true armor when its centre lies within a third of the armor's
 // apparent bar spacing (generous, but never reaching a neighbouring plate).
 bool matches(const ArmorGroundTruth& truth, const tracker::ArmorDetection& d) {
   const cv::Point2f c_true = mean(truth.keypoints), c_det = mean(d.keypoints);
-  const float spacing = static_cast<float>(cv::norm(0.5f * (truth.keypoints[0] + truth.keypoints[1]) -
-                                                    0.5f * (truth.keypoints[2] + truth.keypoints[3])));
+  const float spacing =
+      static_cast<float>(cv::norm(0.5f * (truth.keypoints[0] + truth.keypoints[1]) -
+                                  0.5f * (truth.keypoints[2] + truth.keypoints[3])));
   return cv::norm(c_true - c_det) < std::max(4.0f, spacing / 3.0f);
 }
 
@@ -53,8 +57,8 @@ double keypointSquaredError(const ArmorGroundTruth& truth, const tracker::ArmorD
 }
 
 // The tracker's n-frame from truth: r_n = C_nb_est * C_b_world_true * (p_world - pivot).
-Eigen::Vector3d worldToTrackerNav(const Eigen::Vector3d& p_world, const tracker::FrameDiagnostics& diag,
-                                  const OwnTruth& own) {
+Eigen::Vector3d worldToTrackerNav(const Eigen::Vector3d& p_world,
+                                  const tracker::FrameDiagnostics& diag, const OwnTruth& own) {
   return diag.q_nb * (own.R_world_b.transpose() * (p_world - own.pivot_world));
 }
 
@@ -79,21 +83,23 @@ void RunMetrics::addFrame(const FrameGroundTruth& truth, const tracker::FrameDia
   }
 }
 
-void RunMetrics::addDetections(const FrameGroundTruth& truth, const tracker::FrameDiagnostics& diag) {
+void RunMetrics::addDetections(const FrameGroundTruth& truth,
+                               const tracker::FrameDiagnostics& diag) {
   std::vector<const tracker::ArmorDetection*> enemy;
   for (const tracker::ArmorDetection& d : diag.detections)
     if (d.color == enemy_color_) enemy.push_back(&d);
   enemy_detections_ += static_cast<int>(enemy.size());
   for (const tracker::ArmorDetection* d : enemy) {
-    const bool real = std::any_of(truth.armors.begin(), truth.armors.end(), [&](const ArmorGroundTruth& a) {
-      return a.in_view && a.facing && matches(a, *d);
-    });
+    const bool real = std::any_of(
+        truth.armors.begin(), truth.armors.end(),
+        [&](const ArmorGroundTruth& a) { return a.in_view && a.facing && matches(a, *d); });
     if (real) ++true_detections_;
   }
   for (const ArmorGroundTruth& a : truth.armors) {
     if (!a.visible()) continue;
     ++visible_armors_;
-    const auto det = std::find_if(enemy.begin(), enemy.end(), [&](const auto* d) { return matches(a, *d); });
+    const auto det =
+        std::find_if(enemy.begin(), enemy.end(), [&](const auto* d) { return matches(a, *d); });
     if (det == enemy.end()) continue;
     ++matched_armors_;
     keypoint_sq_px_.push_back(keypointSquaredError(a, **det));
@@ -105,8 +111,9 @@ void RunMetrics::addDetections(const FrameGroundTruth& truth, const tracker::Fra
 void RunMetrics::addTracking(const FrameGroundTruth& truth, const tracker::FrameDiagnostics& diag,
                              const OwnTruth& own) {
   if (!diag.aim || !diag.aim->valid || diag.predicted.empty()) return;
-  const auto chosen = std::find_if(diag.predicted.begin(), diag.predicted.end(),
-                                   [&](const tracker::PredictedArmor& p) { return p.id == diag.aim->armor_id; });
+  const auto chosen =
+      std::find_if(diag.predicted.begin(), diag.predicted.end(),
+                   [&](const tracker::PredictedArmor& p) { return p.id == diag.aim->armor_id; });
   if (chosen == diag.predicted.end()) return;
   // The camera pose and plate poses of the truth are world-frame; plate centre = R_wc * t_c + p_c.
   double best = std::numeric_limits<double>::infinity();
@@ -117,8 +124,9 @@ void RunMetrics::addTracking(const FrameGroundTruth& truth, const tracker::Frame
   if (std::isfinite(best)) track_sq_m_.push_back(best);
 }
 
-void RunMetrics::addAimSample(double t, const Eigen::Vector3d& aim_point_world, const Eigen::Vector3d& barrel_world,
-                              const OwnTruth& own, const PlatesAt& plates_at) {
+void RunMetrics::addAimSample(double t, const Eigen::Vector3d& aim_point_world,
+                              const Eigen::Vector3d& barrel_world, const OwnTruth& own,
+                              const PlatesAt& plates_at) {
   // The aimed plate: the true plate nearest the tracker's aim point at the predicted impact.
   tracker::BallisticSolution sol;
   const std::vector<Eigen::Vector3d> now = plates_at(t);
@@ -173,7 +181,8 @@ std::vector<std::pair<std::string, nlohmann::json>> RunMetrics::entries(
   };
 }
 
-nlohmann::json RunMetrics::toJson(double sim_seconds, const std::vector<ShotOutcome>& outcomes) const {
+nlohmann::json RunMetrics::toJson(double sim_seconds,
+                                  const std::vector<ShotOutcome>& outcomes) const {
   nlohmann::json metrics = nlohmann::json::object();
   for (auto& [name, value] : entries(sim_seconds, outcomes)) metrics[name] = std::move(value);
   return metrics;

@@ -11,8 +11,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "sim/sensors/ground_truth.hpp"
 #include "sim/plant/projectile_field.hpp"
+#include "sim/sensors/ground_truth.hpp"
 #include "tracker/control/ballistics.hpp"
 #include "tracker/pipeline/tracker.hpp"
 
@@ -30,14 +30,15 @@ class RunMetrics {
 
   // One delivered frame: what the camera saw (truth) and what the tracker made of it.
   // `vision` is false for links that see no images (the oracle): then only tracking counts.
-  void addFrame(const FrameGroundTruth& truth, const tracker::FrameDiagnostics* diag, const OwnTruth& own,
-                bool vision);
+  void addFrame(const FrameGroundTruth& truth, const tracker::FrameDiagnostics* diag,
+                const OwnTruth& own, bool vision);
   // Aim error of the barrel at time t against the ideal ballistic direction to the plate
   // nearest the tracker's aim point (world frame). Called while the tracker is tracking.
   // `plates_at(t)` gives the world plate centres at any time t.
   using PlatesAt = std::function<std::vector<Eigen::Vector3d>(double)>;
-  void addAimSample(double t, const Eigen::Vector3d& aim_point_world, const Eigen::Vector3d& barrel_world,
-                    const OwnTruth& own, const PlatesAt& plates_at);
+  void addAimSample(double t, const Eigen::Vector3d& aim_point_world,
+                    const Eigen::Vector3d& barrel_world, const OwnTruth& own,
+                    const PlatesAt& plates_at);
 
   // A processed frame's capture time as the tracker got it (mapped onto the MCU clock)
   // minus the camera stamp a perfect clock mapping gives, ns.
@@ -50,7 +51,8 @@ class RunMetrics {
 
  private:
   void addDetections(const FrameGroundTruth& truth, const tracker::FrameDiagnostics& diag);
-  void addTracking(const FrameGroundTruth& truth, const tracker::FrameDiagnostics& diag, const OwnTruth& own);
+  void addTracking(const FrameGroundTruth& truth, const tracker::FrameDiagnostics& diag,
+                   const OwnTruth& own);
 
   tracker::Ballistics ballistics_;
   tracker::Color enemy_color_;

@@ -19,7 +19,10 @@ enum class RunStage {
   Video,        // overlays, chase view and encoding of one video frame
   ChaseRender,  // the chase camera's render
   Tracker,      // the link's answer to one frame
-  Detect, Pnp, Filter, Aim,  // the tracker's own stages, as its diagnostics measured them
+  Detect,
+  Pnp,
+  Filter,
+  Aim,  // the tracker's own stages, as its diagnostics measured them
   kCount
 };
 

@@ -10,23 +10,23 @@
 
 #include <unistd.h>
 
-#include "sim/render/chase_view.hpp"
-#include "sim/render/egl_context.hpp"
+#include "sim/links/oracle_target.hpp"
+#include "sim/links/tracker_link.hpp"
 #include "sim/plant/gimbal_firmware.hpp"
 #include "sim/plant/gimbal_script_controller.hpp"
-#include "sim/sensors/imu_model.hpp"
-#include "sim/render/offscreen_renderer.hpp"
-#include "sim/links/oracle_target.hpp"
 #include "sim/plant/projectile_field.hpp"
-#include "sim/world/robot_mjcf.hpp"
+#include "sim/plant/shooter.hpp"
+#include "sim/render/chase_view.hpp"
+#include "sim/render/egl_context.hpp"
+#include "sim/render/offscreen_renderer.hpp"
+#include "sim/render/side_by_side.hpp"
+#include "sim/render/video_overlay.hpp"
+#include "sim/render/video_writer.hpp"
 #include "sim/run/camera_pipeline.hpp"
 #include "sim/run/metrics.hpp"
 #include "sim/run/run_timing.hpp"
-#include "sim/plant/shooter.hpp"
-#include "sim/render/side_by_side.hpp"
-#include "sim/links/tracker_link.hpp"
-#include "sim/render/video_overlay.hpp"
-#include "sim/render/video_writer.hpp"
+#include "sim/sensors/imu_model.hpp"
+#include "sim/world/robot_mjcf.hpp"
 #include "sim/world/world.hpp"
 
 namespace sim {
@@ -36,9 +36,9 @@ namespace {
 using SteadyClock = RunTiming::Clock;
 
 // Independent seeded streams, one per noise source (DESIGN.md; the camera's: camera_pipeline.cpp).
-constexpr uint64_t kImuStream = 0x696d75;             // "imu"
-constexpr uint64_t kShooterStream = 0x73686f6f74;     // "shoot"
-constexpr uint64_t kLinkStream = 0x6c696e6b;          // "link"
+constexpr uint64_t kImuStream = 0x696d75;          // "imu"
+constexpr uint64_t kShooterStream = 0x73686f6f74;  // "shoot"
+constexpr uint64_t kLinkStream = 0x6c696e6b;       // "link"
 
 int64_t toNs(double t) { return std::llround(t * 1e9); }
 
@@ -92,7 +92,8 @@ class ProgressLine {
     const int percent = static_cast<int>(100.0 * t / duration);
     if (percent == last_percent_) return;
     last_percent_ = percent;
-    std::fprintf(stderr, "\r%3d%%  t %.2f / %.2f s  shots %d  hits %d", percent, t, duration, shots, hits);
+    std::fprintf(stderr, "\r%3d%%  t %.2f / %.2f s  shots %d  hits %d", percent, t, duration, shots,
+                 hits);
   }
   void finish() {
     if (enabled_) std::fprintf(stderr, "\n");
@@ -153,17 +154,20 @@ class Run {
       applyCommands(t);
       driveGimbal(t);
       fire(t);
-      if (projectiles_.inFlight() > 0) projectiles_.step(t, world_.timestep(), world_.armorPlates());
+      if (projectiles_.inFlight() > 0)
+        projectiles_.step(t, world_.timestep(), world_.armorPlates());
       world_.step();
       world_.throwOnWarnings();
       if (opt_.progress)
-        progress_.update(world_.time(), sc_.duration, static_cast<int>(projectiles_.outcomes().size()), hits());
+        progress_.update(world_.time(), sc_.duration,
+                         static_cast<int>(projectiles_.outcomes().size()), hits());
     }
     progress_.finish();
     const double wall = std::chrono::duration<double>(SteadyClock::now() - wall_start).count();
 
     RunResult result;
-    result.metrics = metrics_.toJson(static_cast<double>(steps) / sc_.physics_rate, projectiles_.outcomes());
+    result.metrics =
+        metrics_.toJson(static_cast<double>(steps) / sc_.physics_rate, projectiles_.outcomes());
     result.timing = timing_.toJson(wall, world_.time());
     result.shots = shotLog(projectiles_.outcomes());
     result.expectations = checkExpectations(sc_.expect, result.metrics);
@@ -188,7 +192,8 @@ class Run {
   }
 
   int hits() const {
-    return static_cast<int>(std::count_if(projectiles_.outcomes().begin(), projectiles_.outcomes().end(),
+    return static_cast<int>(std::count_if(projectiles_.outcomes().begin(),
+                                          projectiles_.outcomes().end(),
                                           [](const ShotOutcome& o) { return o.hit; }));
   }
 
@@ -211,7 +216,8 @@ class Run {
 
   void processFrame(double t, CapturedFrame& f) {
     const auto start = SteadyClock::now();
-    const std::optional<tracker::AimCommand> cmd = link_->onFrame(f.image, f.timing.camera_stamp_ns, toNs(t));
+    const std::optional<tracker::AimCommand> cmd =
+        link_->onFrame(f.image, f.timing.camera_stamp_ns, toNs(t));
     const tracker::FrameDiagnostics* diag = link_->diagnostics();
     if (link_->needsImages() && diag) {
       timing_.since(RunStage::Tracker, start);
@@ -221,17 +227,20 @@ class Run {
       timing_.add(RunStage::Aim, diag->timing_ms.aim);
     }
     metrics_.addFrame(f.truth, diag, f.own, link_->needsImages());
-    if (diag && link_->needsImages()) metrics_.addClockError(diag->t_capture_ns - f.timing.camera_stamp_ns);
+    if (diag && link_->needsImages())
+      metrics_.addClockError(diag->t_capture_ns - f.timing.camera_stamp_ns);
     if (cmd) {
       std::normal_distribution<double> jitter(0.0, sc_.link.compute_jitter_ms * 1e-3);
-      const double compute = std::max(0.0, sc_.link.compute_latency_ms * 1e-3 +
-                                               (sc_.link.compute_jitter_ms > 0 ? jitter(link_rng_) : 0.0));
+      const double compute =
+          std::max(0.0, sc_.link.compute_latency_ms * 1e-3 +
+                            (sc_.link.compute_jitter_ms > 0 ? jitter(link_rng_) : 0.0));
       commands_.push_back({t + compute + sc_.link.command_latency_ms * 1e-3, *cmd});
       if (diag) addAimSample(t, *diag);
     }
     if (video_ && t >= opt_.video_from && t <= opt_.video_to) {
       const auto start_video = SteadyClock::now();
-      HudInfo hud{t, static_cast<int>(projectiles_.outcomes().size()), hits(), toString(opt_.tracker)};
+      HudInfo hud{t, static_cast<int>(projectiles_.outcomes().size()), hits(),
+                  toString(opt_.tracker)};
       overlay_.draw(f.image, f.truth, diag, hud);
       const auto start_chase = SteadyClock::now();
       chase_->render(world_, projectiles_, *renderer_, chase_image_);
@@ -272,8 +281,8 @@ class Run {
 
   void driveGimbal(double t) {
     if (opt_.tracker == TrackerKind::None) {
-      const GimbalTorques tau =
-          script_.torque(t, world_.gimbalYaw(), world_.gimbalYawRate(), world_.gimbalPitch(), world_.gimbalPitchRate());
+      const GimbalTorques tau = script_.torque(t, world_.gimbalYaw(), world_.gimbalYawRate(),
+                                               world_.gimbalPitch(), world_.gimbalPitchRate());
       world_.setGimbalTorque(tau.yaw, tau.pitch);
       return;
     }
@@ -334,7 +343,8 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   return run.execute();
 }
 
-nlohmann::json resultJson(const Scenario& scenario, const RunOptions& options, const RunResult& result) {
+nlohmann::json resultJson(const Scenario& scenario, const RunOptions& options,
+                          const RunResult& result) {
   return {{"scenario", scenario.name},
           {"file", scenario.file},
           {"seed", scenario.seed},

@@ -17,14 +17,14 @@ namespace sim {
 
 struct RunOptions {
   TrackerKind tracker = TrackerKind::InProcess;
-  TrackerSetup tracker_setup;             // the scenario's `tracker:` section already applied
-  std::string tracker_executable;         // Executable: the binary to run
-  std::string out_dir;                    // where video.mp4 goes (result.json is the caller's)
+  TrackerSetup tracker_setup;      // the scenario's `tracker:` section already applied
+  std::string tracker_executable;  // Executable: the binary to run
+  std::string out_dir;             // where video.mp4 goes (result.json is the caller's)
   bool video = false;
-  bool video_on_fail = false;             // keep video.mp4 only when an expectation fails
-  double video_from = 0.0, video_to = 1e9; // s: the span of simulated time the video covers
-  int egl_device = -1;                    // -1: first working EGL device
-  bool progress = false;                  // a progress line on stderr
+  bool video_on_fail = false;               // keep video.mp4 only when an expectation fails
+  double video_from = 0.0, video_to = 1e9;  // s: the span of simulated time the video covers
+  int egl_device = -1;                      // -1: first working EGL device
+  bool progress = false;                    // a progress line on stderr
 };
 
 struct RunResult {
@@ -37,6 +37,7 @@ struct RunResult {
 
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);
 
-nlohmann::json resultJson(const Scenario& scenario, const RunOptions& options, const RunResult& result);
+nlohmann::json resultJson(const Scenario& scenario, const RunOptions& options,
+                          const RunResult& result);
 
 }  // namespace sim

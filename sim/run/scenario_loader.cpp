@@ -25,7 +25,8 @@ const EnumNames<RobotType> kRobotTypes{{"infantry", RobotType::Infantry},
                                        {"hero", RobotType::Hero},
                                        {"balance", RobotType::Balance},
                                        {"outpost", RobotType::Outpost}};
-const EnumNames<tracker::Color> kColors{{"red", tracker::Color::Red}, {"blue", tracker::Color::Blue}};
+const EnumNames<tracker::Color> kColors{{"red", tracker::Color::Red},
+                                        {"blue", tracker::Color::Blue}};
 const EnumNames<SpinProfile::Kind> kSpinKinds{{"constant", SpinProfile::Kind::Constant},
                                               {"sinusoidal", SpinProfile::Kind::Sinusoidal},
                                               {"reversing", SpinProfile::Kind::Reversing},
@@ -38,9 +39,9 @@ const EnumNames<TranslationProfile::Kind> kTranslationKinds{
 
 // ---- shared ranges (documented in docs/scenario-format.md) ----
 
-const Range kSpinRate = Range::closed(-50, 50);      // rad/s
-const Range kPeriod = Range::closed(0.01, 600);      // s
-const Range kFieldCoord = Range::closed(-50, 50);    // m
+const Range kSpinRate = Range::closed(-50, 50);    // rad/s
+const Range kPeriod = Range::closed(0.01, 600);    // s
+const Range kFieldCoord = Range::closed(-50, 50);  // m
 const Range kProbability = Range::closed(0, 1);
 const Range kMilliseconds = Range::closed(0, 1000);
 // Finite is not enough: an angle of 1e300 rad is accepted by MuJoCo and makes it unstable.
@@ -62,7 +63,8 @@ void readSection(StrictReader& r, const std::string& key,
 std::string readName(const StrictValue& v) {
   const std::string name = v.asNonEmptyString();
   constexpr std::size_t kMaxName = 200;
-  if (name.size() > kMaxName) v.fail("expected at most " + std::to_string(kMaxName) + " characters");
+  if (name.size() > kMaxName)
+    v.fail("expected at most " + std::to_string(kMaxName) + " characters");
   for (std::size_t i = 0; i < name.size(); ++i) {
     const auto u = static_cast<unsigned char>(name[i]);
     const bool control = u < 0x20 || u == 0x7f;
@@ -185,7 +187,8 @@ void readHostClock(StrictReader& r, HostClockSpec& c) {
 void readExpectations(StrictReader& r, std::vector<Expectation>& out) {
   out.clear();
   const std::vector<std::string> metrics = r.keys();  // take() below does not change keys()
-  for (const std::string& metric : metrics) out.push_back(parseExpectation(*r.take(metric), metric));
+  for (const std::string& metric : metrics)
+    out.push_back(parseExpectation(*r.take(metric), metric));
 }
 
 // Strict reading of every key; the rules across keys are checked separately.
@@ -218,7 +221,8 @@ Scenario readScenarioKeys(const YAML::Node& root, const std::string& file) {
 
 // ---- rules across keys ----
 
-[[noreturn]] void failAt(const std::string& file, const std::string& path, const std::string& problem) {
+[[noreturn]] void failAt(const std::string& file, const std::string& path,
+                         const std::string& problem) {
   throw ConfigError(file, path, problem);
 }
 
@@ -234,7 +238,8 @@ void checkSpin(const SpinProfile& s, const std::string& file, const std::string&
            "must be <= max_rate (" + num(s.max_rate) + "), got " + num(s.min_rate));
 }
 
-void checkAndNormaliseTranslation(TranslationProfile& t, const std::string& file, const std::string& path) {
+void checkAndNormaliseTranslation(TranslationProfile& t, const std::string& file,
+                                  const std::string& path) {
   if (t.kind == TranslationProfile::Kind::Strafe) {
     if (t.axis.norm() < 1e-9) failAt(file, path + ".axis", "must be non-zero for kind strafe");
     t.axis.normalize();
@@ -254,19 +259,19 @@ void checkRules(Scenario& sc, const std::string& file) {
            "must be < pitch_max (" + num(g.pitch_max) + "), got " + num(g.pitch_min));
   if (g.pitch < g.pitch_min || g.pitch > g.pitch_max)
     failAt(file, "gimbal.pitch",
-           "must be within [pitch_min, pitch_max] = [" + num(g.pitch_min) + ", " + num(g.pitch_max) +
-               "], got " + num(g.pitch));
+           "must be within [pitch_min, pitch_max] = [" + num(g.pitch_min) + ", " +
+               num(g.pitch_max) + "], got " + num(g.pitch));
   const double frame_period_ms = 1000.0 / sc.camera.fps;
   if (sc.camera.exposure_ms > frame_period_ms)
     failAt(file, "camera.exposure_ms",
            "must be <= the frame period 1000/fps = " + num(frame_period_ms) + " ms, got " +
                num(sc.camera.exposure_ms));
   if (sc.camera.fps > sc.physics_rate)
-    failAt(file, "camera.fps", "must be <= physics_rate (" + num(sc.physics_rate) + " Hz), got " +
-                                   num(sc.camera.fps));
+    failAt(file, "camera.fps",
+           "must be <= physics_rate (" + num(sc.physics_rate) + " Hz), got " + num(sc.camera.fps));
   if (sc.imu.rate > sc.physics_rate)
-    failAt(file, "imu.rate", "must be <= physics_rate (" + num(sc.physics_rate) + " Hz), got " +
-                                 num(sc.imu.rate));
+    failAt(file, "imu.rate",
+           "must be <= physics_rate (" + num(sc.physics_rate) + " Hz), got " + num(sc.imu.rate));
 }
 
 // ---- files and extends ----
@@ -355,10 +360,12 @@ std::vector<std::string> splitKeyPath(const std::string& path, const std::string
   std::size_t start = 0;
   while (true) {
     const std::size_t dot = path.find('.', start);
-    const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string part =
+        path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     if (!isKeyName(part))
-      throw ConfigError(label, "", "malformed key path \"" + path +
-                                       "\": expected names of letters, digits and _ joined by dots");
+      throw ConfigError(label, "",
+                        "malformed key path \"" + path +
+                            "\": expected names of letters, digits and _ joined by dots");
     parts.push_back(part);
     if (dot == std::string::npos) return parts;
     start = dot + 1;
@@ -387,8 +394,9 @@ void applyOverride(YAML::Node& root, const std::string& override_text, const std
     if (!current || current.IsNull())
       node[parts[i]] = YAML::Node(YAML::NodeType::Map);
     else if (!current.IsMap())
-      throw ConfigError(label, walked, "cannot set a key inside " + tracker::describeNode(current) +
-                                           ": expected a mapping here");
+      throw ConfigError(label, walked,
+                        "cannot set a key inside " + tracker::describeNode(current) +
+                            ": expected a mapping here");
     const YAML::Node next = node[parts[i]];
     node.reset(next);  // reset() rebinds the handle; operator= would overwrite the value
   }

@@ -17,12 +17,14 @@ namespace {
 
 void validate(const CameraSpec& c) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("camera: " + what); };
-  if (c.width < 16 || c.height < 16) fail(fmt::format("resolution must be at least 16x16, got {}x{}", c.width, c.height));
+  if (c.width < 16 || c.height < 16)
+    fail(fmt::format("resolution must be at least 16x16, got {}x{}", c.width, c.height));
   if (!(c.fovy_deg > kFovyMinDeg && c.fovy_deg < kFovyMaxDeg))
     fail(fmt::format("fovy_deg must be in ({}, {}), got {}", kFovyMinDeg, kFovyMaxDeg, c.fovy_deg));
   if (!(c.exposure_ms > 0.0)) fail(fmt::format("exposure_ms must be > 0, got {}", c.exposure_ms));
   if (!(c.gain > 0.0)) fail(fmt::format("gain must be > 0, got {}", c.gain));
-  if (c.blur_subframes < 1) fail(fmt::format("blur_subframes must be >= 1, got {}", c.blur_subframes));
+  if (c.blur_subframes < 1)
+    fail(fmt::format("blur_subframes must be >= 1, got {}", c.blur_subframes));
   if (!(c.read_noise >= 0.0)) fail(fmt::format("read_noise must be >= 0, got {}", c.read_noise));
   for (double k : c.distortion) {
     if (!std::isfinite(k)) fail("distortion coefficients must be finite");
@@ -136,11 +138,13 @@ cv::Mat CameraModel::combineSubframes(const std::vector<cv::Mat>& subframes) {
 cv::Mat CameraModel::distort(const cv::Mat& undistorted) const {
   if (!has_distortion_) return undistorted.clone();
   if (undistorted.cols != spec_.width || undistorted.rows != spec_.height) {
-    throw std::invalid_argument(fmt::format("camera: image is {}x{}, camera is {}x{}", undistorted.cols,
-                                            undistorted.rows, spec_.width, spec_.height));
+    throw std::invalid_argument(fmt::format("camera: image is {}x{}, camera is {}x{}",
+                                            undistorted.cols, undistorted.rows, spec_.width,
+                                            spec_.height));
   }
   cv::Mat out;
-  cv::remap(undistorted, out, map_fixed_, map_fraction_, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  cv::remap(undistorted, out, map_fixed_, map_fraction_, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+            cv::Scalar::all(0));
   return out;
 }
 
@@ -148,8 +152,9 @@ cv::Mat CameraModel::expose(const std::vector<cv::Mat>& subframes, std::mt19937_
   if (subframes.empty()) throw std::invalid_argument("camera: no sub-frames to expose");
   for (const cv::Mat& f : subframes) {
     if (f.type() != CV_8UC3 || f.cols != spec_.width || f.rows != spec_.height) {
-      throw std::invalid_argument(fmt::format("camera: frames must be CV_8UC3 {}x{}, got type {} {}x{}", spec_.width,
-                                              spec_.height, f.type(), f.cols, f.rows));
+      throw std::invalid_argument(
+          fmt::format("camera: frames must be CV_8UC3 {}x{}, got type {} {}x{}", spec_.width,
+                      spec_.height, f.type(), f.cols, f.rows));
     }
   }
   // Collected light: one 8-bit frame, or the exact 16-bit sum of the sub-frames.
@@ -159,7 +164,8 @@ cv::Mat CameraModel::expose(const std::vector<cv::Mat>& subframes, std::mt19937_
   } else {
     if (subframes.size() > 257) throw std::invalid_argument("camera: at most 257 sub-frames");
     subframes[0].convertTo(light, CV_16UC3);
-    for (size_t i = 1; i < subframes.size(); ++i) cv::add(light, subframes[i], light, cv::noArray(), CV_16UC3);
+    for (size_t i = 1; i < subframes.size(); ++i)
+      cv::add(light, subframes[i], light, cv::noArray(), CV_16UC3);
   }
   const cv::Mat sensor = has_distortion_ ? distort(light) : light;
   const float scale = static_cast<float>(brightnessScale() / static_cast<double>(subframes.size()));
@@ -169,7 +175,8 @@ cv::Mat CameraModel::expose(const std::vector<cv::Mat>& subframes, std::mt19937_
 namespace {
 
 // dst = saturate(round(src * scale + noise)) over one chunk, with OpenCV's SIMD kernels.
-void scaleAddRound(const cv::Mat& src, const cv::Mat& noise, float scale, cv::Mat& scratch, cv::Mat dst) {
+void scaleAddRound(const cv::Mat& src, const cv::Mat& noise, float scale, cv::Mat& scratch,
+                   cv::Mat dst) {
   src.convertTo(scratch, CV_32F, scale);
   if (!noise.empty()) scratch += noise;
   scratch.convertTo(dst, CV_8U);
@@ -223,8 +230,8 @@ std::vector<cv::Point2d> CameraModel::project(const std::vector<cv::Point3d>& po
 
 cv::Point2d CameraModel::undistortedSource(const cv::Point2d& distorted_pixel) const {
   const double fx = K_(0, 0), fy = K_(1, 1), cx = K_(0, 2), cy = K_(1, 2);
-  const cv::Point2d n = undistortNormalized({(distorted_pixel.x - cx) / fx, (distorted_pixel.y - cy) / fy},
-                                            spec_.distortion);
+  const cv::Point2d n = undistortNormalized(
+      {(distorted_pixel.x - cx) / fx, (distorted_pixel.y - cy) / fy}, spec_.distortion);
   return {n.x * fx + cx, n.y * fy + cy};
 }
 

@@ -22,7 +22,8 @@ constexpr double kReferenceExposureMs = 2.0;
 
 class CameraModel {
  public:
-  // Throws std::invalid_argument on bad specs (resolution, fovy, exposure, gain, sub-frames, noise).
+  // Throws std::invalid_argument on bad specs (resolution, fovy, exposure, gain, sub-frames,
+  // noise).
   explicit CameraModel(const CameraSpec& spec);
 
   const CameraSpec& spec() const { return spec_; }

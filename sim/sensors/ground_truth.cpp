@@ -11,7 +11,8 @@ namespace {
 
 // A keypoint is occluded when something other than its own plate lies on the ray from the
 // camera before it. Our robot's geoms (group kOurRobotGroup) never block the camera.
-bool rayReaches(const World& world, const Eigen::Vector3d& from, const Eigen::Vector3d& to, int own_body) {
+bool rayReaches(const World& world, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                int own_body) {
   mjtByte groups[mjNGROUP] = {1, 1, 1, 1, 1, 1};
   groups[mjcf::kOurRobotGroup] = 0;
   const Eigen::Vector3d dir = to - from;
@@ -53,22 +54,25 @@ FrameGroundTruth computeGroundTruth(const World& world, const CameraModel& camer
       // The distortion polynomial is only meaningful near the field of view: points far
       // outside it count as out of view before projecting.
       const Eigen::Vector3d& q = gt.keypoints_c[k];
-      in_front = in_front && q.z() > 0.01 && std::abs(q.x() / q.z()) < max_tan_x && std::abs(q.y() / q.z()) < max_tan_y;
+      in_front = in_front && q.z() > 0.01 && std::abs(q.x() / q.z()) < max_tan_x &&
+                 std::abs(q.y() / q.z()) < max_tan_y;
       points.emplace_back(gt.keypoints_c[k].x(), gt.keypoints_c[k].y(), gt.keypoints_c[k].z());
     }
     const std::vector<cv::Point2d> pixels = camera.project(points);
     // Seen from behind, the plate's left bar is on the image right: swap bars so that
     // keypoints stay in image-left-first order.
-    const double left_u = (pixels[0].x + pixels[1].x) / 2, right_u = (pixels[2].x + pixels[3].x) / 2;
+    const double left_u = (pixels[0].x + pixels[1].x) / 2,
+                 right_u = (pixels[2].x + pixels[3].x) / 2;
     gt.mirrored = in_front && left_u > right_u;
     static const int kSwap[4] = {3, 2, 1, 0};
     bool inside = in_front;
     for (int k = 0; k < 4; ++k) {
       const int src = gt.mirrored ? kSwap[k] : k;
-      gt.keypoints[k] = cv::Point2f(static_cast<float>(pixels[src].x), static_cast<float>(pixels[src].y));
+      gt.keypoints[k] =
+          cv::Point2f(static_cast<float>(pixels[src].x), static_cast<float>(pixels[src].y));
       if (gt.mirrored) gt.keypoints_c[k] = R_cw * (plate.keypoints[src] - cam_pos);
-      inside = inside && pixels[src].x >= -0.5 && pixels[src].x <= width - 0.5 && pixels[src].y >= -0.5 &&
-               pixels[src].y <= height - 0.5;
+      inside = inside && pixels[src].x >= -0.5 && pixels[src].x <= width - 0.5 &&
+               pixels[src].y >= -0.5 && pixels[src].y <= height - 0.5;
     }
     gt.in_view = inside;
 

@@ -26,8 +26,8 @@ struct ArmorGroundTruth {
   // bar, 3 top of right bar), "left" as seen in the image; pixels include lens distortion.
   std::array<cv::Point2f, 4> keypoints;
   std::array<Eigen::Vector3d, 4> keypoints_c;  // same points in the camera frame
-  bool mirrored = false;  // true when the plate's own left bar appears on the image right
-  double distance = 0.0;  // m, camera to plate centre
+  bool mirrored = false;    // true when the plate's own left bar appears on the image right
+  double distance = 0.0;    // m, camera to plate centre
   bool in_view = false;     // all keypoints in front of the camera and inside the image
   bool facing = false;      // the plate's front faces the camera
   bool unoccluded = false;  // rays from the camera reach every keypoint

@@ -14,7 +14,8 @@ Eigen::Vector3d gaussian3(std::mt19937_64& rng, double stddev) {
 
 }  // namespace
 
-NoisyTriad::NoisyTriad(double noise_density, double bias_walk, double turn_on_bias, std::mt19937_64& rng)
+NoisyTriad::NoisyTriad(double noise_density, double bias_walk, double turn_on_bias,
+                       std::mt19937_64& rng)
     : noise_density_(noise_density), bias_walk_(bias_walk), bias_(gaussian3(rng, turn_on_bias)) {}
 
 Eigen::Vector3d NoisyTriad::sample(const Eigen::Vector3d& ideal, double dt, std::mt19937_64& rng) {

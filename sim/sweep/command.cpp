@@ -34,25 +34,30 @@ SweepDefinition definitionFrom(const SweepCommandArgs& args) {
 }
 
 void reportMerge(const SweepMergeReport& report, const std::string& out_dir) {
-  std::fprintf(stderr, "sweep: %d of %d runs in %s/results.csv", report.runs_found, report.runs_total,
-               out_dir.c_str());
+  std::fprintf(stderr, "sweep: %d of %d runs in %s/results.csv", report.runs_found,
+               report.runs_total, out_dir.c_str());
   if (!report.missing.empty()) std::fprintf(stderr, " (%zu missing)", report.missing.size());
   std::fprintf(stderr, "\n");
   for (const std::string& id : report.conflicts)
-    std::fprintf(stderr, "sweep: warning: %s has different metrics in two folders (kept the first)\n", id.c_str());
+    std::fprintf(stderr,
+                 "sweep: warning: %s has different metrics in two folders (kept the first)\n",
+                 id.c_str());
 }
 
 }  // namespace
 
 int sweepCommand(const SweepCommandArgs& args, const std::string& aimloop_exe) {
   if (args.out.empty()) throw tracker::ConfigError("--out", "", "a sweep needs an output folder");
-  if (args.jobs < 0) throw tracker::ConfigError("--jobs", "", "expected an integer >= 1 (0: one per core)");
+  if (args.jobs < 0)
+    throw tracker::ConfigError("--jobs", "", "expected an integer >= 1 (0: one per core)");
   SweepRunOptions options;
   options.shard = parseShard(args.shard);
   const SweepPlan plan = planSweep(definitionFrom(args));
   options.out_dir = args.out;
   options.aimloop_exe = aimloop_exe;
-  options.jobs = args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.jobs = args.jobs > 0
+                     ? args.jobs
+                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.quiet = args.quiet;
   options.progress_terminal = ::isatty(STDERR_FILENO) != 0;
   options.egl_device = args.egl_device;
@@ -62,14 +67,16 @@ int sweepCommand(const SweepCommandArgs& args, const std::string& aimloop_exe) {
   const SweepMergeReport merged = mergeSweepDirs({args.out}, args.out, args.plot);
   if (!args.quiet) reportMerge(merged, args.out);
   if (!run.failed.empty()) {
-    std::fprintf(stderr, "sweep: %zu runs failed; run the same command again to retry them\n", run.failed.size());
+    std::fprintf(stderr, "sweep: %zu runs failed; run the same command again to retry them\n",
+                 run.failed.size());
     return kExitRunFailed;
   }
   return 0;
 }
 
 int mergeCommand(const MergeCommandArgs& args) {
-  const std::string out = args.out.empty() ? (args.dirs.empty() ? "" : args.dirs.front()) : args.out;
+  const std::string out =
+      args.out.empty() ? (args.dirs.empty() ? "" : args.dirs.front()) : args.out;
   const SweepMergeReport report = mergeSweepDirs(args.dirs, out, args.plot);
   reportMerge(report, out);
   return 0;

@@ -8,18 +8,18 @@
 namespace sim {
 
 struct SweepCommandArgs {
-  std::string base;                      // scenario YAML
-  std::vector<std::string> grid;         // "key=v1,v2" / "key=lo:hi:step"
-  std::vector<std::string> random;       // "key=lo:hi"
+  std::string base;                 // scenario YAML
+  std::vector<std::string> grid;    // "key=v1,v2" / "key=lo:hi:step"
+  std::vector<std::string> random;  // "key=lo:hi"
   int samples = 0;
   int repeats = 1;
-  std::vector<std::string> compare;      // "key=v1,v2"
+  std::vector<std::string> compare;                // "key=v1,v2"
   std::vector<std::string> trackers = {"inproc"};  // links, each a variant
-  bool oracle = false;                   // adds the oracle link as a variant
-  std::vector<std::string> sets;         // applied to every run
+  bool oracle = false;                             // adds the oracle link as a variant
+  std::vector<std::string> sets;                   // applied to every run
   std::string tracker_config;
   std::string out;
-  int jobs = 0;                          // 0: the number of cores
+  int jobs = 0;  // 0: the number of cores
   std::string shard = "0/1";
   bool plot = false;
   bool quiet = false;

@@ -66,13 +66,14 @@ struct RunTotals {
   }
 
   nlohmann::json toJson() const {
-    return {{"runs", runs},
-            {"passed", passed},
-            {"shots", shots},
-            {"hits", hits},
-            {"hit_rate", shots > 0 ? nlohmann::json(hits / shots) : nlohmann::json()},
-            {"aim_error_rms_mrad_mean",
-             aim_error_runs > 0 ? nlohmann::json(aim_error_sum / aim_error_runs) : nlohmann::json()}};
+    return {
+        {"runs", runs},
+        {"passed", passed},
+        {"shots", shots},
+        {"hits", hits},
+        {"hit_rate", shots > 0 ? nlohmann::json(hits / shots) : nlohmann::json()},
+        {"aim_error_rms_mrad_mean",
+         aim_error_runs > 0 ? nlohmann::json(aim_error_sum / aim_error_runs) : nlohmann::json()}};
   }
 };
 
@@ -84,7 +85,9 @@ SweepPlan readSweepPlan(const std::vector<std::string>& dirs) {
   for (const std::string& dir : dirs) {
     const std::string path = sweepPlanPath(dir);
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw ConfigError(path, "", "no sweep here (expected the sweep.json that `aimloop sweep` writes)");
+    if (!in)
+      throw ConfigError(path, "",
+                        "no sweep here (expected the sweep.json that `aimloop sweep` writes)");
     nlohmann::json plan;
     try {
       plan = nlohmann::json::parse(in);
@@ -94,8 +97,10 @@ SweepPlan readSweepPlan(const std::vector<std::string>& dirs) {
     if (!first)
       first = plan;
     else if (plan != *first)
-      throw ConfigError(path, "", "a different sweep than " + sweepPlanPath(dirs.front()) +
-                                      " (shards of one sweep share base, keys, values, repeats and variants)");
+      throw ConfigError(
+          path, "",
+          "a different sweep than " + sweepPlanPath(dirs.front()) +
+              " (shards of one sweep share base, keys, values, repeats and variants)");
   }
   return sweepPlanFromJson(*first, sweepPlanPath(dirs.front()));
 }
@@ -116,7 +121,8 @@ std::vector<SweepRow> collectSweepRows(const SweepPlan& plan, const std::vector<
       std::optional<nlohmann::json> result = std::move(check.result);
       if (!found)
         found = std::move(result);
-      else if ((*result)["metrics"] != (*found)["metrics"] && (report.conflicts.empty() || report.conflicts.back() != job.id))
+      else if ((*result)["metrics"] != (*found)["metrics"] &&
+               (report.conflicts.empty() || report.conflicts.back() != job.id))
         report.conflicts.push_back(job.id);
     }
     if (found)
@@ -136,11 +142,13 @@ std::string sweepResultsCsv(const SweepPlan& plan, const std::vector<SweepRow>& 
   std::string csv = joinCsv(header);
   for (const SweepRow& row : rows) {
     const SweepJob& job = *row.job;
-    std::vector<std::string> fields = {job.id, std::to_string(job.point), std::to_string(job.repeat),
-                                       plan.definition.variants[static_cast<std::size_t>(job.variant)].name,
-                                       std::to_string(job.seed)};
+    std::vector<std::string> fields = {
+        job.id, std::to_string(job.point), std::to_string(job.repeat),
+        plan.definition.variants[static_cast<std::size_t>(job.variant)].name,
+        std::to_string(job.seed)};
     fields.insert(fields.end(), job.values.begin(), job.values.end());
-    for (const char* k : {"tracker", "estimator", "passed"}) fields.push_back(cellText(field(row.result, k)));
+    for (const char* k : {"tracker", "estimator", "passed"})
+      fields.push_back(cellText(field(row.result, k)));
     for (const std::string& metric : metricNames())
       fields.push_back(cellText(field(row.result.at("metrics"), metric.c_str())));
     csv += joinCsv(fields);
@@ -148,7 +156,8 @@ std::string sweepResultsCsv(const SweepPlan& plan, const std::vector<SweepRow>& 
   return csv;
 }
 
-nlohmann::json sweepSummary(const SweepPlan& plan, const std::vector<SweepRow>& rows, const SweepMergeReport& report) {
+nlohmann::json sweepSummary(const SweepPlan& plan, const std::vector<SweepRow>& rows,
+                            const SweepMergeReport& report) {
   const std::size_t variants = plan.definition.variants.size();
   std::vector<RunTotals> by_variant(variants);
   // One group per (point, variant), over its repeats.
@@ -170,7 +179,9 @@ nlohmann::json sweepSummary(const SweepPlan& plan, const std::vector<SweepRow>& 
     if (job.repeat != 0) continue;
     nlohmann::json values = nlohmann::json::object();
     for (std::size_t k = 0; k < plan.keys.size(); ++k) values[plan.keys[k]] = job.values[k];
-    nlohmann::json j = by_point[static_cast<std::size_t>(job.point) * variants + static_cast<std::size_t>(job.variant)].toJson();
+    nlohmann::json j = by_point[static_cast<std::size_t>(job.point) * variants +
+                                static_cast<std::size_t>(job.variant)]
+                           .toJson();
     j["point"] = job.point;
     j["variant"] = plan.definition.variants[static_cast<std::size_t>(job.variant)].name;
     j["values"] = values;
@@ -178,33 +189,31 @@ nlohmann::json sweepSummary(const SweepPlan& plan, const std::vector<SweepRow>& 
   }
   nlohmann::json variant_names = nlohmann::json::array();
   for (const SweepVariant& v : plan.definition.variants) variant_names.push_back(v.name);
-  return {{"base", plan.definition.base},
-          {"keys", plan.keys},
-          {"variants", variant_names},
-          {"repeats", plan.definition.repeats},
-          {"points", plan.points},
-          {"runs_total", report.runs_total},
-          {"runs_done", report.runs_found},
-          {"missing", report.missing},
-          {"conflicts", report.conflicts},
-          {"by_variant", variant_json},
+  return {{"base", plan.definition.base},   {"keys", plan.keys},
+          {"variants", variant_names},      {"repeats", plan.definition.repeats},
+          {"points", plan.points},          {"runs_total", report.runs_total},
+          {"runs_done", report.runs_found}, {"missing", report.missing},
+          {"conflicts", report.conflicts},  {"by_variant", variant_json},
           {"by_point", point_json}};
 }
 
-SweepMergeReport mergeSweepDirs(const std::vector<std::string>& dirs, const std::string& out_dir, bool plot) {
+SweepMergeReport mergeSweepDirs(const std::vector<std::string>& dirs, const std::string& out_dir,
+                                bool plot) {
   const SweepPlan plan = readSweepPlan(dirs);
   SweepMergeReport report;
   const std::vector<SweepRow> rows = collectSweepRows(plan, dirs, report);
   fs::create_directories(out_dir);
   const fs::path out(out_dir);
   // Never overwrite another sweep's folder with this one's results.
-  if (std::find(dirs.begin(), dirs.end(), out_dir) == dirs.end() && fs::exists(out / "sweep.json")) readSweepPlan({dirs.front(), out_dir});
+  if (std::find(dirs.begin(), dirs.end(), out_dir) == dirs.end() && fs::exists(out / "sweep.json"))
+    readSweepPlan({dirs.front(), out_dir});
   writeJsonAtomically((out / "sweep.json").string(), toJson(plan));
   writeFileAtomically((out / "results.csv").string(), sweepResultsCsv(plan, rows));
   const nlohmann::json summary = sweepSummary(plan, rows, report);
   writeJsonAtomically((out / "summary.json").string(), summary);
   if (plot) runPlotScript(out_dir);
-  writeFileAtomically((out / "index.html").string(), sweepIndexHtml(plan, rows, summary, plotFiles(out_dir)));
+  writeFileAtomically((out / "index.html").string(),
+                      sweepIndexHtml(plan, rows, summary, plotFiles(out_dir)));
   return report;
 }
 

@@ -35,10 +35,12 @@ std::vector<SweepRow> collectSweepRows(const SweepPlan& plan, const std::vector<
                                        SweepMergeReport& report);
 
 std::string sweepResultsCsv(const SweepPlan& plan, const std::vector<SweepRow>& rows);
-nlohmann::json sweepSummary(const SweepPlan& plan, const std::vector<SweepRow>& rows, const SweepMergeReport& report);
+nlohmann::json sweepSummary(const SweepPlan& plan, const std::vector<SweepRow>& rows,
+                            const SweepMergeReport& report);
 
 // Writes OUT/sweep.json, OUT/results.csv and OUT/summary.json; with `plot`, runs
 // tools/plot_sweep on OUT (throws if it fails); then OUT/index.html with the plots there.
-SweepMergeReport mergeSweepDirs(const std::vector<std::string>& dirs, const std::string& out_dir, bool plot);
+SweepMergeReport mergeSweepDirs(const std::vector<std::string>& dirs, const std::string& out_dir,
+                                bool plot);
 
 }  // namespace sim

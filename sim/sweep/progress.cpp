@@ -15,7 +15,11 @@ std::string formatDuration(double seconds) {
 }  // namespace
 
 SweepProgress::SweepProgress(int total, int already_done, bool terminal, std::FILE* out)
-    : total_(total), done_(already_done), terminal_(terminal), out_(out), started_(std::chrono::steady_clock::now()) {}
+    : total_(total),
+      done_(already_done),
+      terminal_(terminal),
+      out_(out),
+      started_(std::chrono::steady_clock::now()) {}
 
 void SweepProgress::addFinished(double shots, double hits) {
   shots_ += shots;
@@ -43,10 +47,12 @@ void SweepProgress::finish() {
 std::string SweepProgress::line() const {
   std::string text = fmt::format("{}/{} runs done", done_, total_);
   if (failed_ > 0) text += fmt::format(", {} failed", failed_);
-  text += shots_ > 0 ? fmt::format(", hit rate so far {:.1f}%", 100.0 * hits_ / shots_) : ", no shots yet";
+  text += shots_ > 0 ? fmt::format(", hit rate so far {:.1f}%", 100.0 * hits_ / shots_)
+                     : ", no shots yet";
   const int remaining = total_ - done_ - failed_;
   if (ran_ > 0 && remaining > 0) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     text += ", ETA " + formatDuration(elapsed / ran_ * remaining);
   }
   if (!terminal_) return text;

@@ -19,11 +19,20 @@ std::string escapeHtml(const std::string& text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -41,12 +50,14 @@ std::string percent(const nlohmann::json& rate) {
 }
 
 std::string variantTable(const nlohmann::json& summary) {
-  std::string html = "<table>\n<tr><th>variant</th><th>tracker</th><th>runs</th><th>shots</th><th>hits</th>"
-                     "<th>hit rate</th><th>mean aim error (mrad)</th></tr>\n";
+  std::string html =
+      "<table>\n<tr><th>variant</th><th>tracker</th><th>runs</th><th>shots</th><th>hits</th>"
+      "<th>hit rate</th><th>mean aim error (mrad)</th></tr>\n";
   for (const auto& v : summary.at("by_variant"))
-    html += "<tr><td>" + cell(v["variant"]) + "</td><td>" + cell(v["tracker"]) + "</td><td>" + cell(v["runs"]) +
-            "</td><td>" + cell(v["shots"]) + "</td><td>" + cell(v["hits"]) + "</td><td>" + percent(v["hit_rate"]) +
-            "</td><td>" + cell(v["aim_error_rms_mrad_mean"]) + "</td></tr>\n";
+    html += "<tr><td>" + cell(v["variant"]) + "</td><td>" + cell(v["tracker"]) + "</td><td>" +
+            cell(v["runs"]) + "</td><td>" + cell(v["shots"]) + "</td><td>" + cell(v["hits"]) +
+            "</td><td>" + percent(v["hit_rate"]) + "</td><td>" +
+            cell(v["aim_error_rms_mrad_mean"]) + "</td></tr>\n";
   return html + "</table>\n";
 }
 
@@ -58,8 +69,8 @@ std::string resultsTable(const SweepPlan& plan, const std::vector<SweepRow>& row
   for (const SweepRow& row : rows) {
     const SweepJob& job = *row.job;
     html += "<tr><td>" + escapeHtml(job.id) + "</td><td>" +
-            escapeHtml(plan.definition.variants[static_cast<std::size_t>(job.variant)].name) + "</td><td>" +
-            std::to_string(job.seed) + "</td>";
+            escapeHtml(plan.definition.variants[static_cast<std::size_t>(job.variant)].name) +
+            "</td><td>" + std::to_string(job.seed) + "</td>";
     for (const std::string& value : job.values) html += "<td>" + escapeHtml(value) + "</td>";
     const nlohmann::json& metrics = row.result.at("metrics");
     for (const std::string& metric : metricNames())
@@ -89,29 +100,34 @@ std::vector<std::string> plotFiles(const std::string& dir) {
   std::vector<std::string> files;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(fs::path(dir) / "plots", ec))
-    if (entry.path().extension() == ".png") files.push_back("plots/" + entry.path().filename().string());
+    if (entry.path().extension() == ".png")
+      files.push_back("plots/" + entry.path().filename().string());
   std::sort(files.begin(), files.end());
   return files;
 }
 
-std::string sweepIndexHtml(const SweepPlan& plan, const std::vector<SweepRow>& rows, const nlohmann::json& summary,
-                           const std::vector<std::string>& plots) {
-  std::string html =
-      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>aimloop sweep: " +
-      escapeHtml(plan.definition.base) +
-      "</title>\n<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse;font-size:small}"
-      "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}img{max-width:48%;margin:4px}</style>"
-      "</head><body>\n";
+std::string sweepIndexHtml(const SweepPlan& plan, const std::vector<SweepRow>& rows,
+                           const nlohmann::json& summary, const std::vector<std::string>& plots) {
+  std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>aimloop sweep: " +
+                     escapeHtml(plan.definition.base) +
+                     "</"
+                     "title>\n<style>body{font-family:sans-serif;margin:2em}table{border-collapse:"
+                     "collapse;font-size:small}"
+                     "td,th{border:1px solid #ccc;padding:2px "
+                     "6px;text-align:right}img{max-width:48%;margin:4px}</style>"
+                     "</head><body>\n";
   html += "<h1>Sweep of " + escapeHtml(plan.definition.base) + "</h1>\n";
-  html += fmt::format("<p>{} points × {} repeats × {} variants; {} of {} runs finished. "
-                      "<a href=\"results.csv\">results.csv</a> · <a href=\"summary.json\">summary.json</a></p>\n",
-                      plan.points, plan.definition.repeats, plan.definition.variants.size(),
-                      summary.at("runs_done").get<int>(), summary.at("runs_total").get<int>());
+  html += fmt::format(
+      "<p>{} points × {} repeats × {} variants; {} of {} runs finished. "
+      "<a href=\"results.csv\">results.csv</a> · <a href=\"summary.json\">summary.json</a></p>\n",
+      plan.points, plan.definition.repeats, plan.definition.variants.size(),
+      summary.at("runs_done").get<int>(), summary.at("runs_total").get<int>());
   html += "<h2>Variants</h2>\n" + variantTable(summary);
   if (!plots.empty()) {
     html += "<h2>Plots</h2>\n<div>\n";
     for (const std::string& p : plots)
-      html += "<a href=\"" + escapeHtml(p) + "\"><img src=\"" + escapeHtml(p) + "\" alt=\"" + escapeHtml(p) + "\"></a>\n";
+      html += "<a href=\"" + escapeHtml(p) + "\"><img src=\"" + escapeHtml(p) + "\" alt=\"" +
+              escapeHtml(p) + "\"></a>\n";
     html += "</div>\n";
   }
   html += "<h2>Runs</h2>\n" + resultsTable(plan, rows) + "</body></html>\n";

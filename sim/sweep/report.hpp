@@ -21,7 +21,7 @@ void runPlotScript(const std::string& dir);
 // The PNGs in DIR/plots, as paths relative to DIR, sorted.
 std::vector<std::string> plotFiles(const std::string& dir);
 
-std::string sweepIndexHtml(const SweepPlan& plan, const std::vector<SweepRow>& rows, const nlohmann::json& summary,
-                           const std::vector<std::string>& plots);
+std::string sweepIndexHtml(const SweepPlan& plan, const std::vector<SweepRow>& rows,
+                           const nlohmann::json& summary, const std::vector<std::string>& plots);
 
 }  // namespace sim

@@ -20,7 +20,9 @@ namespace {
 constexpr double kRateTolerance = 1e-9;
 
 // Metrics that count something: integers >= 0, never null.
-bool isCount(const std::string& name) { return name == "frames" || name == "shots" || name == "hits"; }
+bool isCount(const std::string& name) {
+  return name == "frames" || name == "shots" || name == "hits";
+}
 
 // Metrics that are fractions: null (nothing to divide by) or in [0, 1].
 bool isRate(const std::string& name) {
@@ -55,7 +57,8 @@ std::string overriddenEstimator(const SweepPlan& plan, const SweepJob& job) {
 std::string metricProblem(const std::string& name, const nlohmann::json& value) {
   const std::string key = "metrics." + name;
   if (isCount(name)) {
-    if (!value.is_number_integer()) return key + ": expected a count (an integer), got " + shown(value);
+    if (!value.is_number_integer())
+      return key + ": expected a count (an integer), got " + shown(value);
     if (value.is_number_unsigned()) return "";
     if (value.get<int64_t>() < 0) return key + ": a count cannot be negative, got " + shown(value);
     return "";
@@ -65,13 +68,15 @@ std::string metricProblem(const std::string& name, const nlohmann::json& value) 
   const double v = value.get<double>();
   if (!std::isfinite(v) || v < 0.0) return key + ": expected a number >= 0, got " + shown(value);
   // hit_rate is checked against hits / shots instead, which also keeps it in [0, 1].
-  if (isRate(name) && name != "hit_rate" && v > 1.0) return key + ": a rate must lie in [0, 1], got " + shown(value);
+  if (isRate(name) && name != "hit_rate" && v > 1.0)
+    return key + ": a rate must lie in [0, 1], got " + shown(value);
   return "";
 }
 
 }  // namespace
 
-std::string resultProblem(const nlohmann::json& result, const SweepPlan& plan, const SweepJob& job) {
+std::string resultProblem(const nlohmann::json& result, const SweepPlan& plan,
+                          const SweepJob& job) {
   if (!result.is_object()) return "expected a JSON object, got " + shown(result);
   const auto require = [&](const char* key, bool (nlohmann::json::*is)() const noexcept,
                            const char* what) -> std::string {
@@ -94,14 +99,16 @@ std::string resultProblem(const nlohmann::json& result, const SweepPlan& plan, c
   if (!result["seed"].is_number_unsigned() && result["seed"].get<int64_t>() < 0)
     return "seed: expected an unsigned integer, got " + shown(result["seed"]);
   const uint64_t seed = result["seed"].get<uint64_t>();
-  if (seed != job.seed) return fmt::format("seed: {} is not the seed of job {} ({})", seed, job.id, job.seed);
+  if (seed != job.seed)
+    return fmt::format("seed: {} is not the seed of job {} ({})", seed, job.id, job.seed);
   const SweepVariant& variant = plan.definition.variants.at(static_cast<std::size_t>(job.variant));
   if (result["tracker"] != variant.tracker)
-    return "tracker: " + shown(result["tracker"]) + " is not the link of variant " + variant.name + " (\"" +
-           variant.tracker + "\")";
+    return "tracker: " + shown(result["tracker"]) + " is not the link of variant " + variant.name +
+           " (\"" + variant.tracker + "\")";
   const std::string estimator = variant.tracker == "inproc" ? overriddenEstimator(plan, job) : "";
   if (!estimator.empty() && result["estimator"] != estimator)
-    return "estimator: " + shown(result["estimator"]) + " is not the job's tracker.estimator (\"" + estimator + "\")";
+    return "estimator: " + shown(result["estimator"]) + " is not the job's tracker.estimator (\"" +
+           estimator + "\")";
 
   const nlohmann::json& metrics = result["metrics"];
   for (const std::string& name : metricNames()) {
@@ -112,15 +119,16 @@ std::string resultProblem(const nlohmann::json& result, const SweepPlan& plan, c
   }
 
   const int64_t shots = metrics["shots"].get<int64_t>(), hits = metrics["hits"].get<int64_t>();
-  if (hits > shots) return fmt::format("metrics.hits: {} is more than metrics.shots ({})", hits, shots);
+  if (hits > shots)
+    return fmt::format("metrics.hits: {} is more than metrics.shots ({})", hits, shots);
   const nlohmann::json& hit_rate = metrics["hit_rate"];
   if (shots == 0 && !hit_rate.is_null())
     return "metrics.hit_rate: expected null with no shots, got " + shown(hit_rate);
   if (shots > 0) {
     const double expected = static_cast<double>(hits) / static_cast<double>(shots);
     if (hit_rate.is_null() || std::abs(hit_rate.get<double>() - expected) > kRateTolerance)
-      return fmt::format("metrics.hit_rate: {} is not metrics.hits / metrics.shots ({} / {} = {})", shown(hit_rate),
-                         hits, shots, expected);
+      return fmt::format("metrics.hit_rate: {} is not metrics.hits / metrics.shots ({} / {} = {})",
+                         shown(hit_rate), hits, shots, expected);
   }
 
   const nlohmann::json& log = result["shots"];
@@ -130,7 +138,8 @@ std::string resultProblem(const nlohmann::json& result, const SweepPlan& plan, c
   for (std::size_t i = 0; i < log.size(); ++i) {
     const auto hit = log[i].is_object() ? log[i].find("hit") : log[i].end();
     if (!log[i].is_object() || hit == log[i].end() || !hit->is_boolean())
-      return fmt::format("shots[{}]: expected an object with \"hit\": true or false, got {}", i, shown(log[i]));
+      return fmt::format("shots[{}]: expected an object with \"hit\": true or false, got {}", i,
+                         shown(log[i]));
     if (hit->get<bool>()) ++logged_hits;
   }
   if (logged_hits != hits)
@@ -138,7 +147,8 @@ std::string resultProblem(const nlohmann::json& result, const SweepPlan& plan, c
   return "";
 }
 
-ResultFileCheck checkResultFile(const std::string& path, const SweepPlan& plan, const SweepJob& job) {
+ResultFileCheck checkResultFile(const std::string& path, const SweepPlan& plan,
+                                const SweepJob& job) {
   ResultFileCheck check;
   std::error_code ec;
   const fs::file_status status = fs::symlink_status(path, ec);

@@ -27,6 +27,7 @@ struct ResultFileCheck {
 std::string resultProblem(const nlohmann::json& result, const SweepPlan& plan, const SweepJob& job);
 
 // Reads and checks the result.json at `path`: kMissing when nothing is there at all.
-ResultFileCheck checkResultFile(const std::string& path, const SweepPlan& plan, const SweepJob& job);
+ResultFileCheck checkResultFile(const std::string& path, const SweepPlan& plan,
+                                const SweepJob& job);
 
 }  // namespace sim

@@ -39,12 +39,14 @@ double metricOrZero(const nlohmann::json& result, const char* name) {
 void removeStaleTempFiles(const std::string& dir) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec))
-    if (entry.path().filename().string().rfind("result.json.tmp.", 0) == 0) fs::remove(entry.path(), ec);
+    if (entry.path().filename().string().rfind("result.json.tmp.", 0) == 0)
+      fs::remove(entry.path(), ec);
 }
 
 // Starts `exe args...` with stdout and stderr into `log_path`. The child dies with the
 // sweep (PR_SET_PDEATHSIG), so a killed sweep leaves no orphan runs behind.
-ChildProcess spawnRun(const std::string& exe, const std::vector<std::string>& args, const std::string& log_path) {
+ChildProcess spawnRun(const std::string& exe, const std::vector<std::string>& args,
+                      const std::string& log_path) {
   ChildOptions o;
   o.argv = {exe};
   o.argv.insert(o.argv.end(), args.begin(), args.end());
@@ -62,9 +64,13 @@ std::string lastLine(const std::string& path) {
 
 }  // namespace
 
-std::string sweepPlanPath(const std::string& dir) { return (fs::path(dir) / "sweep.json").string(); }
+std::string sweepPlanPath(const std::string& dir) {
+  return (fs::path(dir) / "sweep.json").string();
+}
 
-std::string jobDir(const std::string& dir, const SweepJob& job) { return (fs::path(dir) / "points" / job.id).string(); }
+std::string jobDir(const std::string& dir, const SweepJob& job) {
+  return (fs::path(dir) / "points" / job.id).string();
+}
 
 std::string jobResultPath(const std::string& dir, const SweepJob& job) {
   return (fs::path(jobDir(dir, job)) / "result.json").string();
@@ -78,8 +84,10 @@ void claimSweepDir(const SweepPlan& plan, const std::string& dir) {
     const std::optional<nlohmann::json> existing = readJsonFile(path);
     if (existing && *existing == wanted) return;
     if (existing)
-      throw tracker::ConfigError(path, "", "this folder holds a different sweep (other base, keys, values, "
-                                           "repeats or variants); resume it with its own arguments or use another --out");
+      throw tracker::ConfigError(
+          path, "",
+          "this folder holds a different sweep (other base, keys, values, "
+          "repeats or variants); resume it with its own arguments or use another --out");
     // Unreadable: can only be a file not written by us (ours are renamed in whole).
     throw tracker::ConfigError(path, "", "not a sweep plan (cannot parse it)");
   }
@@ -104,7 +112,8 @@ SweepRunReport runSweep(const SweepPlan& plan, const SweepRunOptions& options) {
     }
     if (check.state == ResultFileCheck::State::kInvalid) {
       // Never trusted, never half kept: the run starts again from an empty folder.
-      std::fprintf(stderr, "sweep: redoing %s: %s: %s\n", job.id.c_str(), path.c_str(), check.problem.c_str());
+      std::fprintf(stderr, "sweep: redoing %s: %s: %s\n", job.id.c_str(), path.c_str(),
+                   check.problem.c_str());
       std::error_code ec;
       fs::remove_all(jobDir(options.out_dir, job), ec);
       if (ec)
@@ -138,7 +147,8 @@ SweepRunReport runSweep(const SweepPlan& plan, const SweepRunOptions& options) {
         args.push_back(std::to_string(options.egl_device));
       }
       if (options.video) args.push_back("--video");
-      ChildProcess child = spawnRun(options.aimloop_exe, args, (fs::path(dir) / "run.log").string());
+      ChildProcess child =
+          spawnRun(options.aimloop_exe, args, (fs::path(dir) / "run.log").string());
       const pid_t pid = child.pid();
       running.emplace(pid, Running{std::move(child), &job});
     }
@@ -162,10 +172,11 @@ SweepRunReport runSweep(const SweepPlan& plan, const SweepRunOptions& options) {
       report.failed.push_back(job.id);
       const std::string log = (fs::path(jobDir(options.out_dir, job)) / "run.log").string();
       if (options.progress_terminal && !options.quiet) std::fputc('\n', stderr);
-      const std::string why =
-          check.state == ResultFileCheck::State::kInvalid ? path + ": " + check.problem : lastLine(log);
-      std::fprintf(stderr, "sweep: run %s failed (%s): %s (log: %s)\n", job.id.c_str(), status.describe().c_str(),
-                   why.c_str(), log.c_str());
+      const std::string why = check.state == ResultFileCheck::State::kInvalid
+                                  ? path + ": " + check.problem
+                                  : lastLine(log);
+      std::fprintf(stderr, "sweep: run %s failed (%s): %s (log: %s)\n", job.id.c_str(),
+                   status.describe().c_str(), why.c_str(), log.c_str());
     }
     if (!options.quiet)
       progress.runEnded(job.id, ok, ok ? metricOrZero(check.result, "shots") : 0.0,

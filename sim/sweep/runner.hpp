@@ -28,14 +28,14 @@ struct SweepRunOptions {
 };
 
 struct SweepRunReport {
-  int in_shard = 0;      // jobs of this shard
-  int already_done = 0;  // found finished on disk
-  int redone = 0;        // found with a result that does not validate, so run again
-  int ran = 0;           // run now and finished
+  int in_shard = 0;                 // jobs of this shard
+  int already_done = 0;             // found finished on disk
+  int redone = 0;                   // found with a result that does not validate, so run again
+  int ran = 0;                      // run now and finished
   std::vector<std::string> failed;  // ids of runs that failed (their run.log says why)
 };
 
-std::string sweepPlanPath(const std::string& dir);       // DIR/sweep.json
+std::string sweepPlanPath(const std::string& dir);  // DIR/sweep.json
 std::string jobDir(const std::string& dir, const SweepJob& job);
 std::string jobResultPath(const std::string& dir, const SweepJob& job);
 

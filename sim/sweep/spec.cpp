@@ -12,9 +12,9 @@
 
 #include <fmt/format.h>
 
+#include "sim/links/tracker_setup.hpp"
 #include "sim/run/runner.hpp"
 #include "sim/run/scenario_loader.hpp"
-#include "sim/links/tracker_setup.hpp"
 #include "tracker/core/checked_number.hpp"
 #include "tracker/core/strict_yaml.hpp"
 
@@ -43,17 +43,20 @@ bool isKeyPath(const std::string& key) {
 }
 
 // Splits "key=rest" and checks the key path.
-std::pair<std::string, std::string> splitKeyValue(const std::string& text, const std::string& option) {
+std::pair<std::string, std::string> splitKeyValue(const std::string& text,
+                                                  const std::string& option) {
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos)
     throw ConfigError(option, "", "expected key.path=values, got \"" + text + "\"");
   const std::string key = trim(text.substr(0, eq));
   if (!isKeyPath(key))
-    throw ConfigError(option, "", "malformed key path \"" + key +
-                                      "\": expected names of letters, digits and _ joined by dots");
+    throw ConfigError(option, "",
+                      "malformed key path \"" + key +
+                          "\": expected names of letters, digits and _ joined by dots");
   if (key == "seed")
-    throw ConfigError(option, "", "seed cannot be swept: each point's seed is derived from the base seed, "
-                                  "the point and the repeat (use --repeats, or --set seed=N for the base)");
+    throw ConfigError(option, "",
+                      "seed cannot be swept: each point's seed is derived from the base seed, "
+                      "the point and the repeat (use --repeats, or --set seed=N for the base)");
   return {key, text.substr(eq + 1)};
 }
 
@@ -79,7 +82,8 @@ std::vector<std::string> splitTopLevel(const std::string& text, const std::strin
     }
     current += c;
   }
-  if (quote || depth != 0) throw ConfigError(option, "", "unbalanced brackets or quotes in \"" + text + "\"");
+  if (quote || depth != 0)
+    throw ConfigError(option, "", "unbalanced brackets or quotes in \"" + text + "\"");
   items.push_back(trim(current));
   return items;
 }
@@ -110,21 +114,26 @@ std::string withoutTrailingZeros(std::string text) {
 }
 
 // "lo:hi:step" -> its values as text; false when `item` is not a range at all.
-bool expandRange(const std::string& item, const std::string& option, std::vector<std::string>& out) {
+bool expandRange(const std::string& item, const std::string& option,
+                 std::vector<std::string>& out) {
   const std::size_t c1 = item.find(':');
   if (c1 == std::string::npos) return false;
   const std::size_t c2 = item.find(':', c1 + 1);
   if (c2 == std::string::npos || item.find(':', c2 + 1) != std::string::npos) return false;
-  const std::string parts[3] = {item.substr(0, c1), item.substr(c1 + 1, c2 - c1 - 1), item.substr(c2 + 1)};
+  const std::string parts[3] = {item.substr(0, c1), item.substr(c1 + 1, c2 - c1 - 1),
+                                item.substr(c2 + 1)};
   double lo = 0, hi = 0, step = 0;
-  if (!parseNumber(parts[0], lo) || !parseNumber(parts[1], hi) || !parseNumber(parts[2], step)) return false;
+  if (!parseNumber(parts[0], lo) || !parseNumber(parts[1], hi) || !parseNumber(parts[2], step))
+    return false;
   if (step == 0.0 || (hi - lo) * step < 0.0)
-    throw ConfigError(option, "", "range \"" + item + "\": the step must be non-zero and go from lo towards hi");
+    throw ConfigError(
+        option, "", "range \"" + item + "\": the step must be non-zero and go from lo towards hi");
   const double steps = (hi - lo) / step;
   const double count = std::floor(steps + 1e-9) + 1.0;
   if (count > static_cast<double>(kMaxValuesPerAxis))
-    throw ConfigError(option, "", "range \"" + item + "\" has more than " + std::to_string(kMaxValuesPerAxis) +
-                                      " values");
+    throw ConfigError(
+        option, "",
+        "range \"" + item + "\" has more than " + std::to_string(kMaxValuesPerAxis) + " values");
   // Print with as many decimals as the range was written with; exponent notation: shortest.
   int decimals = 0;
   for (const std::string& p : parts) {
@@ -137,7 +146,8 @@ bool expandRange(const std::string& item, const std::string& option, std::vector
   }
   for (int i = 0; i < static_cast<int>(count); ++i) {
     const double v = lo + i * step;  // not accumulated, so no drift
-    out.push_back(decimals >= 0 ? withoutTrailingZeros(fmt::format("{:.{}f}", v, decimals)) : fmt::format("{}", v));
+    out.push_back(decimals >= 0 ? withoutTrailingZeros(fmt::format("{:.{}f}", v, decimals))
+                                : fmt::format("{}", v));
   }
   return true;
 }
@@ -145,7 +155,8 @@ bool expandRange(const std::string& item, const std::string& option, std::vector
 void checkDistinctKeys(const SweepDefinition& d) {
   std::set<std::string> seen;
   const auto add = [&](const std::string& key, const std::string& option) {
-    if (!seen.insert(key).second) throw ConfigError(option, "", "key \"" + key + "\" is swept twice");
+    if (!seen.insert(key).second)
+      throw ConfigError(option, "", "key \"" + key + "\" is swept twice");
   };
   for (const SweepAxis& a : d.grid) add(a.key, "--grid");
   for (const SweepRandomAxis& a : d.random) add(a.key, "--random");
@@ -153,7 +164,9 @@ void checkDistinctKeys(const SweepDefinition& d) {
 
 void checkDefinition(const SweepDefinition& d) {
   if (d.base.empty()) throw ConfigError("aimloop sweep", "", "no base scenario given");
-  if (d.repeats < 1) throw ConfigError("--repeats", "", "expected an integer >= 1, got " + std::to_string(d.repeats));
+  if (d.repeats < 1)
+    throw ConfigError("--repeats", "",
+                      "expected an integer >= 1, got " + std::to_string(d.repeats));
   if (!d.random.empty() && d.samples < 1)
     throw ConfigError("--samples", "", "--random needs --samples N with N >= 1");
   if (d.random.empty() && d.samples != 0)
@@ -173,7 +186,8 @@ std::vector<std::vector<std::string>> expandPoints(const SweepDefinition& d, uin
         next.back().push_back(v);
       }
     combos = std::move(next);
-    if (combos.size() > kMaxJobs) throw ConfigError("--grid", "", "more than " + std::to_string(kMaxJobs) + " points");
+    if (combos.size() > kMaxJobs)
+      throw ConfigError("--grid", "", "more than " + std::to_string(kMaxJobs) + " points");
   }
   if (d.random.empty()) return combos;
   std::vector<std::vector<std::string>> points;
@@ -181,7 +195,8 @@ std::vector<std::vector<std::string>> expandPoints(const SweepDefinition& d, uin
     for (int s = 0; s < d.samples; ++s) {
       const int index = static_cast<int>(points.size());
       // Each point draws from its own stream, so its values do not depend on the others.
-      std::mt19937_64 rng(splitmix64(base_seed ^ 0x5EEDull) ^ splitmix64(static_cast<uint64_t>(index)));
+      std::mt19937_64 rng(splitmix64(base_seed ^ 0x5EEDull) ^
+                          splitmix64(static_cast<uint64_t>(index)));
       points.push_back(combo);
       for (const SweepRandomAxis& a : d.random) {
         std::uniform_real_distribution<double> uniform(a.lo, a.hi);
@@ -195,7 +210,8 @@ std::vector<std::vector<std::string>> expandPoints(const SweepDefinition& d, uin
 
 std::vector<std::string> jobOverrides(const SweepPlan& plan, const SweepJob& job) {
   std::vector<std::string> sets = plan.definition.sets;
-  for (std::size_t k = 0; k < plan.keys.size(); ++k) sets.push_back(plan.keys[k] + "=" + job.values[k]);
+  for (std::size_t k = 0; k < plan.keys.size(); ++k)
+    sets.push_back(plan.keys[k] + "=" + job.values[k]);
   const SweepVariant& variant = plan.definition.variants[static_cast<std::size_t>(job.variant)];
   sets.insert(sets.end(), variant.sets.begin(), variant.sets.end());
   sets.push_back("seed=" + std::to_string(job.seed));
@@ -234,7 +250,9 @@ SweepAxis parseSweepAxis(const std::string& text, const std::string& option) {
   if (distinct.size() != axis.values.size())
     throw ConfigError(option, "", "key \"" + key + "\" lists a value twice");
   if (axis.values.size() > kMaxValuesPerAxis)
-    throw ConfigError(option, "", "more than " + std::to_string(kMaxValuesPerAxis) + " values for \"" + key + "\"");
+    throw ConfigError(
+        option, "",
+        "more than " + std::to_string(kMaxValuesPerAxis) + " values for \"" + key + "\"");
   return axis;
 }
 
@@ -245,14 +263,16 @@ SweepRandomAxis parseRandomAxis(const std::string& text) {
   axis.key = key;
   if (colon == std::string::npos || !parseNumber(rest.substr(0, colon), axis.lo) ||
       !parseNumber(rest.substr(colon + 1), axis.hi) || axis.lo > axis.hi)
-    throw ConfigError("--random", "", "expected key.path=lo:hi with numbers lo <= hi, got \"" + text + "\"");
+    throw ConfigError("--random", "",
+                      "expected key.path=lo:hi with numbers lo <= hi, got \"" + text + "\"");
   return axis;
 }
 
 SweepShard parseShard(const std::string& text) {
   const std::size_t slash = text.find('/');
   const auto bad = [&]() {
-    return ConfigError("--shard", "", "expected K/N with integers 0 <= K < N, got \"" + text + "\"");
+    return ConfigError("--shard", "",
+                       "expected K/N with integers 0 <= K < N, got \"" + text + "\"");
   };
   if (slash == std::string::npos) throw bad();
   const std::string k = trim(text.substr(0, slash)), n = trim(text.substr(slash + 1));
@@ -269,7 +289,8 @@ std::vector<SweepVariant> makeVariants(const std::vector<std::string>& tracker_l
   if (tracker_links.empty()) throw ConfigError("--tracker", "", "no tracker link given");
   std::set<std::string> keys;
   for (const SweepAxis& axis : compare)
-    if (!keys.insert(axis.key).second) throw ConfigError("--compare", "", "key \"" + axis.key + "\" compared twice");
+    if (!keys.insert(axis.key).second)
+      throw ConfigError("--compare", "", "key \"" + axis.key + "\" compared twice");
   std::vector<SweepVariant> variants;
   std::set<std::string> links_seen;
   for (const std::string& link : tracker_links) {
@@ -315,8 +336,10 @@ SweepPlan planSweep(const SweepDefinition& definition) {
 
   const std::vector<std::vector<std::string>> points = expandPoints(definition, plan.base_seed);
   plan.points = static_cast<int>(points.size());
-  const std::size_t total = points.size() * static_cast<std::size_t>(definition.repeats) * definition.variants.size();
-  if (total > kMaxJobs) throw ConfigError("aimloop sweep", "", "more than " + std::to_string(kMaxJobs) + " runs");
+  const std::size_t total =
+      points.size() * static_cast<std::size_t>(definition.repeats) * definition.variants.size();
+  if (total > kMaxJobs)
+    throw ConfigError("aimloop sweep", "", "more than " + std::to_string(kMaxJobs) + " runs");
   for (int p = 0; p < plan.points; ++p)
     for (int r = 0; r < definition.repeats; ++r)
       for (int v = 0; v < static_cast<int>(definition.variants.size()); ++v) {
@@ -338,10 +361,11 @@ bool inShard(const SweepPlan& plan, const SweepJob& job, const SweepShard& shard
   return unit % shard.count == shard.index;
 }
 
-std::vector<std::string> runArgumentsFor(const SweepPlan& plan, const SweepJob& job, const std::string& out_dir) {
+std::vector<std::string> runArgumentsFor(const SweepPlan& plan, const SweepJob& job,
+                                         const std::string& out_dir) {
   const SweepVariant& variant = plan.definition.variants[static_cast<std::size_t>(job.variant)];
-  std::vector<std::string> args = {"run", plan.definition.base, "--quiet", "--out", out_dir, "--tracker",
-                                   variant.tracker};
+  std::vector<std::string> args = {"run",   plan.definition.base, "--quiet",      "--out",
+                                   out_dir, "--tracker",          variant.tracker};
   if (!plan.definition.tracker_config.empty()) {
     args.push_back("--tracker-config");
     args.push_back(plan.definition.tracker_config);
@@ -356,11 +380,17 @@ nlohmann::json toJson(const SweepPlan& plan) {
   nlohmann::json grid = nlohmann::json::array(), random = nlohmann::json::array(),
                  variants = nlohmann::json::array(), jobs = nlohmann::json::array();
   for (const SweepAxis& a : d.grid) grid.push_back(toJson(a));
-  for (const SweepRandomAxis& a : d.random) random.push_back({{"key", a.key}, {"lo", a.lo}, {"hi", a.hi}});
-  for (const SweepVariant& v : d.variants) variants.push_back({{"name", v.name}, {"tracker", v.tracker}, {"sets", v.sets}});
+  for (const SweepRandomAxis& a : d.random)
+    random.push_back({{"key", a.key}, {"lo", a.lo}, {"hi", a.hi}});
+  for (const SweepVariant& v : d.variants)
+    variants.push_back({{"name", v.name}, {"tracker", v.tracker}, {"sets", v.sets}});
   for (const SweepJob& j : plan.jobs)
-    jobs.push_back({{"id", j.id}, {"point", j.point}, {"repeat", j.repeat}, {"variant", j.variant},
-                    {"values", j.values}, {"seed", j.seed}});
+    jobs.push_back({{"id", j.id},
+                    {"point", j.point},
+                    {"repeat", j.repeat},
+                    {"variant", j.variant},
+                    {"values", j.values},
+                    {"seed", j.seed}});
   return {{"format", "aimloop-sweep-1"},
           {"base", d.base},
           {"sets", d.sets},
@@ -378,17 +408,20 @@ nlohmann::json toJson(const SweepPlan& plan) {
 
 SweepPlan sweepPlanFromJson(const nlohmann::json& json, const std::string& origin) {
   try {
-    if (json.at("format") != "aimloop-sweep-1") throw ConfigError(origin, "format", "expected \"aimloop-sweep-1\"");
+    if (json.at("format") != "aimloop-sweep-1")
+      throw ConfigError(origin, "format", "expected \"aimloop-sweep-1\"");
     SweepPlan plan;
     SweepDefinition& d = plan.definition;
     d.base = json.at("base").get<std::string>();
     d.sets = json.at("sets").get<std::vector<std::string>>();
     d.tracker_config = json.at("tracker_config").get<std::string>();
     for (const auto& a : json.at("grid")) d.grid.push_back({a.at("key"), a.at("values")});
-    for (const auto& a : json.at("random")) d.random.push_back({a.at("key"), a.at("lo"), a.at("hi")});
+    for (const auto& a : json.at("random"))
+      d.random.push_back({a.at("key"), a.at("lo"), a.at("hi")});
     d.samples = json.at("samples");
     d.repeats = json.at("repeats");
-    for (const auto& v : json.at("variants")) d.variants.push_back({v.at("name"), v.at("tracker"), v.at("sets")});
+    for (const auto& v : json.at("variants"))
+      d.variants.push_back({v.at("name"), v.at("tracker"), v.at("sets")});
     plan.base_seed = json.at("base_seed");
     plan.keys = json.at("keys").get<std::vector<std::string>>();
     plan.points = json.at("points");
@@ -400,7 +433,8 @@ SweepPlan sweepPlanFromJson(const nlohmann::json& json, const std::string& origi
       job.variant = j.at("variant");
       job.values = j.at("values").get<std::vector<std::string>>();
       job.seed = j.at("seed");
-      if (job.variant < 0 || job.variant >= static_cast<int>(d.variants.size()) || job.values.size() != plan.keys.size())
+      if (job.variant < 0 || job.variant >= static_cast<int>(d.variants.size()) ||
+          job.values.size() != plan.keys.size())
         throw ConfigError(origin, "jobs", "job " + job.id + " does not match the variants or keys");
       plan.jobs.push_back(std::move(job));
     }

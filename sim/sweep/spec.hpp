@@ -28,26 +28,26 @@ struct SweepRandomAxis {
 
 // One way of running every point: a tracker link and overrides (e.g. the estimator).
 struct SweepVariant {
-  std::string name;                 // e.g. "armor_cv", "oracle"
-  std::string tracker = "inproc";   // none, inproc, oracle
-  std::vector<std::string> sets;    // "key=value" overrides
+  std::string name;                // e.g. "armor_cv", "oracle"
+  std::string tracker = "inproc";  // none, inproc, oracle
+  std::vector<std::string> sets;   // "key=value" overrides
 };
 
 // The sweep as the command line gives it.
 struct SweepDefinition {
-  std::string base;                       // scenario path, as given
-  std::vector<std::string> sets;          // overrides applied to every point, first
-  std::string tracker_config;             // tracker config YAML ("" = default)
-  std::vector<SweepAxis> grid;            // cartesian product, first key slowest
-  std::vector<SweepRandomAxis> random;    // drawn per sample
-  int samples = 0;                        // random samples per grid point (0: no random keys)
+  std::string base;                     // scenario path, as given
+  std::vector<std::string> sets;        // overrides applied to every point, first
+  std::string tracker_config;           // tracker config YAML ("" = default)
+  std::vector<SweepAxis> grid;          // cartesian product, first key slowest
+  std::vector<SweepRandomAxis> random;  // drawn per sample
+  int samples = 0;                      // random samples per grid point (0: no random keys)
   int repeats = 1;
-  std::vector<SweepVariant> variants;     // at least one
+  std::vector<SweepVariant> variants;  // at least one
 };
 
 // One closed-loop run: a point (grid values + random sample), a repeat and a variant.
 struct SweepJob {
-  std::string id;                   // folder name under DIR/points, e.g. "p00012-r1-v0"
+  std::string id;  // folder name under DIR/points, e.g. "p00012-r1-v0"
   int point = 0;
   int repeat = 0;
   int variant = 0;
@@ -57,10 +57,10 @@ struct SweepJob {
 
 struct SweepPlan {
   SweepDefinition definition;
-  uint64_t base_seed = 0;          // the base scenario's seed (after `sets`)
-  std::vector<std::string> keys;   // grid keys, then random keys
+  uint64_t base_seed = 0;         // the base scenario's seed (after `sets`)
+  std::vector<std::string> keys;  // grid keys, then random keys
   int points = 0;
-  std::vector<SweepJob> jobs;      // ordered by point, repeat, variant
+  std::vector<SweepJob> jobs;  // ordered by point, repeat, variant
 };
 
 // `--shard K/N`: this process runs the point-repeats whose index is K modulo N.
@@ -99,7 +99,8 @@ bool inShard(const SweepPlan& plan, const SweepJob& job, const SweepShard& shard
 std::vector<std::string> jobOverrides(const SweepPlan& plan, const SweepJob& job);
 
 // The `aimloop run` arguments (after the program name) that run `job` into `out_dir`.
-std::vector<std::string> runArgumentsFor(const SweepPlan& plan, const SweepJob& job, const std::string& out_dir);
+std::vector<std::string> runArgumentsFor(const SweepPlan& plan, const SweepJob& job,
+                                         const std::string& out_dir);
 
 // DIR/sweep.json: the whole plan, so that resuming, shards and merge can check they agree.
 nlohmann::json toJson(const SweepPlan& plan);

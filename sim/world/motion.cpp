@@ -21,7 +21,8 @@ void require(bool ok, const std::string& what) {
 }
 
 void validateSpin(const SpinProfile& s) {
-  require(std::isfinite(s.rate) && std::isfinite(s.amplitude), "spin rate/amplitude must be finite");
+  require(std::isfinite(s.rate) && std::isfinite(s.amplitude),
+          "spin rate/amplitude must be finite");
   using K = SpinProfile::Kind;
   if (s.kind == K::Sinusoidal || s.kind == K::Reversing)
     require(std::isfinite(s.period) && s.period > 0.0, "spin period must be > 0");
@@ -40,8 +41,7 @@ void validateTranslation(const TranslationProfile& tr) {
   }
   if (tr.kind == K::Waypoints)
     require(std::isfinite(tr.speed) && tr.speed > 0.0, "waypoint speed must be > 0");
-  if (tr.kind == K::ConstantVelocity)
-    require(tr.velocity.allFinite(), "velocity must be finite");
+  if (tr.kind == K::ConstantVelocity) require(tr.velocity.allFinite(), "velocity must be finite");
 }
 
 // Position and velocity at arc length `s` along a polyline (s clamped to its length).
@@ -70,8 +70,7 @@ ScriptedMotion::ScriptedMotion(const SpinProfile& spin, const TranslationProfile
   validateSpin(spin_);
   validateTranslation(translation_);
   require(start_.allFinite() && std::isfinite(start_yaw_), "start pose must be finite");
-  if (translation_.kind == TranslationProfile::Kind::Strafe)
-    translation_.axis.normalize();
+  if (translation_.kind == TranslationProfile::Kind::Strafe) translation_.axis.normalize();
   if (spin_.kind == SpinProfile::Kind::Random) {
     // Knot k holds the rate at t = k*hold; one knot past the horizon closes the last ramp.
     const size_t knots = static_cast<size_t>(std::ceil(kRandomSpinHorizon / spin_.hold)) + 2;
@@ -128,8 +127,7 @@ double ScriptedMotion::yawAt(double t) const {
       const double u = t / h;
       const size_t full = u >= static_cast<double>(last) ? last : static_cast<size_t>(u);
       double yaw = start_yaw_;
-      for (size_t k = 0; k < full; ++k)
-        yaw += 0.5 * h * (random_rates_[k] + random_rates_[k + 1]);
+      for (size_t k = 0; k < full; ++k) yaw += 0.5 * h * (random_rates_[k] + random_rates_[k + 1]);
       const double tau = t - static_cast<double>(full) * h;
       if (full == last) return yaw + random_rates_[last] * tau;
       return yaw + 0.5 * tau * (random_rates_[full] + yawRateAt(t));

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/Geometry>
 #include <fmt/format.h>
+#include <Eigen/Geometry>
 
 namespace sim {
 
@@ -67,7 +67,9 @@ namespace {
 std::string num(double v) { return fmt::format("{}", v); }
 std::string vec(double x, double y, double z) { return fmt::format("{} {} {}", x, y, z); }
 std::string vec(const Eigen::Vector3d& v) { return vec(v.x(), v.y(), v.z()); }
-std::string quat(const Eigen::Quaterniond& q) { return fmt::format("{} {} {} {}", q.w(), q.x(), q.y(), q.z()); }
+std::string quat(const Eigen::Quaterniond& q) {
+  return fmt::format("{} {} {} {}", q.w(), q.x(), q.y(), q.z());
+}
 
 // Text inside a double-quoted XML attribute. The loader already rejects these characters in
 // names; scenarios built in code get the same safety.
@@ -75,15 +77,26 @@ std::string xmlAttribute(const std::string& text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       default:
         // XML 1.0 has no way to write most control characters, escaped or not.
         if (static_cast<unsigned char>(c) < 0x20)
-          throw std::invalid_argument("scenario name: control characters cannot appear in the MJCF");
+          throw std::invalid_argument(
+              "scenario name: control characters cannot appear in the MJCF");
         out += c;
     }
   }
@@ -96,27 +109,27 @@ constexpr const char* kNoContact = R"(contype="0" conaffinity="0")";
 void validate(const Scenario& s) {
   const CameraSpec& c = s.camera;
   if (c.width < 16 || c.height < 16 || c.width > 8192 || c.height > 8192) {
-    throw std::invalid_argument(
-        fmt::format("camera resolution must be 16..8192 px per side, got {}x{}", c.width, c.height));
+    throw std::invalid_argument(fmt::format(
+        "camera resolution must be 16..8192 px per side, got {}x{}", c.width, c.height));
   }
   if (!(c.fovy_deg > kFovyMinDeg && c.fovy_deg < kFovyMaxDeg)) {
-    throw std::invalid_argument(
-        fmt::format("camera.fovy_deg must be in ({}, {}), got {}", kFovyMinDeg, kFovyMaxDeg, c.fovy_deg));
+    throw std::invalid_argument(fmt::format("camera.fovy_deg must be in ({}, {}), got {}",
+                                            kFovyMinDeg, kFovyMaxDeg, c.fovy_deg));
   }
   if (!(s.physics_rate > 0.0)) {
     throw std::invalid_argument(fmt::format("physics_rate must be > 0, got {}", s.physics_rate));
   }
   const GimbalSpec& g = s.gimbal;
   if (!(g.pitch_min < g.pitch_max)) {
-    throw std::invalid_argument(
-        fmt::format("gimbal.pitch_min ({}) must be below gimbal.pitch_max ({})", g.pitch_min, g.pitch_max));
+    throw std::invalid_argument(fmt::format(
+        "gimbal.pitch_min ({}) must be below gimbal.pitch_max ({})", g.pitch_min, g.pitch_max));
   }
   if (!(g.yaw_torque_limit > 0.0 && g.pitch_torque_limit > 0.0)) {
     throw std::invalid_argument("gimbal torque limits must be > 0");
   }
   if (!(s.enemy.r1 > 0.05 && s.enemy.r2 > 0.05)) {
-    throw std::invalid_argument(
-        fmt::format("enemy.r1 and enemy.r2 must exceed 0.05 m, got {} and {}", s.enemy.r1, s.enemy.r2));
+    throw std::invalid_argument(fmt::format(
+        "enemy.r1 and enemy.r2 must exceed 0.05 m, got {} and {}", s.enemy.r1, s.enemy.r2));
   }
   stickerTextureFile(s.enemy.number);
 }
@@ -155,48 +168,50 @@ std::string header(const Scenario& s) {
     <map znear="0.005" zfar="30"/>
   </visual>
 )",
-                     xmlAttribute(s.name), num(1.0 / s.physics_rate), s.camera.width, s.camera.height);
+                     xmlAttribute(s.name), num(1.0 / s.physics_rate), s.camera.width,
+                     s.camera.height);
 }
 
 std::string arena() {
-  return fmt::format(R"(    <light name="sun" directional="true" castshadow="false" pos="0 0 6" dir="0.3 0.2 -1"
+  return fmt::format(
+      R"(    <light name="sun" directional="true" castshadow="false" pos="0 0 6" dir="0.3 0.2 -1"
            diffuse="0.35 0.35 0.35" specular="0 0 0"/>
     <geom name="floor" type="plane" size="15 15 5" material="floor" group="{}" {}/>
 )",
-                     mjcf::kArenaGroup, kNoContact);
+      mjcf::kArenaGroup, kNoContact);
 }
 
 // One armor plate body: plate, sticker, two light bars and the named keypoint sites.
 std::string armorPlate(const ArmorMount& m) {
   const PlateDimensions d = plateDimensions(m.type);
-  const Eigen::Vector3d pos(m.radius * std::cos(m.azimuth), m.radius * std::sin(m.azimuth), m.height);
+  const Eigen::Vector3d pos(m.radius * std::cos(m.azimuth), m.radius * std::sin(m.azimuth),
+                            m.height);
   // Radial frame, then a rotation about its y by -pitch tilts the normal up for pitch > 0.
-  const Eigen::Quaterniond q = Eigen::Quaterniond(Eigen::AngleAxisd(m.azimuth, Eigen::Vector3d::UnitZ())) *
-                               Eigen::Quaterniond(Eigen::AngleAxisd(-m.pitch, Eigen::Vector3d::UnitY()));
+  const Eigen::Quaterniond q =
+      Eigen::Quaterniond(Eigen::AngleAxisd(m.azimuth, Eigen::Vector3d::UnitZ())) *
+      Eigen::Quaterniond(Eigen::AngleAxisd(-m.pitch, Eigen::Vector3d::UnitY()));
   // The sticker's texture is mapped in its geom's xy plane: geom z = plate normal (x),
   // geom x = plate y (viewer's right), geom y = plate z (up).
   const std::string sticker_quat = "0.5 0.5 0.5 0.5";
   const double half_spacing = d.bar_spacing / 2.0;
   const double half_len = d.bar_length / 2.0;
   const double plate_front = -d.bar_depth;  // the plate's front face, where the bars sit
-  std::string out = fmt::format(R"(      <body name="{}" pos="{}" quat="{}">
+  std::string out = fmt::format(
+      R"(      <body name="{}" pos="{}" quat="{}">
         <geom name="{}" type="box" size="{}" pos="{}" material="plate" group="{}" {}/>
         <geom name="armor{}_sticker" type="box" size="{}" pos="{}" quat="{}" material="sticker" group="{}" {}/>
         <geom name="armor{}_bar_left" type="box" size="{}" pos="{}" material="bar" group="{}" {}/>
         <geom name="armor{}_bar_right" type="box" size="{}" pos="{}" material="bar" group="{}" {}/>
         <site name="{}" pos="0 0 0" size="0.005" group="{}"/>
 )",
-                                mjcf::armorBody(m.id), vec(pos), quat(q),
-                                mjcf::armorPlateGeom(m.id),
-                                vec(d.plate_thickness / 2, d.plate_width / 2, d.plate_height / 2),
-                                vec(plate_front - d.plate_thickness / 2, 0, 0), mjcf::kEnemyGroup, kNoContact,
-                                m.id, vec(0.032, 0.045, 0.0005), vec(plate_front + 0.0005, 0, 0), sticker_quat,
-                                mjcf::kEnemyGroup, kNoContact,
-                                m.id, vec(d.bar_depth / 2, d.bar_width / 2, half_len),
-                                vec(-d.bar_depth / 2, -half_spacing, 0), mjcf::kEnemyGroup, kNoContact,
-                                m.id, vec(d.bar_depth / 2, d.bar_width / 2, half_len),
-                                vec(-d.bar_depth / 2, half_spacing, 0), mjcf::kEnemyGroup, kNoContact,
-                                mjcf::armorCenterSite(m.id), mjcf::kSiteGroup);
+      mjcf::armorBody(m.id), vec(pos), quat(q), mjcf::armorPlateGeom(m.id),
+      vec(d.plate_thickness / 2, d.plate_width / 2, d.plate_height / 2),
+      vec(plate_front - d.plate_thickness / 2, 0, 0), mjcf::kEnemyGroup, kNoContact, m.id,
+      vec(0.032, 0.045, 0.0005), vec(plate_front + 0.0005, 0, 0), sticker_quat, mjcf::kEnemyGroup,
+      kNoContact, m.id, vec(d.bar_depth / 2, d.bar_width / 2, half_len),
+      vec(-d.bar_depth / 2, -half_spacing, 0), mjcf::kEnemyGroup, kNoContact, m.id,
+      vec(d.bar_depth / 2, d.bar_width / 2, half_len), vec(-d.bar_depth / 2, half_spacing, 0),
+      mjcf::kEnemyGroup, kNoContact, mjcf::armorCenterSite(m.id), mjcf::kSiteGroup);
   const double ys[4] = {-half_spacing, -half_spacing, half_spacing, half_spacing};
   const double zs[4] = {half_len, -half_len, -half_len, half_len};
   for (int k = 0; k < 4; ++k) {
@@ -219,14 +234,14 @@ std::string enemy(const EnemySpec& e) {
   const double half = std::max(0.03, inner - 0.05);
   const double body_bottom = std::max(0.03, e.armor_height - 0.09);
   const double body_top = std::max(top + 0.02, body_bottom + 0.05);
-  std::string out = fmt::format(R"(    <body name="{}" mocap="true" pos="{}">
+  std::string out = fmt::format(
+      R"(    <body name="{}" mocap="true" pos="{}">
       <geom name="enemy_chassis" type="box" size="{}" pos="{}" material="enemy_body" group="{}" {}/>
       <geom name="enemy_turret" type="box" size="0.08 0.06 0.05" pos="{}" material="enemy_body" group="{}" {}/>
 )",
-                                mjcf::kEnemyBody, vec(e.position.x(), e.position.y(), 0),
-                                vec(half, half, (body_top - body_bottom) / 2),
-                                vec(0, 0, (body_top + body_bottom) / 2), mjcf::kEnemyGroup, kNoContact,
-                                vec(0, 0, body_top + 0.05), mjcf::kEnemyGroup, kNoContact);
+      mjcf::kEnemyBody, vec(e.position.x(), e.position.y(), 0),
+      vec(half, half, (body_top - body_bottom) / 2), vec(0, 0, (body_top + body_bottom) / 2),
+      mjcf::kEnemyGroup, kNoContact, vec(0, 0, body_top + 0.05), mjcf::kEnemyGroup, kNoContact);
   for (const ArmorMount& m : mounts) out += armorPlate(m);
   out += "    </body>\n";
   return out;
@@ -240,10 +255,11 @@ Eigen::Quaterniond cameraMountQuat(const CameraSpec& c) {
   nominal.col(0) = -Eigen::Vector3d::UnitY();
   nominal.col(1) = Eigen::Vector3d::UnitZ();
   nominal.col(2) = -Eigen::Vector3d::UnitX();
-  const Eigen::Matrix3d error = (Eigen::AngleAxisd(c.mount_error_rad.z(), Eigen::Vector3d::UnitZ()) *
-                                 Eigen::AngleAxisd(c.mount_error_rad.y(), Eigen::Vector3d::UnitY()) *
-                                 Eigen::AngleAxisd(c.mount_error_rad.x(), Eigen::Vector3d::UnitX()))
-                                    .toRotationMatrix();
+  const Eigen::Matrix3d error =
+      (Eigen::AngleAxisd(c.mount_error_rad.z(), Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(c.mount_error_rad.y(), Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(c.mount_error_rad.x(), Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   return Eigen::Quaterniond(error * nominal).normalized();
 }
 
@@ -297,9 +313,10 @@ std::string actuatorsAndSensors(const GimbalSpec& g) {
     <accelerometer name="{}" site="{}"/>
   </sensor>
 )",
-                     mjcf::kYawMotor, mjcf::kYawJoint, num(-g.yaw_torque_limit), num(g.yaw_torque_limit),
-                     mjcf::kPitchMotor, mjcf::kPitchJoint, num(-g.pitch_torque_limit), num(g.pitch_torque_limit),
-                     mjcf::kImuGyroSensor, mjcf::kImuSite, mjcf::kImuAccelSensor, mjcf::kImuSite);
+                     mjcf::kYawMotor, mjcf::kYawJoint, num(-g.yaw_torque_limit),
+                     num(g.yaw_torque_limit), mjcf::kPitchMotor, mjcf::kPitchJoint,
+                     num(-g.pitch_torque_limit), num(g.pitch_torque_limit), mjcf::kImuGyroSensor,
+                     mjcf::kImuSite, mjcf::kImuAccelSensor, mjcf::kImuSite);
 }
 
 }  // namespace

@@ -41,7 +41,8 @@ constexpr int kSiteGroup = 4;  // hidden in renders
 
 std::string armorBody(int i);       // "armor{i}"
 std::string armorPlateGeom(int i);  // "armor{i}_plate"
-// Light-bar endpoint sites in keypoint order: 0 left_top, 1 left_bottom, 2 right_bottom, 3 right_top.
+// Light-bar endpoint sites in keypoint order: 0 left_top, 1 left_bottom, 2 right_bottom, 3
+// right_top.
 std::string armorKeypointSite(int i, int keypoint);  // e.g. "armor2_left_top"
 std::string armorCenterSite(int i);                  // "armor{i}_center"
 }  // namespace mjcf
@@ -51,10 +52,10 @@ struct PlateDimensions {
   double plate_width;   // along the plate's y
   double plate_height;  // along the plate's z
   double plate_thickness;
-  double bar_spacing;   // centre to centre
+  double bar_spacing;  // centre to centre
   double bar_length;
-  double bar_width;     // across the bar, in the plate plane
-  double bar_depth;     // how far the bar stands proud of the plate (thin: side faces barely show)
+  double bar_width;  // across the bar, in the plate plane
+  double bar_depth;  // how far the bar stands proud of the plate (thin: side faces barely show)
 };
 PlateDimensions plateDimensions(tracker::ArmorType type);
 

@@ -6,19 +6,26 @@ namespace sim {
 
 const char* toString(RobotType t) {
   switch (t) {
-    case RobotType::Infantry: return "infantry";
-    case RobotType::Hero: return "hero";
-    case RobotType::Balance: return "balance";
-    case RobotType::Outpost: return "outpost";
+    case RobotType::Infantry:
+      return "infantry";
+    case RobotType::Hero:
+      return "hero";
+    case RobotType::Balance:
+      return "balance";
+    case RobotType::Outpost:
+      return "outpost";
   }
   return "?";
 }
 
 int armorCount(RobotType t) {
   switch (t) {
-    case RobotType::Balance: return 2;
-    case RobotType::Outpost: return 3;
-    default: return 4;
+    case RobotType::Balance:
+      return 2;
+    case RobotType::Outpost:
+      return 3;
+    default:
+      return 4;
   }
 }
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 #include "tracker/core/types.hpp"
 
@@ -26,7 +26,7 @@ struct SpinProfile {
   double period = 2.0;     // s: sinusoidal period, or time between reversals
   double min_rate = 0.0;   // rad/s: random only, rate drawn uniformly in [min_rate, max_rate]
   double max_rate = 0.0;
-  double hold = 0.5;       // s: random only, how long each drawn rate is held (ramped between)
+  double hold = 0.5;  // s: random only, how long each drawn rate is held (ramped between)
 };
 
 // Planar translation of a body's centre over time (world x, y).
@@ -45,13 +45,13 @@ struct TranslationProfile {
 struct EnemySpec {
   RobotType type = RobotType::Infantry;
   tracker::Color color = tracker::Color::Red;
-  int number = 3;                  // sticker number 0..8
-  double r1 = 0.25;                // m: radius of armors 0 and 2
-  double r2 = 0.20;                // m: radius of armors 1 and 3
-  double dz = 0.05;                // m: height of armors 1,3 above armors 0,2
-  double armor_height = 0.15;      // m: height of armors 0,2 centres above the floor
+  int number = 3;                      // sticker number 0..8
+  double r1 = 0.25;                    // m: radius of armors 0 and 2
+  double r2 = 0.20;                    // m: radius of armors 1 and 3
+  double dz = 0.05;                    // m: height of armors 1,3 above armors 0,2
+  double armor_height = 0.15;          // m: height of armors 0,2 centres above the floor
   Eigen::Vector2d position{4.0, 0.0};  // m: start centre in world x, y
-  double yaw = 0.0;                // rad: start yaw
+  double yaw = 0.0;                    // rad: start yaw
   SpinProfile spin{SpinProfile::Kind::Constant, 5.0};
   TranslationProfile translation;
 };
@@ -63,15 +63,15 @@ struct ChassisSpec {
 
 // Open-loop gimbal script (tracker "none"): hold, or a sinusoidal sweep.
 struct GimbalSpec {
-  double yaw = 0.0;                 // rad: initial / held yaw
-  double pitch = 0.0;               // rad: initial / held pitch (positive = up)
-  double pitch_min = -0.35;         // rad: joint limits
+  double yaw = 0.0;          // rad: initial / held yaw
+  double pitch = 0.0;        // rad: initial / held pitch (positive = up)
+  double pitch_min = -0.35;  // rad: joint limits
   double pitch_max = 0.60;
-  double yaw_torque_limit = 3.0;    // N·m
-  double pitch_torque_limit = 2.0;  // N·m
-  double sweep_yaw_amplitude = 0.0; // rad: open-loop sweep (0: hold)
-  double sweep_period = 2.0;        // s
-  double pivot_height = 0.40;       // m: gimbal pivot above the floor
+  double yaw_torque_limit = 3.0;     // N·m
+  double pitch_torque_limit = 2.0;   // N·m
+  double sweep_yaw_amplitude = 0.0;  // rad: open-loop sweep (0: hold)
+  double sweep_period = 2.0;         // s
+  double pivot_height = 0.40;        // m: gimbal pivot above the floor
 };
 
 // The camera model and the MJCF accept a vertical field of view in this open interval.
@@ -81,30 +81,31 @@ constexpr double kFovyMaxDeg = 170.0;
 struct CameraSpec {
   int width = 1280;
   int height = 1024;
-  double fovy_deg = 40.0;          // deg, in (kFovyMinDeg, kFovyMaxDeg)
+  double fovy_deg = 40.0;  // deg, in (kFovyMinDeg, kFovyMaxDeg)
   double fps = 100.0;
   double exposure_ms = 2.0;
   double gain = 1.0;
-  int blur_subframes = 1;           // >1: average this many sub-frames across the exposure
-  double read_noise = 2.0;          // DN (8-bit), Gaussian std
+  int blur_subframes = 1;   // >1: average this many sub-frames across the exposure
+  double read_noise = 2.0;  // DN (8-bit), Gaussian std
   std::array<double, 5> distortion{0, 0, 0, 0, 0};  // k1, k2, p1, p2, k3
-  double latency_ms = 3.0;          // readout + transfer, exposure middle to delivery
-  double clock_offset_ms = 0.0;     // stamp error: camera stamp minus true mid-exposure (unknown to the tracker)
-  double jitter_ms = 0.0;           // std of delivery jitter
-  double drop_rate = 0.0;           // fraction of frames dropped
-  Eigen::Vector3d offset{0.08, 0.0, 0.05};  // m: camera position on the pitch link (b-frame)
-  Eigen::Vector3d mount_error_rad{0, 0, 0}; // small rotation error (roll, pitch, yaw)
+  double latency_ms = 3.0;  // readout + transfer, exposure middle to delivery
+  double clock_offset_ms =
+      0.0;  // stamp error: camera stamp minus true mid-exposure (unknown to the tracker)
+  double jitter_ms = 0.0;                    // std of delivery jitter
+  double drop_rate = 0.0;                    // fraction of frames dropped
+  Eigen::Vector3d offset{0.08, 0.0, 0.05};   // m: camera position on the pitch link (b-frame)
+  Eigen::Vector3d mount_error_rad{0, 0, 0};  // small rotation error (roll, pitch, yaw)
 };
 
 struct ImuSpec {
-  double rate = 1000.0;                  // Hz
-  double gyro_noise_density = 2.44e-4;   // rad/s/sqrt(Hz)
-  double gyro_bias_walk = 1.0e-5;        // rad/s^2/sqrt(Hz)
-  double gyro_turn_on_bias = 0.01745;    // rad/s (1 deg/s), std of the initial bias
-  double accel_noise_density = 1.5e-3;   // m/s^2/sqrt(Hz)
-  double accel_bias_walk = 1.0e-4;       // m/s^3/sqrt(Hz)
-  double accel_turn_on_bias = 0.02;      // m/s^2
-  double latency_ms = 1.0;               // serial delivery latency
+  double rate = 1000.0;                 // Hz
+  double gyro_noise_density = 2.44e-4;  // rad/s/sqrt(Hz)
+  double gyro_bias_walk = 1.0e-5;       // rad/s^2/sqrt(Hz)
+  double gyro_turn_on_bias = 0.01745;   // rad/s (1 deg/s), std of the initial bias
+  double accel_noise_density = 1.5e-3;  // m/s^2/sqrt(Hz)
+  double accel_bias_walk = 1.0e-4;      // m/s^3/sqrt(Hz)
+  double accel_turn_on_bias = 0.02;     // m/s^2
+  double latency_ms = 1.0;              // serial delivery latency
 };
 
 struct ShooterSpec {
@@ -113,7 +114,7 @@ struct ShooterSpec {
   double dispersion_mrad = 2.0;  // angular std
   double max_rate = 10.0;        // shots/s
   double trigger_delay_ms = 10.0;
-  double drag_k = 0.019;         // 1/m quadratic drag
+  double drag_k = 0.019;  // 1/m quadratic drag
 };
 
 // Timing of the PC side of the loop, modelled so that runs stay deterministic (the real
@@ -122,7 +123,8 @@ struct LinkSpec {
   double compute_latency_ms = 2.0;  // frame delivery to aim command sent
   double compute_jitter_ms = 0.0;   // std of a seeded Gaussian added to it (clamped >= 0)
   double command_latency_ms = 1.0;  // serial PC -> MCU
-  double serial_jitter_ms = 0.1;    // sigma of a seeded half-normal delay added to each clock-sync message
+  double serial_jitter_ms =
+      0.1;  // sigma of a seeded half-normal delay added to each clock-sync message
 };
 
 // The PC's monotonic clock against the MCU's (= simulated time, which stamps the IMU):
@@ -141,9 +143,9 @@ struct Expectation {
 
 struct Scenario {
   std::string name = "unnamed";
-  std::string file;          // where it was loaded from (for messages)
+  std::string file;  // where it was loaded from (for messages)
   uint64_t seed = 1;
-  double duration = 3.0;     // s of simulated time
+  double duration = 3.0;         // s of simulated time
   double physics_rate = 1000.0;  // Hz
   EnemySpec enemy;
   ChassisSpec chassis;
@@ -153,7 +155,7 @@ struct Scenario {
   ShooterSpec shooter;
   LinkSpec link;
   HostClockSpec host_clock;
-  YAML::Node tracker;        // overrides of tracker config keys, validated by the tracker's loader
+  YAML::Node tracker;  // overrides of tracker config keys, validated by the tracker's loader
   std::vector<Expectation> expect;
 };
 

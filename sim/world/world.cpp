@@ -40,7 +40,8 @@ mjModel* loadModel(const std::string& xml, const std::string& texture_file) {
   char error[1000] = "";
   mjModel* model = mj_loadXML(kSceneFile, vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
-  if (!model) throw std::runtime_error(fmt::format("MuJoCo rejected the generated scene: {}", error));
+  if (!model)
+    throw std::runtime_error(fmt::format("MuJoCo rejected the generated scene: {}", error));
   return model;
 }
 
@@ -54,7 +55,9 @@ Eigen::Matrix3d rowMajor3(const mjtNum* values) {
   return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(values);
 }
 
-Eigen::Vector3d vec3(const mjtNum* values) { return Eigen::Vector3d(values[0], values[1], values[2]); }
+Eigen::Vector3d vec3(const mjtNum* values) {
+  return Eigen::Vector3d(values[0], values[1], values[2]);
+}
 
 }  // namespace
 
@@ -78,18 +81,18 @@ struct World::Ids {
   tracker::ArmorType armor_type = tracker::ArmorType::Small;
 };
 
-
 World::World(const Scenario& scenario)
     : scenario_(scenario),
-      enemy_motion_(scenario.enemy.spin, scenario.enemy.translation, scenario.enemy.position, scenario.enemy.yaw,
-                    deriveSeed(scenario.seed, kEnemyMotionStream)),
-      chassis_motion_(scenario.chassis.spin, scenario.chassis.translation, Eigen::Vector2d::Zero(), 0.0,
-                      deriveSeed(scenario.seed, kChassisMotionStream)),
+      enemy_motion_(scenario.enemy.spin, scenario.enemy.translation, scenario.enemy.position,
+                    scenario.enemy.yaw, deriveSeed(scenario.seed, kEnemyMotionStream)),
+      chassis_motion_(scenario.chassis.spin, scenario.chassis.translation, Eigen::Vector2d::Zero(),
+                      0.0, deriveSeed(scenario.seed, kChassisMotionStream)),
       ids_(std::make_unique<Ids>()) {
   const GimbalSpec& g = scenario.gimbal;
   if (g.pitch < g.pitch_min || g.pitch > g.pitch_max) {
-    throw std::invalid_argument(fmt::format("gimbal.pitch {} lies outside [pitch_min {}, pitch_max {}]", g.pitch,
-                                            g.pitch_min, g.pitch_max));
+    throw std::invalid_argument(
+        fmt::format("gimbal.pitch {} lies outside [pitch_min {}, pitch_max {}]", g.pitch,
+                    g.pitch_min, g.pitch_max));
   }
   model_ = loadModel(sceneMjcf(scenario), stickerTextureFile(scenario.enemy.number));
   data_ = mj_makeData(model_);
@@ -129,7 +132,8 @@ void World::lookUpIds() {
     Ids::Armor a;
     a.body = requireId(model_, mjOBJ_BODY, mjcf::armorBody(i));
     a.plate_geom = requireId(model_, mjOBJ_GEOM, mjcf::armorPlateGeom(i));
-    for (int k = 0; k < 4; ++k) a.keypoint_sites[k] = requireId(model_, mjOBJ_SITE, mjcf::armorKeypointSite(i, k));
+    for (int k = 0; k < 4; ++k)
+      a.keypoint_sites[k] = requireId(model_, mjOBJ_SITE, mjcf::armorKeypointSite(i, k));
     ids.armors.push_back(a);
   }
 }
@@ -160,7 +164,8 @@ void World::applyScripts(double t) {
   const Ids::Joint* joints[3] = {&ids_->chassis_x, &ids_->chassis_y, &ids_->chassis_yaw};
   const double pos[3] = {now.position.x(), now.position.y(), now.yaw};
   const double vel[3] = {now.velocity.x(), now.velocity.y(), now.yaw_rate};
-  const double acc[3] = {(next.velocity.x() - now.velocity.x()) / dt, (next.velocity.y() - now.velocity.y()) / dt,
+  const double acc[3] = {(next.velocity.x() - now.velocity.x()) / dt,
+                         (next.velocity.y() - now.velocity.y()) / dt,
                          (next.yaw_rate - now.yaw_rate) / dt};
   for (int k = 0; k < 3; ++k) {
     const int dof = joints[k]->dof;
@@ -178,17 +183,20 @@ void World::step() {
 }
 
 void World::throwOnWarnings() const {
-  static const char* const kWhat[mjNWARNING] = {
-      "inertia matrix too close to singular", "contact buffer full", "constraint buffer full",
-      "visual geom buffer full",              "bad qpos (the simulation is unstable)",
-      "bad qvel (the simulation is unstable)", "bad qacc (the simulation is unstable)",
-      "bad ctrl (the simulation is unstable)"};
+  static const char* const kWhat[mjNWARNING] = {"inertia matrix too close to singular",
+                                                "contact buffer full",
+                                                "constraint buffer full",
+                                                "visual geom buffer full",
+                                                "bad qpos (the simulation is unstable)",
+                                                "bad qvel (the simulation is unstable)",
+                                                "bad qacc (the simulation is unstable)",
+                                                "bad ctrl (the simulation is unstable)"};
   for (int i = 0; i < mjNWARNING; ++i) {
     const mjWarningStat& w = data_->warning[i];
     // No time in the message: after instability MuJoCo has reset the data, time included.
     if (w.number > 0)
-      throw std::runtime_error(
-          fmt::format("MuJoCo warning: {} ({} time(s), last at index {})", kWhat[i], w.number, w.lastinfo));
+      throw std::runtime_error(fmt::format("MuJoCo warning: {} ({} time(s), last at index {})",
+                                           kWhat[i], w.number, w.lastinfo));
   }
 }
 
@@ -201,7 +209,8 @@ double World::pitchTorque() const { return data_->ctrl[ids_->pitch_motor]; }
 
 void World::setGimbalTorque(double yaw, double pitch) {
   if (!std::isfinite(yaw) || !std::isfinite(pitch)) {
-    throw std::invalid_argument(fmt::format("gimbal torques must be finite, got yaw {} pitch {}", yaw, pitch));
+    throw std::invalid_argument(
+        fmt::format("gimbal torques must be finite, got yaw {} pitch {}", yaw, pitch));
   }
   const GimbalSpec& g = scenario_.gimbal;
   data_->ctrl[ids_->yaw_motor] = std::clamp(yaw, -g.yaw_torque_limit, g.yaw_torque_limit);

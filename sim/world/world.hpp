@@ -8,9 +8,9 @@
 #include <memory>
 #include <vector>
 
+#include <mujoco/mujoco.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <mujoco/mujoco.h>
 
 #include "sim/world/motion.hpp"
 #include "sim/world/scenario.hpp"
@@ -28,11 +28,11 @@ struct Pose {
 struct ArmorPlateState {
   int id = 0;
   tracker::ArmorType type = tracker::ArmorType::Small;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // on the light bars' front faces
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitX(); // outward
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();   // plate frame -> world
-  std::array<Eigen::Vector3d, 4> keypoints;          // bar ends, tracker keypoint order
-  int body_id = -1;   // MuJoCo body holding the plate, its bars and sticker
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();   // on the light bars' front faces
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  // outward
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();    // plate frame -> world
+  std::array<Eigen::Vector3d, 4> keypoints;           // bar ends, tracker keypoint order
+  int body_id = -1;  // MuJoCo body holding the plate, its bars and sticker
   int plate_geom_id = -1;
 };
 

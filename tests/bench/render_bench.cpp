@@ -6,11 +6,11 @@
 #include <benchmark/benchmark.h>
 #include <opencv2/core.hpp>
 
-#include "sim/sensors/camera_model.hpp"
+#include "sim/plant/projectile_field.hpp"
 #include "sim/render/chase_view.hpp"
 #include "sim/render/egl_context.hpp"
 #include "sim/render/offscreen_renderer.hpp"
-#include "sim/plant/projectile_field.hpp"
+#include "sim/sensors/camera_model.hpp"
 #include "sim/world/world.hpp"
 
 namespace {
@@ -30,7 +30,8 @@ const sim::EglContext& context() {
 
 // Render + readback + flip to BGR, one physics step between frames.
 void BM_RenderReadback(benchmark::State& state) {
-  const sim::Scenario s = sceneAt(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const sim::Scenario s =
+      sceneAt(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   sim::World world(s);
   sim::OffscreenRenderer renderer(world, context());
   cv::Mat frame;
@@ -41,12 +42,17 @@ void BM_RenderReadback(benchmark::State& state) {
   }
   state.SetLabel(context().glRenderer());
 }
-BENCHMARK(BM_RenderReadback)->Args({640, 512})->Args({1280, 1024})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderReadback)
+    ->Args({640, 512})
+    ->Args({1280, 1024})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The video's chase camera at the camera's size: free camera framing both robots, plus the
 // tracer geoms of a few projectiles in flight (relaunched as they land), render + readback.
 void BM_ChaseView(benchmark::State& state) {
-  const sim::Scenario s = sceneAt(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const sim::Scenario s =
+      sceneAt(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   sim::World world(s);
   sim::OffscreenRenderer renderer(world, context());
   const sim::ChaseView chase(world, sim::ChaseView::fitting({renderer.width(), renderer.height()}));
@@ -65,7 +71,11 @@ void BM_ChaseView(benchmark::State& state) {
   }
   state.SetLabel(context().glRenderer());
 }
-BENCHMARK(BM_ChaseView)->Args({640, 512})->Args({1280, 1024})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ChaseView)
+    ->Args({640, 512})
+    ->Args({1280, 1024})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The camera model alone on a rendered frame: exposure/gain, read noise, and optionally
 // lens distortion (arg 2) and motion-blur sub-frames (arg 3).
@@ -76,7 +86,8 @@ void BM_CameraModel(benchmark::State& state) {
   sim::World world(s);
   sim::OffscreenRenderer renderer(world, context());
   const sim::CameraModel camera(s.camera);
-  const std::vector<cv::Mat> subframes(static_cast<size_t>(s.camera.blur_subframes), renderer.render(world));
+  const std::vector<cv::Mat> subframes(static_cast<size_t>(s.camera.blur_subframes),
+                                       renderer.render(world));
   std::mt19937_64 rng(1);
   for (auto _ : state) {
     cv::Mat out = camera.expose(subframes, rng);

@@ -8,7 +8,7 @@
 
 namespace {
 
-constexpr int64_t kImuPeriodNs = 1'000'000;    // 1 kHz
+constexpr int64_t kImuPeriodNs = 1'000'000;     // 1 kHz
 constexpr int64_t kFramePeriodNs = 10'000'000;  // 100 Hz
 
 cv::Mat frameWithArmors(int count) {
@@ -17,7 +17,8 @@ cv::Mat frameWithArmors(int count) {
     synthetic::ArmorSpec a;
     a.color = tracker::Color::Red;
     a.position_c = Eigen::Vector3d(-0.12 + 0.24 * i, 0.05, 4.0 + 0.1 * i);
-    a.R_c_armor = synthetic::armorRotation((i ? -40 : 30) * synthetic::kDegToRad, 15 * synthetic::kDegToRad);
+    a.R_c_armor =
+        synthetic::armorRotation((i ? -40 : 30) * synthetic::kDegToRad, 15 * synthetic::kDegToRad);
     armors.push_back(a);
   }
   return synthetic::renderArmors(synthetic::testCamera(), armors, 0.8, 2.0, 11).bgr;

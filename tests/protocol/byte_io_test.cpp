@@ -22,8 +22,8 @@ TEST(ByteIo, WritesEveryFieldLittleEndian) {
   w.i32(-2);
   w.u64(0x0708090A0B0C0D0Eull);
   w.i64(-1'700'000'000'000'000'000);
-  w.f32(1.0f);      // 0x3F800000
-  w.f64(-2.5);      // 0xC004000000000000
+  w.f32(1.0f);  // 0x3F800000
+  w.f64(-2.5);  // 0xC004000000000000
   w.zeros(2);
   const uint8_t tail[] = {0xEE, 0xFF};
   w.bytes(tail, sizeof tail);

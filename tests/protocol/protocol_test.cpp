@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "tracker/protocol/clock_sync.hpp"
 #include "tracker/drivers/message_conversions.hpp"
+#include "tracker/protocol/clock_sync.hpp"
 #include "tracker/protocol/crc.hpp"
 #include "tracker/protocol/frame_codec.hpp"
 #include "tracker/protocol/messages.hpp"
@@ -618,8 +618,8 @@ TEST(ProtocolClockSync, KeepsTheHalfNanosecondTheWireRoundsAway) {
     int64_t outbound, inbound;  // mcu_rx - pc_t, mcu_tx - pc_rx
   };
   // 1 us round trip on the PC; the MCU's turnaround is what remains (0 .. 1000 ns).
-  for (const Case c : {Case{3, 0}, Case{-3, -4}, Case{1, -2}, Case{3, 1}, Case{-5, -6}, Case{7, 7},
-                       Case{0, -1}}) {
+  for (const Case c :
+       {Case{3, 0}, Case{-3, -4}, Case{1, -2}, Case{3, 1}, Case{-5, -6}, Case{7, 7}, Case{0, -1}}) {
     SyncReplyMessage reply;
     reply.pc_t_ns = 1'000'000;
     const int64_t pc_rx = reply.pc_t_ns + 1000;

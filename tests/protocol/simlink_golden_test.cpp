@@ -26,7 +26,8 @@ Bytes goldenBlock(const std::string& name) {
   std::string line;
   while (std::getline(in, line) && line != "<!-- golden:" + name + " -->") {
   }
-  EXPECT_TRUE(std::getline(in, line) && line.rfind("```", 0) == 0) << name << ": no code block after the marker";
+  EXPECT_TRUE(std::getline(in, line) && line.rfind("```", 0) == 0)
+      << name << ": no code block after the marker";
   Bytes bytes;
   while (std::getline(in, line) && line.rfind("```", 0) != 0) {
     std::istringstream tokens(line.substr(0, line.find("//")));
@@ -69,7 +70,8 @@ const std::vector<SerialArrival> kArrivals = {{123, 2'600'003'102}, {164, 2'600'
 cv::Mat examplePixels() {
   cv::Mat image(2, 4, CV_8UC3);
   const cv::Vec3b row0[] = {{0, 0, 255}, {0, 255, 0}, {255, 0, 0}, {255, 255, 255}};
-  const cv::Vec3b row1[] = {{0x10, 0x20, 0x30}, {0x40, 0x50, 0x60}, {0x70, 0x80, 0x90}, {0xA0, 0xB0, 0xC0}};
+  const cv::Vec3b row1[] = {
+      {0x10, 0x20, 0x30}, {0x40, 0x50, 0x60}, {0x70, 0x80, 0x90}, {0xA0, 0xB0, 0xC0}};
   for (int x = 0; x < 4; ++x) {
     image.at<cv::Vec3b>(0, x) = row0[x];
     image.at<cv::Vec3b>(1, x) = row1[x];

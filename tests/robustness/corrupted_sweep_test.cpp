@@ -14,8 +14,8 @@
 #include <vector>
 
 #include <gmock/gmock.h>
-#include "../support/run_command.hpp"
 #include <gtest/gtest.h>
+#include "../support/run_command.hpp"
 
 #include "sim/run/runner.hpp"
 #include "sim/sweep/merge.hpp"
@@ -37,7 +37,8 @@ namespace {
 sim::SweepPlan handPlan() {
   sim::SweepPlan plan;
   plan.definition.base = "scenarios/sweeps/tiny.yaml";
-  plan.definition.variants = {{"armor_cv", "inproc", {"tracker.estimator=armor_cv"}}, {"oracle", "oracle", {}}};
+  plan.definition.variants = {{"armor_cv", "inproc", {"tracker.estimator=armor_cv"}},
+                              {"oracle", "oracle", {}}};
   plan.base_seed = 1;
   plan.keys = {"enemy.spin.rate"};
   plan.points = 1;
@@ -48,7 +49,8 @@ sim::SweepPlan handPlan() {
 // What `aimloop run` writes for job 0: 6 shots, 3 of them hits.
 nlohmann::json validResult() {
   nlohmann::json shots = nlohmann::json::array();
-  for (int i = 0; i < 6; ++i) shots.push_back({{"t_exit", 0.1 * i}, {"t_end", 0.1 * i + 0.05}, {"hit", i % 2 == 0}});
+  for (int i = 0; i < 6; ++i)
+    shots.push_back({{"t_exit", 0.1 * i}, {"t_end", 0.1 * i + 0.05}, {"hit", i % 2 == 0}});
   return {{"scenario", "sweep_tiny"},
           {"file", "scenarios/sweeps/tiny.yaml"},
           {"seed", 1234},
@@ -84,8 +86,9 @@ TEST(ResultCheck, AcceptsWhatARunWrites) {
   EXPECT_EQ(problemOf(validResult()), "");
   // Every metric but the counts and sim_seconds may be null (nothing to measure).
   nlohmann::json r = validResult();
-  for (const char* name : {"aim_error_rms_mrad", "aim_error_p95_mrad", "track_pos_rms_mm", "detect_recall",
-                           "detect_precision", "keypoint_rms_px", "pnp_pos_rms_mm", "attitude_rms_deg"})
+  for (const char* name :
+       {"aim_error_rms_mrad", "aim_error_p95_mrad", "track_pos_rms_mm", "detect_recall",
+        "detect_precision", "keypoint_rms_px", "pnp_pos_rms_mm", "attitude_rms_deg"})
     r["metrics"][name] = nullptr;
   EXPECT_EQ(problemOf(r), "");
   // No shots: hit_rate null, an empty list.
@@ -127,18 +130,26 @@ TEST(ResultCheck, RejectsEachCorruptionNamingTheKey) {
   const std::vector<Corruption> cases = {
       {"999 hits of 6 shots", [](nlohmann::json& r) { r["metrics"]["hits"] = 999; },
        "metrics.hits: 999 is more than metrics.shots (6)"},
-      {"7 hits of 6 shots", [](nlohmann::json& r) { r["metrics"]["hits"] = 7; }, "metrics.hits: 7 is more"},
-      {"negative hits", [](nlohmann::json& r) { r["metrics"]["hits"] = -1; }, "metrics.hits: a count cannot be negative"},
-      {"negative frames", [](nlohmann::json& r) { r["metrics"]["frames"] = -50; }, "metrics.frames: a count"},
-      {"fractional shots", [](nlohmann::json& r) { r["metrics"]["shots"] = 6.5; }, "metrics.shots: expected a count"},
-      {"shots as a float", [](nlohmann::json& r) { r["metrics"]["shots"] = 6.0; }, "metrics.shots: expected a count"},
-      {"null hits", [](nlohmann::json& r) { r["metrics"]["hits"] = nullptr; }, "metrics.hits: expected a count"},
+      {"7 hits of 6 shots", [](nlohmann::json& r) { r["metrics"]["hits"] = 7; },
+       "metrics.hits: 7 is more"},
+      {"negative hits", [](nlohmann::json& r) { r["metrics"]["hits"] = -1; },
+       "metrics.hits: a count cannot be negative"},
+      {"negative frames", [](nlohmann::json& r) { r["metrics"]["frames"] = -50; },
+       "metrics.frames: a count"},
+      {"fractional shots", [](nlohmann::json& r) { r["metrics"]["shots"] = 6.5; },
+       "metrics.shots: expected a count"},
+      {"shots as a float", [](nlohmann::json& r) { r["metrics"]["shots"] = 6.0; },
+       "metrics.shots: expected a count"},
+      {"null hits", [](nlohmann::json& r) { r["metrics"]["hits"] = nullptr; },
+       "metrics.hits: expected a count"},
       {"hit rate 166.5", [](nlohmann::json& r) { r["metrics"]["hit_rate"] = 166.5; },
        "metrics.hit_rate: 166.5 is not metrics.hits / metrics.shots (3 / 6 = 0.5)"},
       {"hit rate not hits / shots", [](nlohmann::json& r) { r["metrics"]["hit_rate"] = 0.6; },
        "metrics.hit_rate: 0.6 is not metrics.hits / metrics.shots (3 / 6 = 0.5)"},
-      {"hit rate 2e-9 off", [](nlohmann::json& r) { r["metrics"]["hit_rate"] = 0.5 + 2e-9; }, "metrics.hit_rate"},
-      {"hit rate null with shots", [](nlohmann::json& r) { r["metrics"]["hit_rate"] = nullptr; }, "metrics.hit_rate"},
+      {"hit rate 2e-9 off", [](nlohmann::json& r) { r["metrics"]["hit_rate"] = 0.5 + 2e-9; },
+       "metrics.hit_rate"},
+      {"hit rate null with shots", [](nlohmann::json& r) { r["metrics"]["hit_rate"] = nullptr; },
+       "metrics.hit_rate"},
       {"hit rate with no shots",
        [](nlohmann::json& r) {
          r["metrics"]["shots"] = 0;
@@ -155,35 +166,51 @@ TEST(ResultCheck, RejectsEachCorruptionNamingTheKey) {
        "metrics.aim_error_rms_mrad: expected a number >= 0"},
       {"aim error as text", [](nlohmann::json& r) { r["metrics"]["aim_error_rms_mrad"] = "big"; },
        "metrics.aim_error_rms_mrad: expected a number or null, got \"big\""},
-      {"null sim_seconds", [](nlohmann::json& r) { r["metrics"]["sim_seconds"] = nullptr; }, "metrics.sim_seconds"},
+      {"null sim_seconds", [](nlohmann::json& r) { r["metrics"]["sim_seconds"] = nullptr; },
+       "metrics.sim_seconds"},
       {"shots list one short", [](nlohmann::json& r) { r["shots"].erase(r["shots"].size() - 1); },
        "shots: 5 entries, but metrics.shots is 6"},
-      {"shots list one long", [](nlohmann::json& r) { r["shots"].push_back({{"hit", false}}); },
+      {"shots list one long",
+       [](nlohmann::json& r) {
+         r["shots"].push_back({{"hit", false}});
+       },
        "shots: 7 entries, but metrics.shots is 6"},
-      {"a shot without hit", [](nlohmann::json& r) { r["shots"][2].erase("hit"); }, "shots[2]: expected an object"},
+      {"a shot without hit", [](nlohmann::json& r) { r["shots"][2].erase("hit"); },
+       "shots[2]: expected an object"},
       {"a shot as a number", [](nlohmann::json& r) { r["shots"][4] = 1; }, "shots[4]"},
       {"logged hits disagree", [](nlohmann::json& r) { r["shots"][1]["hit"] = true; },
        "shots: 4 entries are hits, but metrics.hits is 3"},
-      {"other seed", [](nlohmann::json& r) { r["seed"] = 99; }, "seed: 99 is not the seed of job p00000-r0-v0 (1234)"},
-      {"seed as text", [](nlohmann::json& r) { r["seed"] = "1234"; }, "seed: expected an unsigned integer"},
-      {"negative seed", [](nlohmann::json& r) { r["seed"] = -1234; }, "seed: expected an unsigned integer"},
-      {"other link", [](nlohmann::json& r) { r["tracker"] = "oracle"; }, "tracker: \"oracle\" is not the link"},
+      {"other seed", [](nlohmann::json& r) { r["seed"] = 99; },
+       "seed: 99 is not the seed of job p00000-r0-v0 (1234)"},
+      {"seed as text", [](nlohmann::json& r) { r["seed"] = "1234"; },
+       "seed: expected an unsigned integer"},
+      {"negative seed", [](nlohmann::json& r) { r["seed"] = -1234; },
+       "seed: expected an unsigned integer"},
+      {"other link", [](nlohmann::json& r) { r["tracker"] = "oracle"; },
+       "tracker: \"oracle\" is not the link"},
       {"other estimator", [](nlohmann::json& r) { r["estimator"] = "spinning_robot"; },
        "estimator: \"spinning_robot\" is not the job's tracker.estimator (\"armor_cv\")"},
-      {"passed as text", [](nlohmann::json& r) { r["passed"] = "yes"; }, "passed: expected true or false"},
-      {"scenario as a number", [](nlohmann::json& r) { r["scenario"] = 3; }, "scenario: expected a string"},
+      {"passed as text", [](nlohmann::json& r) { r["passed"] = "yes"; },
+       "passed: expected true or false"},
+      {"scenario as a number", [](nlohmann::json& r) { r["scenario"] = 3; },
+       "scenario: expected a string"},
       {"metrics as a list", [](nlohmann::json& r) { r["metrics"] = nlohmann::json::array(); },
        "metrics: expected an object"},
       {"shots as an object", [](nlohmann::json& r) { r["shots"] = nlohmann::json::object(); },
        "shots: expected a list"},
-      {"not an object", [](nlohmann::json& r) { r = nlohmann::json::array({1, 2}); }, "expected a JSON object"},
+      {"not an object",
+       [](nlohmann::json& r) {
+         r = nlohmann::json::array({1, 2});
+       },
+       "expected a JSON object"},
   };
   for (const Corruption& c : cases) {
     nlohmann::json r = validResult();
     c.apply(r);
     EXPECT_THAT(problemOf(r), HasSubstr(c.message)) << c.what;
   }
-  for (const char* key : {"scenario", "seed", "passed", "tracker", "estimator", "metrics", "shots"}) {
+  for (const char* key :
+       {"scenario", "seed", "passed", "tracker", "estimator", "metrics", "shots"}) {
     nlohmann::json r = validResult();
     r.erase(key);
     EXPECT_EQ(problemOf(r), std::string(key) + ": missing");
@@ -197,7 +224,8 @@ TEST(ResultCheck, RejectsEachCorruptionNamingTheKey) {
   nlohmann::json close = validResult();
   close["metrics"]["hit_rate"] = 0.5 + 5e-10;
   EXPECT_EQ(problemOf(close), "");
-  EXPECT_THAT(problemOf(validResult(), 1), HasSubstr("tracker: \"inproc\" is not the link of variant oracle"));
+  EXPECT_THAT(problemOf(validResult(), 1),
+              HasSubstr("tracker: \"inproc\" is not the link of variant oracle"));
 }
 
 class ResultFileTest : public ::testing::Test {
@@ -210,8 +238,12 @@ class ResultFileTest : public ::testing::Test {
     fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add);
     fs::remove_all(dir_);
   }
-  void write(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-  sim::ResultFileCheck check(const fs::path& path) { return sim::checkResultFile(path.string(), plan_, plan_.jobs[0]); }
+  void write(const fs::path& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+  }
+  sim::ResultFileCheck check(const fs::path& path) {
+    return sim::checkResultFile(path.string(), plan_, plan_.jobs[0]);
+  }
 
   fs::path dir_;
   sim::SweepPlan plan_ = handPlan();
@@ -289,7 +321,8 @@ TEST(CorruptedSweep, ResumeRedoesInvalidResultsAndMergeNamesThem) {
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
   GTEST_SKIP() << "closed-loop runs are too slow under sanitizers";
 #endif
-  const fs::path root = fs::temp_directory_path() / ("aimloop_corrupted_sweep_" + std::to_string(::getpid()));
+  const fs::path root =
+      fs::temp_directory_path() / ("aimloop_corrupted_sweep_" + std::to_string(::getpid()));
   fs::remove_all(root);
   const fs::path clean = root / "clean", dir = root / "corrupted";
   const sim::ResultFileCheck::State valid = State::kValid;
@@ -300,7 +333,8 @@ TEST(CorruptedSweep, ResumeRedoesInvalidResultsAndMergeNamesThem) {
   const nlohmann::json clean_json = nlohmann::json::parse(clean_summary);
   ASSERT_EQ(clean_json.at("runs_done"), 2);
   expectRatesInUnitInterval(clean_json);
-  ASSERT_GT(clean_json.at("by_variant").at(0).at("shots").get<double>(), 0.0) << "the oracle did not shoot";
+  ASSERT_GT(clean_json.at("by_variant").at(0).at("shots").get<double>(), 0.0)
+      << "the oracle did not shoot";
 
   // One result edited to 999 hits of 6 shots, another replaced by a folder.
   fs::copy(clean, dir, fs::copy_options::recursive);
@@ -315,8 +349,8 @@ TEST(CorruptedSweep, ResumeRedoesInvalidResultsAndMergeNamesThem) {
   fs::create_directories(folder / "inside");
 
   // Merge refuses such a folder, naming the file and the problem.
-  const test_support::Outcome merged =
-      test_support::runCommand(kAimloop + " merge " + dir.string() + " --out " + (root / "merged").string());
+  const test_support::Outcome merged = test_support::runCommand(
+      kAimloop + " merge " + dir.string() + " --out " + (root / "merged").string());
   EXPECT_EQ(merged.status, 2) << merged.output;
   EXPECT_THAT(merged.output, HasSubstr(edited.string()));
   EXPECT_THAT(merged.output, HasSubstr("metrics.hits"));
@@ -327,22 +361,29 @@ TEST(CorruptedSweep, ResumeRedoesInvalidResultsAndMergeNamesThem) {
   fs::copy(clean, only_folder, fs::copy_options::recursive);
   fs::remove(only_folder / "points" / "p00001-r0-v0" / "result.json");
   fs::create_directory(only_folder / "points" / "p00001-r0-v0" / "result.json");
-  const test_support::Outcome merged_folder = test_support::runCommand(kAimloop + " merge " + only_folder.string());
+  const test_support::Outcome merged_folder =
+      test_support::runCommand(kAimloop + " merge " + only_folder.string());
   EXPECT_EQ(merged_folder.status, 2) << merged_folder.output;
   EXPECT_THAT(merged_folder.output,
-              HasSubstr((only_folder / "points" / "p00001-r0-v0" / "result.json").string() + ": is a directory"));
+              HasSubstr((only_folder / "points" / "p00001-r0-v0" / "result.json").string() +
+                        ": is a directory"));
   fs::copy(clean, not_json, fs::copy_options::recursive);
-  std::ofstream(not_json / "points" / "p00000-r0-v0" / "result.json", std::ios::binary) << "{\"seed\": ";
-  const test_support::Outcome merged_text = test_support::runCommand(kAimloop + " merge " + not_json.string());
+  std::ofstream(not_json / "points" / "p00000-r0-v0" / "result.json", std::ios::binary)
+      << "{\"seed\": ";
+  const test_support::Outcome merged_text =
+      test_support::runCommand(kAimloop + " merge " + not_json.string());
   EXPECT_EQ(merged_text.status, 2) << merged_text.output;
-  EXPECT_THAT(merged_text.output,
-              HasSubstr((not_json / "points" / "p00000-r0-v0" / "result.json").string() + ": not JSON"));
+  EXPECT_THAT(
+      merged_text.output,
+      HasSubstr((not_json / "points" / "p00000-r0-v0" / "result.json").string() + ": not JSON"));
 
   // Resuming (with progress lines) redoes both, says which and why, and ends like the clean sweep.
   const test_support::Outcome resumed = test_support::runCommand(sweepCommand(dir, ""));
   ASSERT_EQ(resumed.status, 0) << resumed.output;
-  EXPECT_THAT(resumed.output, HasSubstr("redoing p00000-r0-v0: " + edited.string() + ": metrics.hits: 999 is more"));
-  EXPECT_THAT(resumed.output, HasSubstr("redoing p00001-r0-v0: " + folder.string() + ": is a directory"));
+  EXPECT_THAT(resumed.output, HasSubstr("redoing p00000-r0-v0: " + edited.string() +
+                                        ": metrics.hits: 999 is more"));
+  EXPECT_THAT(resumed.output,
+              HasSubstr("redoing p00001-r0-v0: " + folder.string() + ": is a directory"));
   const std::regex percent(R"(([0-9.]+)%)"), runs(R"((\d+)/(\d+) runs done)");
   int progress_lines = 0;
   std::istringstream lines(resumed.output);
@@ -353,7 +394,8 @@ TEST(CorruptedSweep, ResumeRedoesInvalidResultsAndMergeNamesThem) {
       EXPECT_LE(std::stoi(m[1]), std::stoi(m[2])) << line;
       EXPECT_EQ(m[2], "2") << line;
     }
-    for (auto it = std::sregex_iterator(line.begin(), line.end(), percent); it != std::sregex_iterator(); ++it)
+    for (auto it = std::sregex_iterator(line.begin(), line.end(), percent);
+         it != std::sregex_iterator(); ++it)
       EXPECT_LE(std::stod((*it)[1]), 100.0) << line;
   }
   EXPECT_EQ(progress_lines, 3) << resumed.output;  // the start (0/2: nothing trusted) and one a run
@@ -366,10 +408,12 @@ TEST(CorruptedSweep, ResumeRedoesInvalidResultsAndMergeNamesThem) {
   EXPECT_FALSE(fs::exists(folder / "inside")) << "the redone run's folder was not cleared";
   const sim::SweepPlan plan = sim::readSweepPlan({dir.string()});
   for (const sim::SweepJob& job : plan.jobs) {
-    const sim::ResultFileCheck check = sim::checkResultFile(sim::jobResultPath(dir.string(), job), plan, job);
+    const sim::ResultFileCheck check =
+        sim::checkResultFile(sim::jobResultPath(dir.string(), job), plan, job);
     EXPECT_EQ(check.state, valid) << job.id << ": " << check.problem;
   }
-  const test_support::Outcome merged_again = test_support::runCommand(kAimloop + " merge " + dir.string());
+  const test_support::Outcome merged_again =
+      test_support::runCommand(kAimloop + " merge " + dir.string());
   EXPECT_EQ(merged_again.status, 0) << merged_again.output;
   fs::remove_all(root);
 }

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "../support/run_command.hpp"
 #include <gtest/gtest.h>
+#include "../support/run_command.hpp"
 
 namespace fs = std::filesystem;
 

@@ -159,9 +159,14 @@ class MisbehavingTrackerTest : public ::testing::Test {
     const fs::path script = d / "tracker.sh";
     sim::ChildOptions o;
     // 320 x 256: a frame (240 KiB) still outgrows the socket's buffer (208 KiB by default).
-    o.argv = {"/usr/bin/env", "TMPDIR=" + r.tmpdir.string(), kAimloop, "run", kSmoke, "--quiet",
-              "--tracker", "exe:" + script.string(), "--out", (d / "out").string(),
-              "--set", "duration=1", "--set", "camera.width=320", "--set", "camera.height=256"};
+    o.argv = {"/usr/bin/env", "TMPDIR=" + r.tmpdir.string(),
+              kAimloop,       "run",
+              kSmoke,         "--quiet",
+              "--tracker",    "exe:" + script.string(),
+              "--out",        (d / "out").string(),
+              "--set",        "duration=1",
+              "--set",        "camera.width=320",
+              "--set",        "camera.height=256"};
     o.output_path = (d / "aimloop.log").string();
     using Clock = std::chrono::steady_clock;
     const Clock::time_point t0 = Clock::now();
@@ -209,8 +214,8 @@ class MisbehavingTrackerTest : public ::testing::Test {
 TEST_F(MisbehavingTrackerTest, EachFailsTheRunWithStatus3AndLeavesNoProcessNorSocket) {
   const std::vector<Case> cases = {
       {"never_connects", shellTracker("never_connects", "exec sleep 60")},
-      {"garbage_on_pty", shellTracker("garbage_on_pty",
-                                      "head -c 4096 /dev/urandom > \"$4\"; exec sleep 60")},
+      {"garbage_on_pty",
+       shellTracker("garbage_on_pty", "head -c 4096 /dev/urandom > \"$4\"; exec sleep 60")},
       {"ignores_sigterm", shellTracker("ignores_sigterm", "trap '' TERM; exec sleep 60")},
       {"exits_at_once", shellTracker("exits_at_once", "exit 1")},
       {"connects_never_reads", fakeTracker("connects_never_reads", "noread")},

@@ -6,8 +6,8 @@
 #include <thread>
 #include <vector>
 
-#include "../support/run_command.hpp"
 #include <gtest/gtest.h>
+#include "../support/run_command.hpp"
 
 namespace {
 
@@ -15,7 +15,8 @@ using test_support::Outcome;
 using test_support::runCommand;
 
 const std::string kBin = AIMLOOP_BIN_DIR;
-const std::string kScenario = std::string(AIMLOOP_SOURCE_DIR) + "/scenarios/regression/chassis_spin.yaml";
+const std::string kScenario =
+    std::string(AIMLOOP_SOURCE_DIR) + "/scenarios/regression/chassis_spin.yaml";
 // Never created: every command below must stop at its options.
 const std::string kNoOut = "/nonexistent/aimloop_numeric_options_out";
 
@@ -54,8 +55,9 @@ std::vector<NumericOption> options() {
 // every process start costs about 0.3 s of CPU (OpenCV, MuJoCo). checked_number_test tries
 // all of them on the parser itself.
 std::vector<std::vector<std::string>> badValues(const std::vector<NumericOption>& all) {
-  const std::vector<std::string> malformed = {"5abc", "-inf", "NaN", "1e400", "-1e400", "'1 2'", "' 5'",
-                                              "'5 '", "0x10", "++5", "abc",   "''",     "1e",    "+-5"};
+  const std::vector<std::string> malformed = {"5abc",  "-inf", "NaN",  "1e400", "-1e400",
+                                              "'1 2'", "' 5'", "'5 '", "0x10",  "++5",
+                                              "abc",   "''",   "1e",   "+-5"};
   const std::vector<std::string> malformed_int = {"1.5", "1e3", "99999999999999999999"};
   std::vector<std::vector<std::string>> values;
   std::size_t next = 0, next_int = 0;
@@ -93,7 +95,8 @@ TEST(NumericOptions, BadValuesExitWith2NamingTheOptionAndItsRange) {
     for (const std::string& value : values[i]) {
       // "--opt=value" so a value starting with '-' is not read as another option.
       commands.push_back(all[i].command + " " + all[i].name + "=" + value);
-      labels.push_back(all[i].command.substr(kBin.size() + 1, 12) + " " + all[i].name + "=" + value);
+      labels.push_back(all[i].command.substr(kBin.size() + 1, 12) + " " + all[i].name + "=" +
+                       value);
       option_of.push_back(&all[i]);
     }
   }
@@ -121,16 +124,18 @@ TEST(NumericOptions, ValuesInRangePassTheOptionCheck) {
   for (std::size_t k = 0; k < args.size(); ++k) {
     EXPECT_EQ(outcomes[k].status, 2) << args[k] << "\n" << outcomes[k].output;
     EXPECT_NE(outcomes[k].output.find("nonexistent_video99"), std::string::npos)
-        << args[k] << "\n" << outcomes[k].output;
-    EXPECT_EQ(outcomes[k].output.find(": expected"), std::string::npos)
-        << args[k] << "\n" << outcomes[k].output;
+        << args[k] << "\n"
+        << outcomes[k].output;
+    EXPECT_EQ(outcomes[k].output.find(": expected"), std::string::npos) << args[k] << "\n"
+                                                                        << outcomes[k].output;
   }
 }
 
 TEST(NumericOptions, SweepShardRejectsNonIntegers) {
   const std::string sweep = kBin + "/aimloop sweep " + kScenario + " --quiet --out " + kNoOut;
-  const std::vector<std::string> shards = {"nan/2", "0/inf", "0/2abc", "1e400/2", "0x1/2",
-                                           "1.0/2", "-1/2",  "2/2",    "0/99999999999999999999"};
+  const std::vector<std::string> shards = {"nan/2",   "0/inf", "0/2abc",
+                                           "1e400/2", "0x1/2", "1.0/2",
+                                           "-1/2",    "2/2",   "0/99999999999999999999"};
   std::vector<std::string> commands;
   for (const std::string& shard : shards) commands.push_back(sweep + " --shard=" + shard);
   const std::vector<Outcome> outcomes = runAll(commands);
@@ -138,7 +143,8 @@ TEST(NumericOptions, SweepShardRejectsNonIntegers) {
     EXPECT_EQ(outcomes[k].status, 2) << shards[k] << "\n" << outcomes[k].output;
     EXPECT_NE(outcomes[k].output.find("--shard: expected K/N with integers 0 <= K < N"),
               std::string::npos)
-        << shards[k] << "\n" << outcomes[k].output;
+        << shards[k] << "\n"
+        << outcomes[k].output;
   }
 }
 

@@ -9,9 +9,9 @@
 #include <fstream>
 #include <string>
 
-#include "../support/run_command.hpp"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include "../support/run_command.hpp"
 
 namespace fs = std::filesystem;
 
@@ -36,8 +36,8 @@ class DeterminismTest : public ::testing::Test {
   // Runs the scenario into dir_/name and returns result.json's `metrics`.
   nlohmann::json metrics(const std::string& name, const std::string& extra_args = "") {
     const fs::path out = dir_ / name;
-    const Outcome o = runCommand(std::string(AIMLOOP_BIN_DIR) + "/aimloop run " + scenario_ + " --quiet --out " +
-                                 out.string() + " " + extra_args);
+    const Outcome o = runCommand(std::string(AIMLOOP_BIN_DIR) + "/aimloop run " + scenario_ +
+                                 " --quiet --out " + out.string() + " " + extra_args);
     EXPECT_EQ(o.status, 0) << o.output;
     std::ifstream in(out / "result.json");
     if (!in) {

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <string>
 
-#include "../support/run_command.hpp"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include "../support/run_command.hpp"
 
 namespace fs = std::filesystem;
 
@@ -21,10 +21,10 @@ using test_support::runCommand;
 const std::string kBin = AIMLOOP_BIN_DIR;
 const std::string kScenarios = std::string(AIMLOOP_SOURCE_DIR) + "/scenarios/";
 
-nlohmann::json runScenario(const std::string& scenario, const std::string& tracker, const fs::path& out,
-                           const std::string& extra = "") {
-  const Outcome o = runCommand(kBin + "/aimloop run " + scenario + " --quiet --tracker " + tracker + " --out " +
-                               out.string() + " " + extra);
+nlohmann::json runScenario(const std::string& scenario, const std::string& tracker,
+                           const fs::path& out, const std::string& extra = "") {
+  const Outcome o = runCommand(kBin + "/aimloop run " + scenario + " --quiet --tracker " + tracker +
+                               " --out " + out.string() + " " + extra);
   EXPECT_LE(o.status, 1) << o.output;
   std::ifstream in(out / "result.json");
   return nlohmann::json::parse(in, nullptr, false);
@@ -36,7 +36,8 @@ void expectSameLoop(const nlohmann::json& inproc, const nlohmann::json& exe) {
   EXPECT_EQ(inproc["metrics"], exe["metrics"]);
   EXPECT_EQ(inproc["shots"], exe["shots"]);
   EXPECT_GT(inproc["metrics"]["shots"].get<int>(), 0);
-  for (const char* key : {"detect_recall", "keypoint_rms_px", "pnp_pos_rms_mm", "clock_map_error_max_us"})
+  for (const char* key :
+       {"detect_recall", "keypoint_rms_px", "pnp_pos_rms_mm", "clock_map_error_max_us"})
     EXPECT_TRUE(exe["metrics"][key].is_number()) << key;
 }
 
@@ -61,7 +62,8 @@ TEST_F(ExeParityTest, ArmorCvOnATranslatingTargetPlaysOutIdentically) {
   const std::string scenario = kScenarios + "regression/translate_cv.yaml";
   const std::string exe = "exe:" + kBin + "/armor_tracker";
   const std::string set = "--set duration=1.5 --set tracker.estimator=armor_cv";
-  expectSameLoop(runScenario(scenario, "inproc", dir_ / "inproc", set), runScenario(scenario, exe, dir_ / "exe", set));
+  expectSameLoop(runScenario(scenario, "inproc", dir_ / "inproc", set),
+                 runScenario(scenario, exe, dir_ / "exe", set));
 }
 
 // A host clock 123 s ahead and 150 ppm slow, over a jittery link: both find the same
@@ -76,14 +78,16 @@ TEST_F(ExeParityTest, ClockDriftScenarioPlaysOutIdentically) {
 }
 
 TEST_F(ExeParityTest, ATrackerThatDiesFailsTheRunWithItsExitStatus) {
-  const Outcome o = runCommand(kBin + "/aimloop run " + kScenarios + "smoke.yaml --quiet --tracker exe:/bin/false --out " +
-                               (dir_ / "dead").string());
+  const Outcome o =
+      runCommand(kBin + "/aimloop run " + kScenarios +
+                 "smoke.yaml --quiet --tracker exe:/bin/false --out " + (dir_ / "dead").string());
   EXPECT_EQ(o.status, 3) << o.output;
   EXPECT_NE(o.output.find("exited with status 1"), std::string::npos) << o.output;
 }
 
 TEST_F(ExeParityTest, AMissingTrackerBinaryIsBadInput) {
-  const Outcome o = runCommand(kBin + "/aimloop run " + kScenarios + "smoke.yaml --quiet --tracker exe:/nonexistent --out " +
+  const Outcome o = runCommand(kBin + "/aimloop run " + kScenarios +
+                               "smoke.yaml --quiet --tracker exe:/nonexistent --out " +
                                (dir_ / "missing").string());
   EXPECT_EQ(o.status, 2) << o.output;
   EXPECT_NE(o.output.find("not an executable file"), std::string::npos) << o.output;

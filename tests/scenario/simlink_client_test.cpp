@@ -7,9 +7,9 @@
 #include <fstream>
 #include <string>
 
-#include "../support/run_command.hpp"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include "../support/run_command.hpp"
 
 namespace fs = std::filesystem;
 
@@ -36,8 +36,9 @@ class SimlinkClientTest : public ::testing::Test {
 
   nlohmann::json run(const std::string& name) {
     const fs::path out = dir_ / name;
-    const Outcome o = runCommand(kBin + "/aimloop run " + kSource + "/scenarios/smoke.yaml --quiet --tracker exe:" +
-                                 kSource + "/tools/simlink_client.py --out " + out.string() + " " + kSets);
+    const Outcome o = runCommand(kBin + "/aimloop run " + kSource +
+                                 "/scenarios/smoke.yaml --quiet --tracker exe:" + kSource +
+                                 "/tools/simlink_client.py --out " + out.string() + " " + kSets);
     EXPECT_LE(o.status, 1) << o.output;  // 1: the smoke scenario's own expectations may fail
     std::ifstream log(out / "tracker.log");
     log_ = std::string(std::istreambuf_iterator<char>(log), {});

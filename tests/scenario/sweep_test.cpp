@@ -19,8 +19,8 @@
 #include <thread>
 
 #include <gmock/gmock.h>
-#include "../support/run_command.hpp"
 #include <gtest/gtest.h>
+#include "../support/run_command.hpp"
 
 #include "sim/process/child_process.hpp"
 #include "sim/sweep/spec.hpp"
@@ -35,8 +35,9 @@ namespace {
 const std::string kAimloop = std::string(AIMLOOP_BIN_DIR) + "/aimloop";
 const std::string kTinyBase = std::string(AIMLOOP_SOURCE_DIR) + "/scenarios/sweeps/tiny.yaml";
 // 2 spin rates x 2 distances x 3 variants = 12 runs of 0.5 s.
-const std::string kSweepArgs = " --grid enemy.spin.rate=0,6 --grid 'enemy.position=[2,0],[3,0]'"
-                               " --compare tracker.estimator=armor_cv,spinning_robot --oracle --quiet";
+const std::string kSweepArgs =
+    " --grid enemy.spin.rate=0,6 --grid 'enemy.position=[2,0],[3,0]'"
+    " --compare tracker.estimator=armor_cv,spinning_robot --oracle --quiet";
 constexpr int kRuns = 12;
 
 using test_support::Outcome;
@@ -61,14 +62,18 @@ std::vector<fs::path> finishedResults(const fs::path& dir) {
   return files;
 }
 
-int lineCount(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+int lineCount(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
 
 // ---------------------------------------------------------------------------------------
 // The plan, through the library.
 
 TEST(SweepSpec, RangesIncludeTheEndAndPrintAsWritten) {
-  EXPECT_THAT(sim::parseSweepAxis("enemy.spin.rate=0:12:4", "--grid").values, ElementsAre("0", "4", "8", "12"));
-  EXPECT_THAT(sim::parseSweepAxis("k=0:1:0.25", "--grid").values, ElementsAre("0", "0.25", "0.5", "0.75", "1"));
+  EXPECT_THAT(sim::parseSweepAxis("enemy.spin.rate=0:12:4", "--grid").values,
+              ElementsAre("0", "4", "8", "12"));
+  EXPECT_THAT(sim::parseSweepAxis("k=0:1:0.25", "--grid").values,
+              ElementsAre("0", "0.25", "0.5", "0.75", "1"));
   // 0.1 steps: 0.30000000000000004 must not show up; 11 values with the end included.
   const auto tenths = sim::parseSweepAxis("k=0:1:0.1", "--grid").values;
   ASSERT_EQ(tenths.size(), 11u);
@@ -80,14 +85,15 @@ TEST(SweepSpec, RangesIncludeTheEndAndPrintAsWritten) {
 }
 
 TEST(SweepSpec, ValuesSplitOnlyAtTopLevelCommas) {
-  const sim::SweepAxis axis = sim::parseSweepAxis("enemy.position=[2,0], [5, 0],{a: 1, b: 2},'x,y'", "--grid");
+  const sim::SweepAxis axis =
+      sim::parseSweepAxis("enemy.position=[2,0], [5, 0],{a: 1, b: 2},'x,y'", "--grid");
   EXPECT_EQ(axis.key, "enemy.position");
   EXPECT_THAT(axis.values, ElementsAre("[2,0]", "[5, 0]", "{a: 1, b: 2}", "'x,y'"));
 }
 
 TEST(SweepSpec, BadAxesAreConfigErrors) {
-  for (const char* bad : {"nokey", "k=", "k=1,,2", "k=0:5:0", "k=5:0:1", "seed=1,2", "bad..key=1", "k=[1,2",
-                          "k=1,1", "=1"}) {
+  for (const char* bad : {"nokey", "k=", "k=1,,2", "k=0:5:0", "k=5:0:1", "seed=1,2", "bad..key=1",
+                          "k=[1,2", "k=1,1", "=1"}) {
     EXPECT_THROW(sim::parseSweepAxis(bad, "--grid"), tracker::ConfigError) << bad;
   }
   EXPECT_THROW(sim::parseRandomAxis("k=3:1"), tracker::ConfigError);
@@ -117,7 +123,8 @@ TEST(SweepSpec, VariantsCompareTrackerKeysOnlyWhereATrackerRuns) {
   EXPECT_EQ(variants[2].tracker, "oracle");
   EXPECT_TRUE(variants[2].sets.empty());
   // A scenario key compared applies to the oracle too.
-  const auto fps = sim::makeVariants({"oracle"}, {sim::parseSweepAxis("camera.fps=100,200", "--compare")});
+  const auto fps =
+      sim::makeVariants({"oracle"}, {sim::parseSweepAxis("camera.fps=100,200", "--compare")});
   ASSERT_EQ(fps.size(), 2u);
   EXPECT_EQ(fps[1].name, "oracle/200");
   EXPECT_THROW(sim::makeVariants({"gpu"}, {}), tracker::ConfigError);
@@ -191,8 +198,8 @@ TEST(SweepPlan, RandomSamplesAreSeededAndInRange) {
 }
 
 TEST(SweepPlan, BadValuesFailBeforeAnythingRuns) {
-  for (const char* grid : {"enemy.spin.rate=0,100", "enemy.spinn.rate=1", "tracker.estimator=armor_cv,kalman",
-                           "camera.width=[1,2]"}) {
+  for (const char* grid : {"enemy.spin.rate=0,100", "enemy.spinn.rate=1",
+                           "tracker.estimator=armor_cv,kalman", "camera.width=[1,2]"}) {
     sim::SweepDefinition d = tinyDefinition();
     d.grid = {sim::parseSweepAxis(grid, "--grid")};
     EXPECT_THROW(sim::planSweep(d), tracker::ConfigError) << grid;
@@ -235,11 +242,14 @@ std::string SweepCommandTest::reference_output_;
 TEST_F(SweepCommandTest, ResultsHaveOneRowPerRunWithValuesVariantSeedAndMetrics) {
   ASSERT_EQ(lineCount(reference_csv_), 1 + kRuns);
   const std::string header = reference_csv_.substr(0, reference_csv_.find('\n'));
-  EXPECT_THAT(header, HasSubstr("job,point,repeat,variant,seed,enemy.spin.rate,enemy.position,tracker,estimator,"
-                                "passed,frames"));
+  EXPECT_THAT(
+      header,
+      HasSubstr("job,point,repeat,variant,seed,enemy.spin.rate,enemy.position,tracker,estimator,"
+                "passed,frames"));
   EXPECT_THAT(header, HasSubstr("hit_rate,aim_error_rms_mrad"));
-  EXPECT_THAT(reference_csv_, HasSubstr("\np00000-r0-v2,0,0,oracle," + std::to_string(sim::derivePointSeed(1, 0, 0)) +
-                                        ",0,\"[2,0]\",oracle,"));
+  EXPECT_THAT(reference_csv_,
+              HasSubstr("\np00000-r0-v2,0,0,oracle," +
+                        std::to_string(sim::derivePointSeed(1, 0, 0)) + ",0,\"[2,0]\",oracle,"));
   const std::string summary = readFile(reference_ / "summary.json");
   EXPECT_THAT(summary, HasSubstr("\"runs_done\": 12"));
   EXPECT_THAT(readFile(reference_ / "index.html"), HasSubstr("<table>"));
@@ -265,7 +275,8 @@ TEST_F(SweepCommandTest, ShardsMergedEqualTheWholeSweepByteForByte) {
   EXPECT_EQ(finishedResults(b).size(), kRuns / 2u);
   EXPECT_NE(readFile(a / "results.csv"), reference_csv_);
 
-  const Outcome m = runCommand(kAimloop + " merge " + a.string() + " " + b.string() + " --out " + merged.string());
+  const Outcome m = runCommand(kAimloop + " merge " + a.string() + " " + b.string() + " --out " +
+                               merged.string());
   ASSERT_EQ(m.status, 0) << m.output;
   EXPECT_EQ(readFile(merged / "results.csv"), reference_csv_);
   EXPECT_EQ(readFile(merged / "summary.json"), readFile(reference_ / "summary.json"));
@@ -320,7 +331,8 @@ TEST_F(SweepCommandTest, KilledSweepResumesToTheSameResultsWithoutRecomputing) {
 
 TEST_F(SweepCommandTest, PlotsArePngsShownByIndexHtml) {
   const fs::path out = root_ / "plotted";
-  const Outcome o = runCommand(kAimloop + " merge " + reference_.string() + " --out " + out.string() + " --plot");
+  const Outcome o =
+      runCommand(kAimloop + " merge " + reference_.string() + " --out " + out.string() + " --plot");
   ASSERT_EQ(o.status, 0) << o.output;
   const std::string index = readFile(out / "index.html");
   for (const char* name : {"heatmap_hit_rate__armor_cv.png", "heatmap_hit_rate__oracle.png",
@@ -337,12 +349,13 @@ TEST_F(SweepCommandTest, PlotsArePngsShownByIndexHtml) {
 
 // Needs no reference sweep: its own one-run sweeps stand in for "another sweep".
 TEST(SweepCommand, BadArgumentsExitTwoWithAMessage) {
-  const fs::path root = fs::temp_directory_path() / ("aimloop_sweep_bad_" + std::to_string(::getpid()));
+  const fs::path root =
+      fs::temp_directory_path() / ("aimloop_sweep_bad_" + std::to_string(::getpid()));
   const fs::path out = root / "bad", one = root / "one", two = root / "two";
   const auto oneRunSweep = [](const fs::path& dir, const std::string& rates) {
     // Shard 0 of 100 of a two-point sweep: its first point only.
-    return kAimloop + " sweep " + kTinyBase + " --grid enemy.spin.rate=" + rates + " --quiet --shard 0/100 --out " +
-           dir.string();
+    return kAimloop + " sweep " + kTinyBase + " --grid enemy.spin.rate=" + rates +
+           " --quiet --shard 0/100 --out " + dir.string();
   };
   const Outcome o1 = runCommand(oneRunSweep(one, "0,7"));
   ASSERT_EQ(o1.status, 0) << o1.output;
@@ -369,7 +382,8 @@ TEST(SweepCommand, BadArgumentsExitTwoWithAMessage) {
       {kAimloop + " merge " + out.string() + "/nothing", "no sweep here"},
       // A folder holding another sweep is refused, and left as it was.
       {oneRunSweep(one, "0,8"), "different sweep"},
-      {kAimloop + " merge " + one.string() + " " + two.string() + " --out " + (root / "mixed").string(),
+      {kAimloop + " merge " + one.string() + " " + two.string() + " --out " +
+           (root / "mixed").string(),
        "a different sweep"},
   };
   for (const auto& [command, message] : cases) {

@@ -49,7 +49,8 @@ TEST(CameraModel, RemapSourcesProjectBackOntoTheirPixels) {
     for (int u = 0; u < 1280; u += 91) {
       const cv::Point2d src = cam.undistortedSource({double(u), double(v)});
       // Back through the pinhole to a ray, then forward through K and the distortion.
-      const cv::Point3d ray((src.x - cam.K()(0, 2)) / cam.K()(0, 0), (src.y - cam.K()(1, 2)) / cam.K()(1, 1), 1.0);
+      const cv::Point3d ray((src.x - cam.K()(0, 2)) / cam.K()(0, 0),
+                            (src.y - cam.K()(1, 2)) / cam.K()(1, 1), 1.0);
       const cv::Point2d back = cam.project({ray})[0];
       worst = std::max(worst, cv::norm(back - cv::Point2d(u, v)));
     }
@@ -71,9 +72,11 @@ TEST(CameraModel, DistortionMovesImageContentToTheDistortedProjection) {
   cv::extractChannel(distorted, gray, 0);
   const cv::Moments m = cv::moments(gray, false);
   const cv::Point2d found(m.m10 / m.m00, m.m01 / m.m00);
-  const cv::Point3d ray((ideal_centre.x - 639.5) / cam.K()(0, 0), (ideal_centre.y - 511.5) / cam.K()(1, 1), 1.0);
+  const cv::Point3d ray((ideal_centre.x - 639.5) / cam.K()(0, 0),
+                        (ideal_centre.y - 511.5) / cam.K()(1, 1), 1.0);
   const cv::Point2d expected = cam.project({ray})[0];
-  std::printf("moved %.1f px, centroid error %.3f px\n", cv::norm(expected - ideal_centre), cv::norm(found - expected));
+  std::printf("moved %.1f px, centroid error %.3f px\n", cv::norm(expected - ideal_centre),
+              cv::norm(found - expected));
   EXPECT_GT(cv::norm(expected - ideal_centre), 10.0);  // barrel distortion pulls it inwards
   EXPECT_LT(cv::norm(found - expected), 0.3);
 }
@@ -102,8 +105,10 @@ TEST(CameraModel, SubframesSpanTheExposureAndAverage) {
   EXPECT_NEAR(t[0], 0.9985, 1e-12);
   EXPECT_NEAR(t[3], 1.0015, 1e-12);
   EXPECT_NEAR(t[1] - t[0], 0.001, 1e-12);
-  std::vector<cv::Mat> frames = {cv::Mat(16, 32, CV_8UC3, cv::Scalar::all(0)), cv::Mat(16, 32, CV_8UC3, cv::Scalar::all(100)),
-                                 cv::Mat(16, 32, CV_8UC3, cv::Scalar::all(200)), cv::Mat(16, 32, CV_8UC3, cv::Scalar::all(40))};
+  std::vector<cv::Mat> frames = {cv::Mat(16, 32, CV_8UC3, cv::Scalar::all(0)),
+                                 cv::Mat(16, 32, CV_8UC3, cv::Scalar::all(100)),
+                                 cv::Mat(16, 32, CV_8UC3, cv::Scalar::all(200)),
+                                 cv::Mat(16, 32, CV_8UC3, cv::Scalar::all(40))};
   c.exposure_ms = 2.0;  // unit brightness
   std::mt19937_64 rng(3);
   const cv::Mat out = CameraModel(c).expose(frames, rng);
@@ -117,7 +122,8 @@ TEST(CameraModel, ReadNoiseHasTheConfiguredStdAndFollowsTheSeed) {
   const CameraModel cam(c);
   const cv::Mat grey(256, 256, CV_8UC3, cv::Scalar::all(100));
   std::mt19937_64 a(42), b(42), other(43);
-  const cv::Mat first = cam.expose(grey, a), again = cam.expose(grey, b), different = cam.expose(grey, other);
+  const cv::Mat first = cam.expose(grey, a), again = cam.expose(grey, b),
+                different = cam.expose(grey, other);
   cv::Mat diff;
   first.convertTo(diff, CV_64F);
   diff -= cv::Scalar::all(100);

@@ -10,12 +10,12 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sim/plant/projectile_field.hpp"
 #include "sim/render/chase_view.hpp"
 #include "sim/render/egl_context.hpp"
 #include "sim/render/offscreen_renderer.hpp"
-#include "sim/plant/projectile_field.hpp"
-#include "sim/world/robot_mjcf.hpp"
 #include "sim/render/side_by_side.hpp"
+#include "sim/world/robot_mjcf.hpp"
 #include "sim/world/world.hpp"
 
 namespace sim {
@@ -46,24 +46,30 @@ Eigen::Vector3d geomPosition(const World& world, const char* name) {
 }
 
 bool inside(const cv::Point2d& px, cv::Size size, double margin) {
-  return px.x >= margin && px.y >= margin && px.x <= size.width - margin && px.y <= size.height - margin;
+  return px.x >= margin && px.y >= margin && px.x <= size.width - margin &&
+         px.y <= size.height - margin;
 }
 
 int absDiff(const cv::Vec3b& a, const cv::Vec3b& b) {
   return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
 }
 
-bool isTracer(const cv::Vec3b& bgr) { return bgr[1] >= 200 && bgr[1] - bgr[2] >= 60 && bgr[1] - bgr[0] >= 60; }
+bool isTracer(const cv::Vec3b& bgr) {
+  return bgr[1] >= 200 && bgr[1] - bgr[2] >= 60 && bgr[1] - bgr[0] >= 60;
+}
 bool isFlash(const cv::Vec3b& bgr) { return bgr[2] >= 220 && bgr[1] >= 220 && bgr[0] <= 150; }
 
 // Pixels within `radius` of `px` that satisfy `test`.
-int countNear(const cv::Mat& image, const cv::Point2d& px, int radius, const std::function<bool(const cv::Vec3b&)>& test) {
+int countNear(const cv::Mat& image, const cv::Point2d& px, int radius,
+              const std::function<bool(const cv::Vec3b&)>& test) {
   int n = 0;
   const int u0 = static_cast<int>(std::floor(px.x)), v0 = static_cast<int>(std::floor(px.y));
   for (int dv = -radius; dv <= radius; ++dv)
     for (int du = -radius; du <= radius; ++du) {
       const int u = u0 + du, v = v0 + dv;
-      if (du * du + dv * dv > radius * radius || u < 0 || v < 0 || u >= image.cols || v >= image.rows) continue;
+      if (du * du + dv * dv > radius * radius || u < 0 || v < 0 || u >= image.cols ||
+          v >= image.rows)
+        continue;
       if (test(image.at<cv::Vec3b>(v, u))) ++n;
     }
   return n;
@@ -110,7 +116,8 @@ TEST_F(ChaseViewScene, FramesBothRobotsWhereItsPoseProjectsThem) {
     const char* geom;
     int group;
   };
-  for (const Robot robot : {Robot{"our_chassis", mjcf::kOurRobotGroup}, Robot{"enemy_chassis", mjcf::kEnemyGroup}}) {
+  for (const Robot robot :
+       {Robot{"our_chassis", mjcf::kOurRobotGroup}, Robot{"enemy_chassis", mjcf::kEnemyGroup}}) {
     // The same view with this robot's geoms taken out of the scene: the background.
     cv::Mat background;
     const mjModel* m = world.model();
@@ -137,12 +144,14 @@ TEST_F(ChaseViewScene, FramesBothRobotsWhereItsPoseProjectsThem) {
     cv::Mat changed(kViewSize, CV_8U, cv::Scalar(0));
     for (int y = 0; y < full.rows; ++y)
       for (int x = 0; x < full.cols; ++x)
-        changed.at<uchar>(y, x) = absDiff(full.at<cv::Vec3b>(y, x), background.at<cv::Vec3b>(y, x)) >= 30 ? 255 : 0;
+        changed.at<uchar>(y, x) =
+            absDiff(full.at<cv::Vec3b>(y, x), background.at<cv::Vec3b>(y, x)) >= 30 ? 255 : 0;
     const cv::Moments mo = cv::moments(changed, true);
     ASSERT_GT(mo.m00, 50) << robot.geom;
     const cv::Point2d centroid(mo.m10 / mo.m00, mo.m01 / mo.m00);
-    std::printf("%s: projected (%.1f, %.1f), changed-pixel centroid (%.1f, %.1f), %d px, centre diff %d\n",
-                robot.geom, px.x, px.y, centroid.x, centroid.y, static_cast<int>(mo.m00), diff);
+    std::printf(
+        "%s: projected (%.1f, %.1f), changed-pixel centroid (%.1f, %.1f), %d px, centre diff %d\n",
+        robot.geom, px.x, px.y, centroid.x, centroid.y, static_cast<int>(mo.m00), diff);
     EXPECT_LT(cv::norm(centroid - px), 12.0) << robot.geom;
   }
 }
@@ -193,8 +202,8 @@ TEST_F(ChaseViewScene, AHitFlashesOnThePlateAndIsGoneHalfASecondLater) {
   ASSERT_TRUE(inside(px, kViewSize, 3));
   // Flash colour (R, G >= 220, B <= 150): all pixels within 2 px of the plate's centre.
   const int near_now = countNear(now, px, 2, isFlash);
-  std::printf("flash pixels within 2 px of the plate centre: %d of 13; in the image: %d\n", near_now,
-              countAll(now, isFlash));
+  std::printf("flash pixels within 2 px of the plate centre: %d of 13; in the image: %d\n",
+              near_now, countAll(now, isFlash));
   EXPECT_EQ(near_now, 13);
 
   stepBoth(world, field, 500);  // 0.5 s later
@@ -219,7 +228,8 @@ TEST_F(ChaseViewScene, LeavesTheGimbalCameraRenderUntouched) {
 TEST(ChaseView, RejectsViewsThatDoNotFit) {
   const Scenario s = smallScene();
   World world(s);
-  EXPECT_THROW(ChaseView(world, cv::Size(322, 256)), std::invalid_argument);  // width not a multiple of 4
+  EXPECT_THROW(ChaseView(world, cv::Size(322, 256)),
+               std::invalid_argument);  // width not a multiple of 4
   EXPECT_THROW(ChaseView(world, cv::Size(8, 256)), std::invalid_argument);
   OffscreenRenderer renderer(world, context());
   const ChaseView too_big(world, cv::Size(640, 256));
@@ -230,16 +240,18 @@ TEST(ChaseView, RejectsViewsThatDoNotFit) {
 }
 
 TEST(SideBySide, ComposesBothViewsAtOneEvenSize) {
-  const cv::Mat left(101, 160, CV_8UC3, cv::Scalar(0, 0, 200)), right(50, 80, CV_8UC3, cv::Scalar(200, 0, 0));
+  const cv::Mat left(101, 160, CV_8UC3, cv::Scalar(0, 0, 200)),
+      right(50, 80, CV_8UC3, cv::Scalar(200, 0, 0));
   cv::Mat out;
   composeSideBySide(left, "gimbal camera", right, "chase camera", out);
   // Right scaled to 101 rows: 80 * 101 / 50 = 161.6 -> 162 wide; 160 + 162 = 322; 101 -> 102.
   EXPECT_EQ(out.size(), cv::Size(322, 102));
   EXPECT_EQ(sideBySideSize(left.size(), right.size()), out.size());
-  EXPECT_EQ(out.at<cv::Vec3b>(5, 150), cv::Vec3b(0, 0, 200));   // left, away from the label
-  EXPECT_EQ(out.at<cv::Vec3b>(5, 170), cv::Vec3b(200, 0, 0));   // right
-  EXPECT_EQ(out.at<cv::Vec3b>(101, 100), cv::Vec3b(0, 0, 0));   // padding row
-  EXPECT_THROW(composeSideBySide(left, "a", cv::Mat(10, 10, CV_8UC1), "b", out), std::invalid_argument);
+  EXPECT_EQ(out.at<cv::Vec3b>(5, 150), cv::Vec3b(0, 0, 200));  // left, away from the label
+  EXPECT_EQ(out.at<cv::Vec3b>(5, 170), cv::Vec3b(200, 0, 0));  // right
+  EXPECT_EQ(out.at<cv::Vec3b>(101, 100), cv::Vec3b(0, 0, 0));  // padding row
+  EXPECT_THROW(composeSideBySide(left, "a", cv::Mat(10, 10, CV_8UC1), "b", out),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -23,9 +23,8 @@ TEST(MetricNames, AreTheKeysResultJsonWritesUnderMetrics) {
   const fs::path dir =
       fs::temp_directory_path() / ("aimloop_metric_names_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const sim::Scenario scenario =
-      sim::loadScenario(std::string(AIMLOOP_SOURCE_DIR) + "/scenarios/smoke.yaml",
-                        {"duration=0.5"});
+  const sim::Scenario scenario = sim::loadScenario(
+      std::string(AIMLOOP_SOURCE_DIR) + "/scenarios/smoke.yaml", {"duration=0.5"});
   sim::RunOptions options;
   options.tracker = sim::TrackerKind::InProcess;
   options.tracker_setup = sim::trackerSetupFor(scenario, "");

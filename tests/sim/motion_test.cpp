@@ -70,7 +70,7 @@ TEST(MotionSpin, ReversingIsTriangleWave) {
   EXPECT_NEAR(m.at(0.25).yaw, 0.3 + 1.0, 1e-12);
   EXPECT_NEAR(m.at(0.5).yaw, 0.3 + 2.0, 1e-12);  // peak at the first reversal
   EXPECT_NEAR(m.at(0.75).yaw, 0.3 + 1.0, 1e-12);
-  EXPECT_NEAR(m.at(1.0).yaw, 0.3, 1e-12);        // back after two periods
+  EXPECT_NEAR(m.at(1.0).yaw, 0.3, 1e-12);              // back after two periods
   EXPECT_NEAR(m.at(2.6).yaw, 0.3 + 2.0 - 0.4, 1e-12);  // 0.1 s after the 5th reversal
   EXPECT_DOUBLE_EQ(m.at(0.3).yaw_rate, 4.0);
   EXPECT_DOUBLE_EQ(m.at(0.7).yaw_rate, -4.0);

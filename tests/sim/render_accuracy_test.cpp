@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include "sim/sensors/camera_model.hpp"
 #include "sim/render/egl_context.hpp"
-#include "sim/sensors/ground_truth.hpp"
 #include "sim/render/offscreen_renderer.hpp"
+#include "sim/sensors/camera_model.hpp"
+#include "sim/sensors/ground_truth.hpp"
 #include "sim/world/robot_mjcf.hpp"
 #include "sim/world/world.hpp"
 
@@ -26,9 +26,9 @@ struct PoseCase {
 };
 
 const std::vector<PoseCase> kCases = {
-    {2.0, 0.00, 0.0, -0.10, tracker::Color::Red},  {2.0, 0.22, 0.5, -0.05, tracker::Color::Blue},
-    {2.5, -0.25, -0.6, 0.0, tracker::Color::Red},  {3.5, 0.10, 0.3, -0.02, tracker::Color::Blue},
-    {3.5, -0.18, -0.8, -0.1, tracker::Color::Red}, {5.0, 0.25, -0.4, 0.05, tracker::Color::Red},
+    {2.0, 0.00, 0.0, -0.10, tracker::Color::Red},   {2.0, 0.22, 0.5, -0.05, tracker::Color::Blue},
+    {2.5, -0.25, -0.6, 0.0, tracker::Color::Red},   {3.5, 0.10, 0.3, -0.02, tracker::Color::Blue},
+    {3.5, -0.18, -0.8, -0.1, tracker::Color::Red},  {5.0, 0.25, -0.4, 0.05, tracker::Color::Red},
     {5.0, -0.05, 0.7, -0.05, tracker::Color::Blue}, {7.0, 0.00, 0.0, 0.0, tracker::Color::Red},
     {7.0, -0.28, 0.4, 0.03, tracker::Color::Blue},
 };
@@ -50,13 +50,15 @@ Scenario sceneFor(const PoseCase& c, const std::array<double, 5>& distortion) {
 }
 
 // Intensity-weighted centroid of the bright blob at (or next to) the predicted pixel.
-bool blobCentroid(const cv::Mat& channel, const cv::Point2d& predicted, cv::Point2d* centroid, int* area) {
+bool blobCentroid(const cv::Mat& channel, const cv::Point2d& predicted, cv::Point2d* centroid,
+                  int* area) {
   constexpr int kThreshold = 160;
   cv::Mat mask = channel > kThreshold, labels, stats, centroids;
   cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   int label = 0;
   double best = 1e9;
-  const int u0 = static_cast<int>(std::lround(predicted.x)), v0 = static_cast<int>(std::lround(predicted.y));
+  const int u0 = static_cast<int>(std::lround(predicted.x)),
+            v0 = static_cast<int>(std::lround(predicted.y));
   for (int dv = -3; dv <= 3; ++dv) {
     for (int du = -3; du <= 3; ++du) {
       const int u = u0 + du, v = v0 + dv;
@@ -67,7 +69,8 @@ bool blobCentroid(const cv::Mat& channel, const cv::Point2d& predicted, cv::Poin
   }
   if (label == 0) return false;
   const cv::Rect box(stats.at<int>(label, cv::CC_STAT_LEFT), stats.at<int>(label, cv::CC_STAT_TOP),
-                     stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
+                     stats.at<int>(label, cv::CC_STAT_WIDTH),
+                     stats.at<int>(label, cv::CC_STAT_HEIGHT));
   double sw = 0, su = 0, sv = 0;
   for (int v = box.y; v < box.y + box.height; ++v) {
     for (int u = box.x; u < box.x + box.width; ++u) {
@@ -111,9 +114,10 @@ double worstBarError(const std::array<double, 5>& distortion, const char* label)
       }
       const double error = cv::norm(centroid - predicted);
       worst = std::max(worst, error);
-      std::printf("%s d=%.1f bearing=%+.2f yaw=%+.1f bar %d: area %4d px, error %.3f px (%+.3f, %+.3f)\n", label,
-                  c.distance, c.bearing, c.rel_yaw, bar, area, error, centroid.x - predicted.x,
-                  centroid.y - predicted.y);
+      std::printf(
+          "%s d=%.1f bearing=%+.2f yaw=%+.1f bar %d: area %4d px, error %.3f px (%+.3f, %+.3f)\n",
+          label, c.distance, c.bearing, c.rel_yaw, bar, area, error, centroid.x - predicted.x,
+          centroid.y - predicted.y);
     }
   }
   return worst;

@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
-#include "sim/sensors/camera_model.hpp"
 #include "sim/render/egl_context.hpp"
 #include "sim/render/offscreen_renderer.hpp"
+#include "sim/sensors/camera_model.hpp"
 #include "sim/world/world.hpp"
 
 namespace sim {
@@ -63,7 +63,8 @@ TEST(RenderDeterminism, SameSeedGivesByteIdenticalFrames) {
   for (size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a[i].size(), b[i].size());
     EXPECT_EQ(cv::norm(a[i], b[i], cv::NORM_INF), 0.0) << "frame " << i;
-    EXPECT_GT(cv::norm(a[i], cv::NORM_INF), 200.0) << "frame " << i << " should show the light bars";
+    EXPECT_GT(cv::norm(a[i], cv::NORM_INF), 200.0)
+        << "frame " << i << " should show the light bars";
   }
   // Consecutive frames differ (the enemy moves), so the comparison above is not vacuous.
   EXPECT_GT(cv::norm(a[0], a[3], cv::NORM_L1), 0.0);

@@ -21,7 +21,9 @@ sim::Scenario scenarioWith(double offset_ms, double drift_ppm, double jitter_ms)
   return sc;
 }
 
-std::vector<uint8_t> syncRequest(int64_t pc_t_ns) { return proto::encode(proto::SyncRequestMessage{pc_t_ns}, 0); }
+std::vector<uint8_t> syncRequest(int64_t pc_t_ns) {
+  return proto::encode(proto::SyncRequestMessage{pc_t_ns}, 0);
+}
 
 proto::SyncReplyMessage decodeReply(const std::vector<uint8_t>& bytes) {
   proto::FrameDecoder decoder;
@@ -38,14 +40,16 @@ proto::SyncReplyMessage decodeReply(const std::vector<uint8_t>& bytes) {
 TEST(SimulatedMcu, HostClockRunsOffTheMcuByOffsetAndDrift) {
   const sim::SimulatedMcu mcu(scenarioWith(2500.0, 20.0, 0.0), 1e-3, 1);
   EXPECT_EQ(mcu.hostNs(0), 2'500'000'000);
-  EXPECT_EQ(mcu.hostNs(10'000'000'000), 10'000'000'000 + 200'000 + 2'500'000'000);  // 20 ppm of 10 s
+  EXPECT_EQ(mcu.hostNs(10'000'000'000),
+            10'000'000'000 + 200'000 + 2'500'000'000);  // 20 ppm of 10 s
 }
 
 TEST(SimulatedMcu, AnswersASyncRequestAfterTheSerialLatencies) {
   sim::SimulatedMcu mcu(scenarioWith(-5000.0, 0.0, 0.0), 2e-3, 1);
   const double t = 1.0;
-  EXPECT_TRUE(mcu.receive(syncRequest(mcu.hostNs(1'000'000'000)), t).empty());  // not an aim command
-  EXPECT_TRUE(mcu.takeDue(t + 0.0029).empty());  // 1 ms there + 2 ms back
+  EXPECT_TRUE(
+      mcu.receive(syncRequest(mcu.hostNs(1'000'000'000)), t).empty());  // not an aim command
+  EXPECT_TRUE(mcu.takeDue(t + 0.0029).empty());                         // 1 ms there + 2 ms back
   const std::vector<sim::SerialDelivery> due = mcu.takeDue(t + 0.0031);
   ASSERT_EQ(due.size(), 1u);
   EXPECT_DOUBLE_EQ(due[0].t, 1.003);
@@ -62,7 +66,8 @@ TEST(SimulatedMcu, PassesAimCommandsThroughTheWire) {
   cmd.yaw_target = 0.1;  // not a float32: the wire rounds it
   cmd.fire = true;
   cmd.state = tracker::TrackState::Tracking;
-  const std::vector<tracker::AimCommand> got = mcu.receive(proto::encode(tracker::protocol::toAimCommandMessage(cmd), 5), 0.5);
+  const std::vector<tracker::AimCommand> got =
+      mcu.receive(proto::encode(tracker::protocol::toAimCommandMessage(cmd), 5), 0.5);
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].t_ref_ns, 123);
   EXPECT_EQ(got[0].yaw_target, static_cast<double>(0.1f));
@@ -81,13 +86,14 @@ TEST(SimulatedMcu, TheTrackersClockMapperRecoversOffsetAndDrift) {
       mcu.receive(syncRequest(pc_send), t);
       for (const sim::SerialDelivery& d : mcu.takeDue(t + 0.05)) {
         const proto::SyncReplyMessage r = decodeReply(d.bytes);
-        mapper.addSyncExchange(r.pc_t_ns, r.mcu_rx_t_ns, r.mcu_tx_t_ns, mcu.hostNs(std::llround(d.t * 1e9)));
+        mapper.addSyncExchange(r.pc_t_ns, r.mcu_rx_t_ns, r.mcu_tx_t_ns,
+                               mcu.hostNs(std::llround(d.t * 1e9)));
       }
     }
     const int64_t mcu_now = 10'000'000'000;
     const double error_us = (*mapper.toMcu(mcu.hostNs(mcu_now)) - mcu_now) * 1e-3;
-    std::printf("jitter %.1f ms: mapping error %.3f us, drift %.2f ppm (true %.2f)\n", jitter_ms, error_us,
-                mapper.drift() * 1e6, 150.0 / (1 - 150e-6));
+    std::printf("jitter %.1f ms: mapping error %.3f us, drift %.2f ppm (true %.2f)\n", jitter_ms,
+                error_us, mapper.drift() * 1e6, 150.0 / (1 - 150e-6));
     EXPECT_LT(std::abs(error_us), jitter_ms == 0.0 ? 0.01 : 60.0);
     EXPECT_NEAR(mapper.drift() * 1e6, 150.0 / (1 - 150e-6), jitter_ms == 0.0 ? 0.01 : 15.0);
   }

@@ -34,7 +34,9 @@ std::string errorOf(F&& body) {
 }
 
 TEST(StrictYaml, ReadsTypedValuesAndKeepsDefaultsForAbsentKeys) {
-  auto r = readerOf("rate: 7.5\ncount: 3\non: true\nname: smoke\nkind: random\nxy: [1, -2.5]\nseed: 18446744073709551615\n");
+  auto r = readerOf(
+      "rate: 7.5\ncount: 3\non: true\nname: smoke\nkind: random\nxy: [1, -2.5]\nseed: "
+      "18446744073709551615\n");
   double rate = 0, missing = 42;
   int count = 0;
   bool on = false;
@@ -62,24 +64,29 @@ TEST(StrictYaml, ReadsTypedValuesAndKeepsDefaultsForAbsentKeys) {
 }
 
 TEST(StrictYaml, NumberErrorNamesFileKeyRangeUnitAndValue) {
-  auto r = StrictReader(parseYaml("spin: {rate: fast}", "scenarios/x.yaml"), "scenarios/x.yaml", "enemy");
+  auto r = StrictReader(parseYaml("spin: {rate: fast}", "scenarios/x.yaml"), "scenarios/x.yaml",
+                        "enemy");
   const std::string msg = errorOf([&] {
     r.readSection("spin", [](StrictReader& s) {
       double rate;
       s.read("rate", rate, Range::closed(0, 50), "rad/s");
     });
   });
-  EXPECT_EQ(msg, "scenarios/x.yaml: enemy.spin.rate: expected a number in [0, 50] rad/s, got \"fast\"");
+  EXPECT_EQ(msg,
+            "scenarios/x.yaml: enemy.spin.rate: expected a number in [0, 50] rad/s, got \"fast\"");
 }
 
 TEST(StrictYaml, RangeEndsOpenAndClosed) {
   double v;
   EXPECT_THAT(errorOf([&] { readerOf("fps: 0").read("fps", v, Range::openMin(0, 1000), "Hz"); }),
               HasSubstr("fps: expected a number in (0, 1000] Hz, got \"0\""));
-  EXPECT_EQ(errorOf([&] { readerOf("fps: 1000").read("fps", v, Range::openMin(0, 1000), "Hz"); }), "");
+  EXPECT_EQ(errorOf([&] { readerOf("fps: 1000").read("fps", v, Range::openMin(0, 1000), "Hz"); }),
+            "");
   EXPECT_THAT(errorOf([&] { readerOf("f: 179").read("f", v, Range::open(1, 179)); }),
               HasSubstr("expected a number in (1, 179), got \"179\""));
-  EXPECT_THAT(errorOf([&] { readerOf("d: -0.5").read("d", v, Range{0, INFINITY, true, false}, "s"); }),
+  EXPECT_THAT(errorOf([&] {
+                readerOf("d: -0.5").read("d", v, Range{0, INFINITY, true, false}, "s");
+              }),
               HasSubstr("expected a number > 0 s, got \"-0.5\""));
   EXPECT_THAT(errorOf([&] { readerOf("d: .inf").read("d", v, Range::anyFinite()); }),
               HasSubstr("expected a finite number, got \".inf\""));
@@ -133,8 +140,9 @@ TEST(StrictYaml, FixedSizeVectorErrorsNameTheElement) {
               HasSubstr("dist: expected a sequence of 5 elements, got 3"));
   EXPECT_THAT(errorOf([&] { readerOf("dist: 0.1").read("dist", d, Range::closed(-1, 1)); }),
               HasSubstr("dist: expected a sequence of 5 elements, got \"0.1\""));
-  EXPECT_THAT(errorOf([&] { readerOf("dist: [0, 0, x, 0, 0]").read("dist", d, Range::closed(-1, 1)); }),
-              HasSubstr("dist[2]: expected a number in [-1, 1], got \"x\""));
+  EXPECT_THAT(
+      errorOf([&] { readerOf("dist: [0, 0, x, 0, 0]").read("dist", d, Range::closed(-1, 1)); }),
+      HasSubstr("dist[2]: expected a number in [-1, 1], got \"x\""));
 }
 
 TEST(StrictYaml, UnknownKeyListsAllowedKeysAndSuggests) {
@@ -143,8 +151,9 @@ TEST(StrictYaml, UnknownKeyListsAllowedKeysAndSuggests) {
   r.read("rate", rate, Range::anyFinite());
   r.read("kind", spin, Range::anyFinite());
   r.has("spin");
-  EXPECT_EQ(errorOf([&] { r.finish(); }),
-            "s.yaml: enemy: unknown key \"spinn\" (allowed: rate, kind, spin); did you mean \"spin\"?");
+  EXPECT_EQ(
+      errorOf([&] { r.finish(); }),
+      "s.yaml: enemy: unknown key \"spinn\" (allowed: rate, kind, spin); did you mean \"spin\"?");
   auto far = readerOf("zzzzzz: 1");
   far.has("rate");
   EXPECT_EQ(errorOf([&] { far.finish(); }), "x.yaml: unknown key \"zzzzzz\" (allowed: rate)");
@@ -164,7 +173,8 @@ TEST(StrictYaml, NestedSectionRejectsItsOwnUnknownKeys) {
 }
 
 TEST(StrictYaml, DuplicateKeysAreErrors) {
-  EXPECT_THAT(errorOf([] { readerOf("rate: 1\nrate: 2\n"); }), HasSubstr("x.yaml: rate: duplicate key"));
+  EXPECT_THAT(errorOf([] { readerOf("rate: 1\nrate: 2\n"); }),
+              HasSubstr("x.yaml: rate: duplicate key"));
 }
 
 TEST(StrictYaml, SyntaxErrorNamesFileLineAndColumn) {

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "sim/plant/gimbal_script_controller.hpp"
 #include "sim/world/robot_mjcf.hpp"
@@ -57,7 +57,8 @@ TEST(World, EnemyArmorsFollowTheScript) {
                                      truth.position.y() + m.radius * std::sin(heading), m.height);
       worst_position = std::max(worst_position, (p.center - expected).norm());
       const double normal_heading = std::atan2(p.normal.y(), p.normal.x());
-      worst_heading = std::max(worst_heading, std::abs(tracker::wrapToPi(normal_heading - heading)));
+      worst_heading =
+          std::max(worst_heading, std::abs(tracker::wrapToPi(normal_heading - heading)));
       // +15 deg: the normal tilts up (top of the plate leans back towards the centre).
       EXPECT_NEAR(std::asin(p.normal.z()), 15.0 * M_PI / 180.0, 1e-9);
     }
@@ -86,7 +87,8 @@ TEST(World, OutpostPlatesPitchDownAndBalanceHasTwo) {
   s.enemy.type = RobotType::Outpost;
   World outpost(s);
   ASSERT_EQ(outpost.armorPlates().size(), 3u);
-  for (const ArmorPlateState& p : outpost.armorPlates()) EXPECT_NEAR(std::asin(p.normal.z()), -15.0 * M_PI / 180.0, 1e-9);
+  for (const ArmorPlateState& p : outpost.armorPlates())
+    EXPECT_NEAR(std::asin(p.normal.z()), -15.0 * M_PI / 180.0, 1e-9);
   s.enemy.type = RobotType::Balance;
   World balance(s);
   EXPECT_EQ(balance.armorPlates().size(), 2u);
@@ -105,8 +107,8 @@ TEST(World, ChassisFollowsItsScriptWithConsistentAcceleration) {
   const int accel_adr = w.model()->sensor_adr[accel];
   double worst_position = 0.0, worst_accel = 0.0;
   for (int i = 0; i < 1500; ++i) {
-    const GimbalTorques tau =
-        hold.torque(w.time(), w.gimbalYaw(), w.gimbalYawRate(), w.gimbalPitch(), w.gimbalPitchRate());
+    const GimbalTorques tau = hold.torque(w.time(), w.gimbalYaw(), w.gimbalYawRate(),
+                                          w.gimbalPitch(), w.gimbalPitchRate());
     w.setGimbalTorque(tau.yaw, tau.pitch);
     w.step();
     const PlanarState truth = w.chassisState();
@@ -117,11 +119,13 @@ TEST(World, ChassisFollowsItsScriptWithConsistentAcceleration) {
       // must match the script's acceleration (central difference of the script velocity).
       const double h = 1e-4;
       const double a_y = (w.chassisMotion().at(w.time() + h).velocity.y() -
-                          w.chassisMotion().at(w.time() - h).velocity.y()) / (2 * h);
+                          w.chassisMotion().at(w.time() - h).velocity.y()) /
+                         (2 * h);
       worst_accel = std::max(worst_accel, std::abs(w.data()->sensordata[accel_adr + 1] - a_y));
     }
   }
-  std::printf("chassis position error %.3g m, IMU accel error %.4f m/s^2\n", worst_position, worst_accel);
+  std::printf("chassis position error %.3g m, IMU accel error %.4f m/s^2\n", worst_position,
+              worst_accel);
   EXPECT_LT(worst_position, 1e-9) << "chassis position vs script (m)";
   // Peak acceleration is 0.4 (2 pi)^2 = 15.8 m/s^2; one-step lag is 2 pi / 1000 of it.
   EXPECT_LT(worst_accel, 0.12) << "IMU specific force y vs script acceleration (m/s^2)";
@@ -153,8 +157,8 @@ TEST(World, PitchJointLimitsHold) {
     lowest = std::min(lowest, w.gimbalPitch());
   }
   const double resting_low = w.gimbalPitch();
-  std::printf("pitch peak %.4f rest %.5f (max %.2f); peak %.4f rest %.5f (min %.2f)\n", highest, resting_high,
-              s.gimbal.pitch_max, lowest, resting_low, s.gimbal.pitch_min);
+  std::printf("pitch peak %.4f rest %.5f (max %.2f); peak %.4f rest %.5f (min %.2f)\n", highest,
+              resting_high, s.gimbal.pitch_max, lowest, resting_low, s.gimbal.pitch_min);
   EXPECT_NEAR(resting_high, s.gimbal.pitch_max, 0.002) << "pitch resting on the upper stop (rad)";
   EXPECT_NEAR(resting_low, s.gimbal.pitch_min, 0.002) << "pitch resting on the lower stop (rad)";
   EXPECT_LE(highest, s.gimbal.pitch_max + 0.02) << "peak overshoot past the upper stop";
@@ -170,8 +174,8 @@ TEST(World, SweepControllerTracksTheYawSweep) {
   const GimbalScriptController sweep(s.gimbal);
   double worst_yaw = 0.0, worst_pitch = 0.0;
   for (int i = 0; i < 3000; ++i) {
-    const GimbalTorques tau =
-        sweep.torque(w.time(), w.gimbalYaw(), w.gimbalYawRate(), w.gimbalPitch(), w.gimbalPitchRate());
+    const GimbalTorques tau = sweep.torque(w.time(), w.gimbalYaw(), w.gimbalYawRate(),
+                                           w.gimbalPitch(), w.gimbalPitchRate());
     w.setGimbalTorque(tau.yaw, tau.pitch);
     w.step();
     if (w.time() > 1.0) {
@@ -220,7 +224,8 @@ TEST(World, BadSpecsAreClearErrors) {
     World w(s);
     FAIL() << "expected an exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("gimbal.pitch 1 lies outside"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("gimbal.pitch 1 lies outside"), std::string::npos)
+        << e.what();
   }
   Scenario n;
   n.enemy.number = 12;

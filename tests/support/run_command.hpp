@@ -14,8 +14,8 @@
 namespace test_support {
 
 struct Outcome {
-  int status = -1;      // exit status, -1 when it did not exit normally
-  std::string output;   // stdout and stderr together
+  int status = -1;     // exit status, -1 when it did not exit normally
+  std::string output;  // stdout and stderr together
 };
 
 inline Outcome runCommand(const std::string& command) {

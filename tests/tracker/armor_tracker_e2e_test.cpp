@@ -24,9 +24,9 @@
 #include <thread>
 
 #include "synthetic_armor.hpp"
+#include "tracker/protocol/messages.hpp"
 #include "tracker/simlink/diagnostics_wire.hpp"
 #include "tracker/simlink/sim_frame_stream.hpp"
-#include "tracker/protocol/messages.hpp"
 
 extern char** environ;
 
@@ -138,7 +138,8 @@ class FakeSimulator {
   }
 
   // The ack and the diagnostics after it.
-  std::optional<ss::SimFrameAck> receiveAck(int timeout_ms, std::vector<uint8_t>* diagnostics = nullptr) {
+  std::optional<ss::SimFrameAck> receiveAck(int timeout_ms,
+                                            std::vector<uint8_t>* diagnostics = nullptr) {
     uint8_t buf[ss::kAckSize];
     if (!readStream(buf, sizeof(buf), timeout_ms)) return std::nullopt;
     const std::optional<ss::SimFrameAck> ack = ss::decodeAck(buf);
@@ -304,12 +305,14 @@ void runSyntheticArmorScenario(FakeSimulator& sim, const std::vector<std::string
   EXPECT_EQ(aim->state, proto::TrackStateCode::Detecting) << proc.log();
   // The command refers to the capture instant on the MCU clock; the arrival fallback is exact
   // here (the samples took the 1 ms it assumes).
-  EXPECT_NEAR(static_cast<double>(aim->t_ref_ns - (capture_host_ns + kMcuMinusHostNs)), 0.0, 1000.0);
+  EXPECT_NEAR(static_cast<double>(aim->t_ref_ns - (capture_host_ns + kMcuMinusHostNs)), 0.0,
+              1000.0);
   EXPECT_NEAR(aim->pitch_est, 0.0, 0.01);  // the gimbal is level
   EXPECT_NEAR(aim->yaw_est, 0.0, 0.01);    // yaw 0 where the attitude filter started
 
   // The diagnostics say the same: one red armor found and solved at about 3 m.
-  const tracker::FrameDiagnostics diag = tracker::drivers::decodeDiagnostics(diag_bytes.data(), diag_bytes.size());
+  const tracker::FrameDiagnostics diag =
+      tracker::drivers::decodeDiagnostics(diag_bytes.data(), diag_bytes.size());
   EXPECT_EQ(diag.t_capture_ns, aim->t_ref_ns);
   ASSERT_EQ(diag.detections.size(), 1u);
   ASSERT_EQ(diag.targets.size(), 1u);
@@ -347,13 +350,15 @@ TEST(ArmorTrackerBinary, RecordThenReplay) {
 }
 
 // The sync exchange on the simulated clock: the MCU's clock is the host's plus 1000 s, minus
-// the binary's IMU fallback 0.2 ms off (it assumes 0.8 ms of latency where there is 1 ms); once the reply (symmetric 0.3 ms each way) arrives, the
-// binary maps frames with the exchange instead of the IMU arrivals.
+// the binary's IMU fallback 0.2 ms off (it assumes 0.8 ms of latency where there is 1 ms); once the
+// reply (symmetric 0.3 ms each way) arrives, the binary maps frames with the exchange instead of
+// the IMU arrivals.
 TEST(ArmorTrackerBinary, SyncReplyOnTheSimulatedClockSetsTheMapping) {
   FakeSimulator sim;
-  TrackerProcess proc({"--camera", "sim:" + sim.socketPath(), "--serial", sim.ptyName(), "--config",
-                       writeConfig(sim.dir()).string(), "--set", "enemy_color=red", "--imu-latency-ms", "0.8"},
-                      sim.dir() / "log.txt");
+  TrackerProcess proc(
+      {"--camera", "sim:" + sim.socketPath(), "--serial", sim.ptyName(), "--config",
+       writeConfig(sim.dir()).string(), "--set", "enemy_color=red", "--imu-latency-ms", "0.8"},
+      sim.dir() / "log.txt");
   ASSERT_TRUE(proc.started());
   ASSERT_TRUE(sim.accept(5000)) << proc.log();
   const int64_t mcu_start = kHostStartNs + kMcuMinusHostNs;
@@ -370,10 +375,12 @@ TEST(ArmorTrackerBinary, SyncReplyOnTheSimulatedClockSetsTheMapping) {
   auto aim = sim.receiveSerial(&proto::parseAimCommand, 2000);
   ASSERT_TRUE(aim) << proc.log();
   // IMU fallback: it assumed 0.8 ms where the samples took 1 ms, so it is 0.2 ms off.
-  EXPECT_NEAR(static_cast<double>(aim->t_ref_ns - (host_now - 4'000'000 + kMcuMinusHostNs)), -200'000.0, 1000.0);
+  EXPECT_NEAR(static_cast<double>(aim->t_ref_ns - (host_now - 4'000'000 + kMcuMinusHostNs)),
+              -200'000.0, 1000.0);
 
   const int64_t mcu_rx = request->pc_t_ns + kMcuMinusHostNs + 300'000;
-  sim.sendSerial(proto::SyncReplyMessage{request->pc_t_ns, mcu_rx, mcu_rx}, request->pc_t_ns + 600'000);
+  sim.sendSerial(proto::SyncReplyMessage{request->pc_t_ns, mcu_rx, mcu_rx},
+                 request->pc_t_ns + 600'000);
   for (int i = 201; i <= 210; ++i) {  // the attitude must cover the next capture
     const int64_t stamp = mcu_start + int64_t{i} * 1'000'000;
     sim.sendSerial(levelSample(stamp), hostOf(stamp) + kSerialLatencyNs);
@@ -384,7 +391,8 @@ TEST(ArmorTrackerBinary, SyncReplyOnTheSimulatedClockSetsTheMapping) {
   ASSERT_TRUE(ack) << proc.log();
   aim = sim.receiveSerial(&proto::parseAimCommand, 2000);
   ASSERT_TRUE(aim) << proc.log();
-  EXPECT_NEAR(static_cast<double>(aim->t_ref_ns - (host_now - 4'000'000 + kMcuMinusHostNs)), 0.0, 1000.0);
+  EXPECT_NEAR(static_cast<double>(aim->t_ref_ns - (host_now - 4'000'000 + kMcuMinusHostNs)), 0.0,
+              1000.0);
   sim.closeStream();
   EXPECT_EQ(proc.waitExit(5000), 0) << proc.log();
   EXPECT_NE(proc.log().find("clock sync"), std::string::npos) << proc.log();
@@ -450,8 +458,8 @@ TEST(ArmorTrackerBinary, SigtermWhileTheStreamStallsExitsWithinOneSecond) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
     EXPECT_EQ(status, 0) << proc.log();
-    EXPECT_LT(seconds, 1.0) << "sent " << sent_bytes << " of " << image_bytes
-                            << " image bytes, " << missing_serial << " serial bytes missing\n"
+    EXPECT_LT(seconds, 1.0) << "sent " << sent_bytes << " of " << image_bytes << " image bytes, "
+                            << missing_serial << " serial bytes missing\n"
                             << proc.log();
     EXPECT_NE(proc.log().find("stopping on signal"), std::string::npos) << proc.log();
   }

@@ -1,4 +1,5 @@
-// The simulator frame stream's header, arrival and ack codec (tracker/drivers/sim_frame_stream.hpp).
+// The simulator frame stream's header, arrival and ack codec
+// (tracker/drivers/sim_frame_stream.hpp).
 #include <gtest/gtest.h>
 
 #include "tracker/simlink/sim_frame_stream.hpp"
@@ -24,12 +25,12 @@ TEST(SimFrameStream, HeaderBytesAreTheDocumentedLayout) {
   const auto b = encodeHeader(h);
   ASSERT_EQ(b.size(), 48u);
   const uint8_t expected[48] = {
-      'A',  'I',  'M',  'F',  2,    0,    0,    0,      // magic, version, reserved
-      4,    3,    2,    1,    0x00, 0x05, 0,    0,      // seq, width
-      0x00, 0x04, 0,    0,    0xDD, 0xCC, 0xBB, 0xAA,   // height, serial_bytes
-      0xFE, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF,   // stamp_ns
-      8,    7,    6,    5,    4,    3,    2,    1,      // host_now_ns
-      3,    0,    0,    0,    0,    0,    0,    0};     // arrivals, reserved
+      'A',  'I',  'M',  'F',  2,    0,    0,    0,     // magic, version, reserved
+      4,    3,    2,    1,    0x00, 0x05, 0,    0,     // seq, width
+      0x00, 0x04, 0,    0,    0xDD, 0xCC, 0xBB, 0xAA,  // height, serial_bytes
+      0xFE, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF,  // stamp_ns
+      8,    7,    6,    5,    4,    3,    2,    1,     // host_now_ns
+      3,    0,    0,    0,    0,    0,    0,    0};    // arrivals, reserved
   for (size_t i = 0; i < 48; ++i) EXPECT_EQ(b[i], expected[i]) << "byte " << i;
   const auto back = decodeHeader(b.data());
   ASSERT_TRUE(back);
@@ -64,7 +65,8 @@ TEST(SimFrameStream, CorruptHeadersAreRefused) {
 TEST(SimFrameStream, ArrivalRoundTripAndLayout) {
   const auto b = encodeArrival({0x11223344, -1});
   ASSERT_EQ(b.size(), 16u);
-  const uint8_t expected[16] = {0x44, 0x33, 0x22, 0x11, 0, 0, 0, 0, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
+  const uint8_t expected[16] = {0x44, 0x33, 0x22, 0x11, 0,    0,    0,    0,
+                                0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
   for (size_t i = 0; i < 16; ++i) EXPECT_EQ(b[i], expected[i]) << "byte " << i;
   const auto back = decodeArrival(b.data());
   ASSERT_TRUE(back);
@@ -78,7 +80,8 @@ TEST(SimFrameStream, ArrivalRoundTripAndLayout) {
 TEST(SimFrameStream, AckRoundTripAndLayout) {
   const auto b = encodeAck({0xA1B2C3D4, 60, 300});
   ASSERT_EQ(b.size(), 16u);
-  const uint8_t expected[16] = {'A', 'I', 'M', 'K', 0xD4, 0xC3, 0xB2, 0xA1, 60, 0, 0, 0, 0x2C, 0x01, 0, 0};
+  const uint8_t expected[16] = {'A', 'I', 'M', 'K', 0xD4, 0xC3, 0xB2, 0xA1,
+                                60,  0,   0,   0,   0x2C, 0x01, 0,    0};
   for (size_t i = 0; i < 16; ++i) EXPECT_EQ(b[i], expected[i]) << "byte " << i;
   const auto back = decodeAck(b.data());
   ASSERT_TRUE(back);

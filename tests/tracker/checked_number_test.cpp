@@ -24,9 +24,9 @@ TEST(CheckedNumber, AcceptsPlainDecimalsAndReadsTheirValue) {
   const struct {
     const char* text;
     double value;
-  } cases[] = {{"5", 5.0},       {"-2.5", -2.5}, {"+7", 7.0},     {".5", 0.5},
-               {"1e3", 1000.0},  {"1E-3", 1e-3}, {"0", 0.0},      {"010", 10.0},
-               {"1e308", 1e308}, {"-0", 0.0},    {"3.", 3.0},     {"123456.75", 123456.75}};
+  } cases[] = {{"5", 5.0},       {"-2.5", -2.5}, {"+7", 7.0}, {".5", 0.5},
+               {"1e3", 1000.0},  {"1E-3", 1e-3}, {"0", 0.0},  {"010", 10.0},
+               {"1e308", 1e308}, {"-0", 0.0},    {"3.", 3.0}, {"123456.75", 123456.75}};
   for (const auto& c : cases) {
     double v = 0.0;
     EXPECT_EQ(numberProblem(c.text, any, &v), "") << c.text;
@@ -36,9 +36,10 @@ TEST(CheckedNumber, AcceptsPlainDecimalsAndReadsTheirValue) {
 
 TEST(CheckedNumber, RejectsNonFiniteMalformedAndPartialText) {
   const Range any = Range::anyFinite();
-  for (const char* bad : {"nan", "NaN", "-nan", "inf", "-inf", "+inf", "infinity", "1e400", "-1e400",
-                          "", " ", "5abc", "5 ", " 5", "\t5", "5\n", "0x10", "0X1p3", "++5", "+-5",
-                          "+", "-", "1,5", "1e", "e5", "5..0", "abc"}) {
+  for (const char* bad :
+       {"nan", "NaN", "-nan", "inf", "-inf", "+inf", "infinity", "1e400", "-1e400",
+        "",    " ",   "5abc", "5 ",  " 5",   "\t5",  "5\n",      "0x10",  "0X1p3",
+        "++5", "+-5", "+",    "-",   "1,5",  "1e",   "e5",       "5..0",  "abc"}) {
     double v = -12345.0;
     EXPECT_NE(numberProblem(bad, any, &v), "") << "\"" << bad << "\"";
     EXPECT_EQ(v, -12345.0) << "a rejected text leaves the output alone: \"" << bad << "\"";

@@ -15,7 +15,8 @@ namespace {
 
 tracker::ArmorDetection detection(float base, tracker::Color color) {
   tracker::ArmorDetection d;
-  for (int i = 0; i < 4; ++i) d.keypoints[i] = {base + 10.0f * i + 0.125f, base - 3.0f * i + 0.0625f};
+  for (int i = 0; i < 4; ++i)
+    d.keypoints[i] = {base + 10.0f * i + 0.125f, base - 3.0f * i + 0.0625f};
   d.color = color;
   d.type = tracker::ArmorType::Large;
   d.confidence = 0.75f;
@@ -34,7 +35,8 @@ tracker::FrameDiagnostics fullDiagnostics() {
   tracker::SolvedArmor solved;
   solved.detection = diag.detections[0];
   solved.pose.position_c = {0.1 / 3.0, -0.05, 3.0 + 1e-12};
-  solved.pose.R_c_armor = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  solved.pose.R_c_armor =
+      Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   solved.pose.reprojection_error_px = 0.2;
   solved.measurement.t = 12.345678901234;
   solved.measurement.position = {3.0, 0.1, -0.2};
@@ -119,11 +121,11 @@ TEST(DiagnosticsWire, EveryFieldRoundTripsBitForBit) {
   EXPECT_EQ(out.aim->aim_point, in.aim->aim_point);
   EXPECT_EQ(out.aim->armor_id, 2);
   EXPECT_TRUE(out.aim->fire);
-  for (auto field : {&tracker::AimResult::yaw, &tracker::AimResult::pitch, &tracker::AimResult::yaw_rate_ff,
-                     &tracker::AimResult::pitch_rate_ff, &tracker::AimResult::flight_time,
-                     &tracker::AimResult::impact_time, &tracker::AimResult::facing_angle,
-                     &tracker::AimResult::distance, &tracker::AimResult::lateral_error,
-                     &tracker::AimResult::vertical_error})
+  for (auto field : {&tracker::AimResult::yaw, &tracker::AimResult::pitch,
+                     &tracker::AimResult::yaw_rate_ff, &tracker::AimResult::pitch_rate_ff,
+                     &tracker::AimResult::flight_time, &tracker::AimResult::impact_time,
+                     &tracker::AimResult::facing_angle, &tracker::AimResult::distance,
+                     &tracker::AimResult::lateral_error, &tracker::AimResult::vertical_error})
     EXPECT_EQ((*out.aim).*field, (*in.aim).*field);
   EXPECT_EQ(out.timing_ms.total, in.timing_ms.total);
   EXPECT_EQ(encodeDiagnostics(out), bytes);  // and so back to the same bytes
@@ -177,7 +179,8 @@ TEST(DiagnosticsWire, RandomBytesNeverCrash) {
   int refused = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     std::vector<uint8_t> bytes = good;
-    for (int flips = 0; flips < 4; ++flips) bytes[rng() % bytes.size()] = static_cast<uint8_t>(rng());
+    for (int flips = 0; flips < 4; ++flips)
+      bytes[rng() % bytes.size()] = static_cast<uint8_t>(rng());
     bytes.resize(rng() % (bytes.size() + 1));
     try {
       decodeDiagnostics(bytes.data(), bytes.size());

@@ -35,7 +35,8 @@ class SerialLogTest : public ::testing::Test {
   }
   void writeFile(const Bytes& bytes) const {
     std::ofstream out(path_, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
   }
 
   fs::path dir_;
@@ -69,7 +70,8 @@ TEST_F(SerialLogTest, RecordsAreTheDocumentedLayout) {
 }
 
 TEST_F(SerialLogTest, TruncatedRecordsAreRefused) {
-  const Bytes whole = {'A', 'I', 'M', 'S', 'L', 'O', 'G', '1', 1, 0, 0, 0, 0, 0, 0, 0, 2, 0, 0, 0, 9, 9};
+  const Bytes whole = {'A', 'I', 'M', 'S', 'L', 'O', 'G', '1', 1, 0, 0,
+                       0,   0,   0,   0,   0,   2,   0,   0,   0, 9, 9};
   writeFile(Bytes(whole.begin(), whole.end() - 1));  // one payload byte short
   {
     SerialLogReader r(path_);

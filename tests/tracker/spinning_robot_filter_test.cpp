@@ -261,12 +261,10 @@ TEST(SpinningRobotFilter, IsDeterministic) {
   const auto near = [](double actual, double golden) {
     return std::abs(actual - golden) <= 1e-9 * std::abs(golden);
   };
-  EXPECT_TRUE(near(a.center_rms, 0.0073407145718079317))
-      << std::setprecision(17) << a.center_rms;
+  EXPECT_TRUE(near(a.center_rms, 0.0073407145718079317)) << std::setprecision(17) << a.center_rms;
   EXPECT_TRUE(near(a.yaw_rate_rel_rms, 0.0074124845378235604))
       << std::setprecision(17) << a.yaw_rate_rel_rms;
-  EXPECT_TRUE(near(a.armor_rms, 0.0078286650158887142))
-      << std::setprecision(17) << a.armor_rms;
+  EXPECT_TRUE(near(a.armor_rms, 0.0078286650158887142)) << std::setprecision(17) << a.armor_rms;
   EXPECT_EQ(a.resets, 0);
 
   // Another seed gives other noise and other errors: the comparisons above are not vacuous.

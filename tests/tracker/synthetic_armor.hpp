@@ -19,9 +19,9 @@
 #include <random>
 #include <vector>
 
-#include "tracker/perception/pnp_solver.hpp"
 #include "tracker/core/angles.hpp"
 #include "tracker/core/types.hpp"
+#include "tracker/perception/pnp_solver.hpp"
 
 namespace synthetic {
 

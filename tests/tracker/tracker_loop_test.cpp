@@ -120,9 +120,9 @@ TEST(TrackerLoop, SerialBytesBeforeAFrameReachTheProcessorFirst) {
   EXPECT_FALSE(source.done_[0].processed);
   EXPECT_EQ(source.done_[0].bytes_written, 0u);
   ASSERT_TRUE(source.done_[1].processed);
-  EXPECT_NEAR(static_cast<double>(source.done_[1].t_capture_ns -
-                                  (host0 + 90'000'000 + kMcuMinusHostNs)),
-              0.0, 1000.0);
+  EXPECT_NEAR(
+      static_cast<double>(source.done_[1].t_capture_ns - (host0 + 90'000'000 + kMcuMinusHostNs)),
+      0.0, 1000.0);
   // Its answer was written through the source before it heard of the frame.
   ASSERT_EQ(source.frames_.size(), 1u);
   EXPECT_EQ(source.done_[1].frames_written_before, 1u);

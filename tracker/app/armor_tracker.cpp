@@ -11,10 +11,10 @@
 #include <iostream>
 #include <sstream>
 
-#include "tracker/drivers/source_registry.hpp"
 #include "tracker/app/cli_numbers.hpp"
 #include "tracker/app/tracker_loop.hpp"
 #include "tracker/core/strict_yaml.hpp"
+#include "tracker/drivers/source_registry.hpp"
 #include "tracker/pipeline/tracker_config.hpp"
 
 namespace {

@@ -12,10 +12,15 @@ constexpr uint64_t kSummaryEveryFrames = 1000;
 }  // namespace
 
 FrameProcessor::FrameProcessor(const FrameProcessorParams& params, const TrackerConfig& config)
-    : params_(params), tracker_(config), feeder_(tracker_), mapper_(params.clock), link_(feeder_, mapper_) {}
+    : params_(params),
+      tracker_(config),
+      feeder_(tracker_),
+      mapper_(params.clock),
+      link_(feeder_, mapper_) {}
 
 std::vector<uint8_t> FrameProcessor::syncRequestIfDue(int64_t host_now_ns) {
-  if (last_sync_ns_ && host_now_ns - *last_sync_ns_ < std::llround(params_.sync_period_ms * 1e6)) return {};
+  if (last_sync_ns_ && host_now_ns - *last_sync_ns_ < std::llround(params_.sync_period_ms * 1e6))
+    return {};
   last_sync_ns_ = host_now_ns;
   return link_.encodeSyncRequest(host_now_ns);
 }
@@ -25,7 +30,8 @@ FrameAnswer FrameProcessor::process(const CameraFrame& frame, int64_t host_now_n
   ++frames_;
   last_host_now_ns_ = host_now_ns;
   if (!mapper_.valid()) {
-    if (!waiting_logged_) spdlog::warn("frames skipped until the MCU clock is known (no IMU sample or sync reply yet)");
+    if (!waiting_logged_)
+      spdlog::warn("frames skipped until the MCU clock is known (no IMU sample or sync reply yet)");
     waiting_logged_ = true;
     return {};
   }
@@ -55,9 +61,9 @@ void FrameProcessor::checkSize(const CameraFrame& frame) const {
   const CameraCalibration& cam = tracker_.config().camera;
   if (frame.bgr.cols != cam.width || frame.bgr.rows != cam.height || frame.bgr.type() != CV_8UC3)
     throw FrameSizeMismatch("camera frame is " + std::to_string(frame.bgr.cols) + "x" +
-                            std::to_string(frame.bgr.rows) + " but the config's calibration is for " +
-                            std::to_string(cam.width) + "x" + std::to_string(cam.height) +
-                            " (camera.width / camera.height)");
+                            std::to_string(frame.bgr.rows) +
+                            " but the config's calibration is for " + std::to_string(cam.width) +
+                            "x" + std::to_string(cam.height) + " (camera.width / camera.height)");
 }
 
 void FrameProcessor::logFrame(const CameraFrame& frame, const std::optional<AimCommand>& command) {

@@ -11,7 +11,8 @@
 namespace tracker {
 namespace {
 
-std::string composeWhat(const std::string& file, const std::string& path, const std::string& problem) {
+std::string composeWhat(const std::string& file, const std::string& path,
+                        const std::string& problem) {
   std::string what = file.empty() ? std::string("<config>") : file;
   what += ": ";
   if (!path.empty()) what += path + ": ";
@@ -131,7 +132,9 @@ std::string indexKeyPath(const std::string& parent, std::size_t index) {
 StrictValue::StrictValue(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
-void StrictValue::fail(const std::string& problem) const { throw ConfigError(file_, path_, problem); }
+void StrictValue::fail(const std::string& problem) const {
+  throw ConfigError(file_, path_, problem);
+}
 
 void StrictValue::failExpected(const std::string& expected) const {
   fail("expected " + expected + ", got " + describeNode(node_));
@@ -146,7 +149,8 @@ double StrictValue::asDouble(const Range& range, const std::string& unit) const 
   const bool bounded = std::isfinite(range.min) && std::isfinite(range.max);
   const bool unbounded = !std::isfinite(range.min) && !std::isfinite(range.max);
   const std::string expected =
-      (unbounded ? std::string("a finite number") : "a number " + std::string(bounded ? "in " : "") + range.describe()) +
+      (unbounded ? std::string("a finite number")
+                 : "a number " + std::string(bounded ? "in " : "") + range.describe()) +
       (unit.empty() ? "" : " " + unit);
   double v = 0.0;
   if (!parseWhole(scalarOrFail(expected), v) || !range.contains(v)) failExpected(expected);
@@ -203,7 +207,8 @@ std::vector<StrictValue> StrictValue::asSequence(std::size_t min_size, std::size
   return elements;
 }
 
-void StrictValue::asDoubles(double* out, std::size_t n, const Range& range, const std::string& unit) const {
+void StrictValue::asDoubles(double* out, std::size_t n, const Range& range,
+                            const std::string& unit) const {
   const auto elements = asSequence(n, n);
   for (std::size_t i = 0; i < n; ++i) out[i] = elements[i].asDouble(range, unit);
 }
@@ -218,8 +223,9 @@ StrictReader::StrictReader(const YAML::Node& mapping, std::string file, std::str
   }
   if (!map_.IsMap())
     throw ConfigError(file_, path_,
-                      std::string("expected a mapping") + (path_.empty() ? " at the top level" : "") +
-                          ", got " + describeNode(map_));
+                      std::string("expected a mapping") +
+                          (path_.empty() ? " at the top level" : "") + ", got " +
+                          describeNode(map_));
   for (const auto& entry : map_) {
     if (!entry.first.IsScalar())
       throw ConfigError(file_, path_, "keys must be plain names, got " + describeNode(entry.first));
@@ -244,12 +250,14 @@ bool StrictReader::has(const std::string& key) {
 
 std::optional<StrictValue> StrictReader::take(const std::string& key) {
   if (!has(key)) return std::nullopt;
-  if (std::find(consumed_.begin(), consumed_.end(), key) == consumed_.end()) consumed_.push_back(key);
+  if (std::find(consumed_.begin(), consumed_.end(), key) == consumed_.end())
+    consumed_.push_back(key);
   const YAML::Node& constMap = map_;  // const lookup: never inserts
   return StrictValue(constMap[key], file_, keyPath(key));
 }
 
-bool StrictReader::read(const std::string& key, double& out, const Range& range, const std::string& unit) {
+bool StrictReader::read(const std::string& key, double& out, const Range& range,
+                        const std::string& unit) {
   auto v = take(key);
   if (v) out = v->asDouble(range, unit);
   return v.has_value();
@@ -279,7 +287,8 @@ bool StrictReader::read(const std::string& key, std::string& out) {
   return v.has_value();
 }
 
-bool StrictReader::readSection(const std::string& key, const std::function<void(StrictReader&)>& body) {
+bool StrictReader::readSection(const std::string& key,
+                               const std::function<void(StrictReader&)>& body) {
   auto v = take(key);
   StrictReader section(v ? v->node() : YAML::Node(), file_, keyPath(key));
   body(section);
@@ -319,7 +328,8 @@ YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& child) {
   for (const auto& entry : base) {
     const std::string& key = entry.first.Scalar();
     const YAML::Node override_value = child[key];
-    merged[key] = override_value ? mergeYaml(entry.second, override_value) : YAML::Clone(entry.second);
+    merged[key] =
+        override_value ? mergeYaml(entry.second, override_value) : YAML::Clone(entry.second);
   }
   for (const auto& entry : child) {
     const std::string& key = entry.first.Scalar();

@@ -15,8 +15,8 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 namespace tracker {
 
@@ -39,10 +39,10 @@ struct Range {
   bool min_open = false;
   bool max_open = false;
 
-  static Range closed(double lo, double hi) { return {lo, hi, false, false}; }   // [lo, hi]
-  static Range open(double lo, double hi) { return {lo, hi, true, true}; }       // (lo, hi)
-  static Range openMin(double lo, double hi) { return {lo, hi, true, false}; }   // (lo, hi]
-  static Range openMax(double lo, double hi) { return {lo, hi, false, true}; }   // [lo, hi)
+  static Range closed(double lo, double hi) { return {lo, hi, false, false}; }  // [lo, hi]
+  static Range open(double lo, double hi) { return {lo, hi, true, true}; }      // (lo, hi)
+  static Range openMin(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
+  static Range openMax(double lo, double hi) { return {lo, hi, false, true}; }  // [lo, hi)
   static Range anyFinite() { return {}; }
   bool contains(double v) const;
   std::string describe() const;  // "[0, 50]", "(0, 1000]", "finite"
@@ -61,7 +61,8 @@ YAML::Node parseYaml(const std::string& text, const std::string& origin);
 // what `base` has. Returns a new tree; the inputs are not modified.
 YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& child);
 
-// How a node reads in a message: "fast" (quoted scalar text), a mapping, a sequence, nothing (null).
+// How a node reads in a message: "fast" (quoted scalar text), a mapping, a sequence, nothing
+// (null).
 std::string describeNode(const YAML::Node& node);
 
 // Key paths: "enemy" + "spin" -> "enemy.spin"; "" + "seed" -> "seed"; index -> "waypoints[2]".
@@ -79,9 +80,9 @@ class StrictValue {
 
   double asDouble(const Range& range, const std::string& unit = "") const;
   int64_t asInt(int64_t min, int64_t max) const;
-  uint64_t asUnsigned() const;  // any integer in [0, 2^64-1]
-  bool asBool() const;          // true/false only (not yes/no/on/off)
-  std::string asString() const; // any scalar, as written
+  uint64_t asUnsigned() const;   // any integer in [0, 2^64-1]
+  bool asBool() const;           // true/false only (not yes/no/on/off)
+  std::string asString() const;  // any scalar, as written
   std::string asNonEmptyString() const;
   template <class E>
   E asEnum(const EnumNames<E>& names) const;
@@ -89,7 +90,8 @@ class StrictValue {
   std::vector<StrictValue> asSequence(std::size_t min_size = 0,
                                       std::size_t max_size = static_cast<std::size_t>(-1)) const;
   // A sequence of exactly n numbers, each in range: [x, y] and the like.
-  void asDoubles(double* out, std::size_t n, const Range& range, const std::string& unit = "") const;
+  void asDoubles(double* out, std::size_t n, const Range& range,
+                 const std::string& unit = "") const;
   template <int N>
   Eigen::Matrix<double, N, 1> asVector(const Range& range, const std::string& unit = "") const {
     Eigen::Matrix<double, N, 1> v;

@@ -8,10 +8,14 @@ const char* toString(ArmorType t) { return t == ArmorType::Small ? "small" : "la
 
 const char* toString(TrackState s) {
   switch (s) {
-    case TrackState::Lost: return "lost";
-    case TrackState::Detecting: return "detecting";
-    case TrackState::Tracking: return "tracking";
-    case TrackState::TempLost: return "temp_lost";
+    case TrackState::Lost:
+      return "lost";
+    case TrackState::Detecting:
+      return "detecting";
+    case TrackState::Tracking:
+      return "tracking";
+    case TrackState::TempLost:
+      return "temp_lost";
   }
   return "?";
 }

@@ -62,8 +62,8 @@ inline const ArmorGeometry& geometryOf(ArmorType t) {
 // The firmware applies setpoint = own_angle(t_ref) + (target - est).
 struct AimCommand {
   int64_t t_ref_ns = 0;
-  double yaw_target = 0, pitch_target = 0;  // rad, tracker's n-frame
-  double yaw_est = 0, pitch_est = 0;        // rad, tracker's gimbal angles at t_ref
+  double yaw_target = 0, pitch_target = 0;    // rad, tracker's n-frame
+  double yaw_est = 0, pitch_est = 0;          // rad, tracker's gimbal angles at t_ref
   double yaw_rate_ff = 0, pitch_rate_ff = 0;  // rad/s feed-forward
   bool fire = false;
   TrackState state = TrackState::Lost;

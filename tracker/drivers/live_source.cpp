@@ -99,7 +99,8 @@ class CameraPump {
 LiveSource::LiveSource(std::unique_ptr<CameraDriver> camera, const SourceOptions& options)
     : camera_(std::move(camera)) {
   if (!options.serial_path.empty())
-    serial_ = std::make_unique<SerialPort>(options.serial_path, SerialPortOptions{options.baud, 0.5});
+    serial_ =
+        std::make_unique<SerialPort>(options.serial_path, SerialPortOptions{options.baud, 0.5});
 }
 
 LiveSource::~LiveSource() = default;

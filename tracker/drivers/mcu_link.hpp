@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "tracker/drivers/clock_mapper.hpp"
+#include "tracker/pipeline/tracker_feeder.hpp"
 #include "tracker/protocol/frame_codec.hpp"
 #include "tracker/protocol/messages.hpp"
-#include "tracker/pipeline/tracker_feeder.hpp"
 
 namespace tracker::drivers {
 

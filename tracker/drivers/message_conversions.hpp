@@ -3,8 +3,8 @@
 
 #include <cstdint>
 
-#include "tracker/protocol/messages.hpp"
 #include "tracker/core/types.hpp"
+#include "tracker/protocol/messages.hpp"
 
 namespace tracker::protocol {
 

@@ -11,7 +11,8 @@ constexpr int kGrabTimeoutMs = 100;
 ReplaySource::ReplaySource(std::unique_ptr<CameraDriver> camera, const SourceOptions& options)
     : camera_(std::move(camera)), log_path_(options.replay_path), log_(options.replay_path) {
   if (!options.serial_path.empty())
-    serial_ = std::make_unique<SerialPort>(options.serial_path, SerialPortOptions{options.baud, 0.5});
+    serial_ =
+        std::make_unique<SerialPort>(options.serial_path, SerialPortOptions{options.baud, 0.5});
 }
 
 void ReplaySource::open(const std::atomic<bool>&) {

@@ -66,8 +66,8 @@ std::vector<std::string> schemeUsages() {
 std::unique_ptr<EventSource> makeSource(const std::string& uri, const SourceOptions& options) {
   const size_t colon = uri.find(':');
   if (colon == std::string::npos || colon == 0 || colon + 1 == uri.size())
-    throw DriverError("camera URI '" + uri + "': expected SCHEME:TARGET (schemes: " +
-                      knownSchemes() + ")");
+    throw DriverError("camera URI '" + uri +
+                      "': expected SCHEME:TARGET (schemes: " + knownSchemes() + ")");
   const std::string scheme = uri.substr(0, colon), target = uri.substr(colon + 1);
   const std::map<std::string, std::string> known = allSchemes();
   if (!known.count(scheme))

@@ -14,10 +14,10 @@ namespace tracker {
 
 // One armor plate of the target, in the n-frame.
 struct PredictedArmor {
-  int id = 0;                                            // index on the robot (0..N-1)
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();    // plate centre, m
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();    // plate centre, m/s
-  double yaw = 0.0;  // rad: heading of the plate's outward normal, atan2(n_y, n_x)
+  int id = 0;                                          // index on the robot (0..N-1)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // plate centre, m
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // plate centre, m/s
+  double yaw = 0.0;       // rad: heading of the plate's outward normal, atan2(n_y, n_x)
   bool yaw_known = true;  // false when the model cannot tell which way the plate faces
 };
 
@@ -36,7 +36,7 @@ struct ArmorMeasurement {
   double t = 0.0;                                            // s, frame capture time
   Eigen::Vector3d position = Eigen::Vector3d::Zero();        // m, n-frame
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  // m^2, n-frame (eq. 21)
-  double yaw = 0.0;           // rad: outward normal heading from PnP (noisy)
+  double yaw = 0.0;  // rad: outward normal heading from PnP (noisy)
   ArmorType type = ArmorType::Small;
   int number = -1;
 };

@@ -4,8 +4,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "tracker/perception/light_bar.hpp"
 #include "tracker/core/types.hpp"
+#include "tracker/perception/light_bar.hpp"
 
 namespace tracker {
 

@@ -27,7 +27,8 @@ void barrelAngles(const Eigen::Quaterniond& q_nb, double& yaw, double& pitch) {
 }
 
 std::unique_ptr<TargetEstimator> makeEstimator(const TrackerConfig& config) {
-  if (config.estimator == EstimatorKind::ArmorCv) return std::make_unique<ArmorCvFilter>(config.armor_cv);
+  if (config.estimator == EstimatorKind::ArmorCv)
+    return std::make_unique<ArmorCvFilter>(config.armor_cv);
   return std::make_unique<SpinningRobotFilter>(config.spinning_robot);
 }
 
@@ -47,8 +48,8 @@ void Tracker::onImu(const ImuSample& sample) {
   if (attitude_.update(sample)) history_.push(sample.t_ns, attitude_.q_nb());
 }
 
-std::vector<SolvedArmor> Tracker::solveTargets(const std::vector<ArmorDetection>& detections, double t,
-                                               const Eigen::Quaterniond& q_nb) const {
+std::vector<SolvedArmor> Tracker::solveTargets(const std::vector<ArmorDetection>& detections,
+                                               double t, const Eigen::Quaterniond& q_nb) const {
   std::vector<SolvedArmor> out;
   for (const ArmorDetection& d : detections) {
     if (d.color != enemy_color_) continue;
@@ -63,15 +64,16 @@ std::vector<SolvedArmor> Tracker::solveTargets(const std::vector<ArmorDetection>
     m.covariance = measurementCovarianceNav(pose->position_c, extrinsics_.C_cb(), q_nb,
                                             config_.measurement_noise);
     // The armor frame's z points into the plate, so the outward normal is its -z.
-    const Eigen::Vector3d normal_n = q_nb * (extrinsics_.C_cb() * (pose->R_c_armor * -Eigen::Vector3d::UnitZ()));
+    const Eigen::Vector3d normal_n =
+        q_nb * (extrinsics_.C_cb() * (pose->R_c_armor * -Eigen::Vector3d::UnitZ()));
     m.yaw = std::atan2(normal_n.y(), normal_n.x());
     out.push_back(s);
   }
   return out;
 }
 
-AimCommand makeAimCommand(const AimResult* aim, double t, double lead, const Eigen::Quaterniond& q_nb,
-                          TrackState state) {
+AimCommand makeAimCommand(const AimResult* aim, double t, double lead,
+                          const Eigen::Quaterniond& q_nb, TrackState state) {
   AimCommand cmd;
   cmd.t_ref_ns = std::llround(t / kNsToS);
   barrelAngles(q_nb, cmd.yaw_est, cmd.pitch_est);
@@ -135,7 +137,8 @@ std::optional<AimCommand> Tracker::onFrame(const cv::Mat& bgr, int64_t t_capture
   if (estimator_->initialized() && diag.state != TrackState::Lost)
     diag.aim = aim_.compute(*estimator_, t, yaw_est, pitch_est);
   const double lead = config_.aim.processing_latency + config_.aim.command_latency;
-  const AimCommand cmd = makeAimCommand(diag.aim ? &*diag.aim : nullptr, t, lead, *q_nb, diag.state);
+  const AimCommand cmd =
+      makeAimCommand(diag.aim ? &*diag.aim : nullptr, t, lead, *q_nb, diag.state);
   diag.timing_ms.aim = msSince(stage);
   diag.timing_ms.total = msSince(start);
   return cmd;

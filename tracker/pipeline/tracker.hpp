@@ -10,13 +10,13 @@
 #include <opencv2/core.hpp>
 
 #include "tracker/control/aim_controller.hpp"
-#include "tracker/perception/armor_detector.hpp"
+#include "tracker/control/track_state_machine.hpp"
 #include "tracker/estimation/attitude_ekf.hpp"
 #include "tracker/estimation/camera_extrinsics.hpp"
-#include "tracker/perception/pnp_solver.hpp"
 #include "tracker/estimation/pose_history.hpp"
 #include "tracker/estimation/target_model.hpp"
-#include "tracker/control/track_state_machine.hpp"
+#include "tracker/perception/armor_detector.hpp"
+#include "tracker/perception/pnp_solver.hpp"
 #include "tracker/pipeline/tracker_config.hpp"
 
 namespace tracker {
@@ -24,8 +24,8 @@ namespace tracker {
 // An enemy-colored armor of this frame that PnP solved.
 struct SolvedArmor {
   ArmorDetection detection;
-  ArmorPose pose;               // camera frame
-  ArmorMeasurement measurement; // n-frame, what the estimator was given
+  ArmorPose pose;                // camera frame
+  ArmorMeasurement measurement;  // n-frame, what the estimator was given
 };
 
 struct StageTimesMs {
@@ -34,13 +34,13 @@ struct StageTimesMs {
 
 // Everything the tracker saw and decided for one frame (for metrics, logs, video overlays).
 struct FrameDiagnostics {
-  int64_t t_capture_ns = 0;       // as given (camera clock)
-  int64_t t_imu_ns = 0;           // the same instant on the IMU clock
+  int64_t t_capture_ns = 0;  // as given (camera clock)
+  int64_t t_imu_ns = 0;      // the same instant on the IMU clock
   bool attitude_valid = false;
   Eigen::Quaterniond q_nb = Eigen::Quaterniond::Identity();  // at the frame
-  std::vector<ArmorDetection> detections;  // every armor found, both colors
+  std::vector<ArmorDetection> detections;                    // every armor found, both colors
   std::vector<SolvedArmor> targets;
-  std::vector<PredictedArmor> predicted;   // the estimator's armors at the frame time
+  std::vector<PredictedArmor> predicted;  // the estimator's armors at the frame time
   bool estimator_initialized = false;
   bool estimator_reset = false;
   TrackState state = TrackState::Lost;
@@ -89,8 +89,8 @@ void barrelAngles(const Eigen::Quaterniond& q_nb, double& yaw, double& pitch);
 // The command for an aim decision made at t (IMU clock) for the moment t + lead, with the
 // gimbal attitude q_nb at t; without a valid decision it asks the firmware to hold. Fires
 // only while tracking.
-AimCommand makeAimCommand(const AimResult* aim, double t, double lead, const Eigen::Quaterniond& q_nb,
-                          TrackState state);
+AimCommand makeAimCommand(const AimResult* aim, double t, double lead,
+                          const Eigen::Quaterniond& q_nb, TrackState state);
 
 std::unique_ptr<TargetEstimator> makeEstimator(const TrackerConfig& config);
 

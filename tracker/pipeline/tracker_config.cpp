@@ -157,19 +157,24 @@ void readStateMachine(StrictReader& r, TrackStateMachineParams& s) {
 
 }  // namespace
 
-const char* toString(EstimatorKind k) { return k == EstimatorKind::ArmorCv ? "armor_cv" : "spinning_robot"; }
+const char* toString(EstimatorKind k) {
+  return k == EstimatorKind::ArmorCv ? "armor_cv" : "spinning_robot";
+}
 
 void applyTrackerConfig(const YAML::Node& node, const std::string& file, TrackerConfig& c,
                         const std::string& key_prefix) {
   StrictReader r(node, file, key_prefix);
-  r.readEnum("enemy_color", c.enemy_color, EnumNames<Color>{{"red", Color::Red}, {"blue", Color::Blue}});
+  r.readEnum("enemy_color", c.enemy_color,
+             EnumNames<Color>{{"red", Color::Red}, {"blue", Color::Blue}});
   r.readSection("camera", [&](StrictReader& s) { readCamera(s, c.camera); });
   r.readSection("extrinsics", [&](StrictReader& s) { readExtrinsics(s, c.extrinsics); });
   r.readSection("detector", [&](StrictReader& s) { readDetector(s, c.detector); });
   r.readSection("pnp", [&](StrictReader& s) {
     s.readEnum("method", c.pnp_method,
-               EnumNames<PnpMethod>{{"ippe", PnpMethod::Ippe}, {"p3p", PnpMethod::P3p},
-                                    {"ap3p", PnpMethod::Ap3p}, {"iterative", PnpMethod::Iterative}});
+               EnumNames<PnpMethod>{{"ippe", PnpMethod::Ippe},
+                                    {"p3p", PnpMethod::P3p},
+                                    {"ap3p", PnpMethod::Ap3p},
+                                    {"iterative", PnpMethod::Iterative}});
   });
   r.readSection("attitude", [&](StrictReader& s) { readAttitude(s, c.attitude); });
   r.readSection("pose_history", [&](StrictReader& s) { readPoseHistory(s, c.pose_history); });

@@ -9,17 +9,17 @@
 #include <yaml-cpp/yaml.h>
 
 #include "tracker/control/aim_controller.hpp"
-#include "tracker/estimation/armor_cv_filter.hpp"
-#include "tracker/perception/armor_detector.hpp"
-#include "tracker/estimation/attitude_ekf.hpp"
 #include "tracker/control/ballistics.hpp"
-#include "tracker/estimation/camera_extrinsics.hpp"
-#include "tracker/estimation/measurement_noise.hpp"
-#include "tracker/perception/pnp_solver.hpp"
-#include "tracker/estimation/pose_history.hpp"
-#include "tracker/estimation/spinning_robot_filter.hpp"
 #include "tracker/control/track_state_machine.hpp"
 #include "tracker/core/types.hpp"
+#include "tracker/estimation/armor_cv_filter.hpp"
+#include "tracker/estimation/attitude_ekf.hpp"
+#include "tracker/estimation/camera_extrinsics.hpp"
+#include "tracker/estimation/measurement_noise.hpp"
+#include "tracker/estimation/pose_history.hpp"
+#include "tracker/estimation/spinning_robot_filter.hpp"
+#include "tracker/perception/armor_detector.hpp"
+#include "tracker/perception/pnp_solver.hpp"
 
 namespace tracker {
 

@@ -22,7 +22,8 @@ class TrackerFeeder {
   void pushImu(const ImuSample& sample);
   // Hands the tracker every queued sample stamped <= t_delivery_ns (IMU clock), then the
   // frame (stamped t_capture_ns on the camera clock).
-  std::optional<AimCommand> pushFrame(const cv::Mat& bgr, int64_t t_capture_ns, int64_t t_delivery_ns);
+  std::optional<AimCommand> pushFrame(const cv::Mat& bgr, int64_t t_capture_ns,
+                                      int64_t t_delivery_ns);
 
   std::size_t queuedImu() const { return imu_.size(); }
   Tracker& tracker() { return tracker_; }

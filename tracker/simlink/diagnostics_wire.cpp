@@ -37,13 +37,16 @@ class Reader : public protocol::ByteReader {
   E enumeration(uint8_t max_value, const char* what) {
     const size_t at = pos();
     const uint8_t v = u8();
-    if (v > max_value) fail(at, std::string(what) + " code <= " + std::to_string(max_value) + ", got " + std::to_string(v));
+    if (v > max_value)
+      fail(at, std::string(what) + " code <= " + std::to_string(max_value) + ", got " +
+                   std::to_string(v));
     return static_cast<E>(v);
   }
   uint32_t count() {
     const size_t at = pos();
     const uint32_t n = u32();
-    if (n > kMaxItems) fail(at, "an item count <= " + std::to_string(kMaxItems) + ", got " + std::to_string(n));
+    if (n > kMaxItems)
+      fail(at, "an item count <= " + std::to_string(kMaxItems) + ", got " + std::to_string(n));
     return n;
   }
   Eigen::Vector3d vec3() {
@@ -57,10 +60,12 @@ class Reader : public protocol::ByteReader {
     return m;
   }
   void expectEnd() const {
-    if (remaining() != 0) fail(pos(), "the end of the diagnostics, " + std::to_string(remaining()) + " bytes remain");
+    if (remaining() != 0)
+      fail(pos(), "the end of the diagnostics, " + std::to_string(remaining()) + " bytes remain");
   }
   [[noreturn]] static void fail(size_t at, const std::string& expected) {
-    throw DiagnosticsDecodeError("diagnostics byte " + std::to_string(at) + ": expected " + expected);
+    throw DiagnosticsDecodeError("diagnostics byte " + std::to_string(at) + ": expected " +
+                                 expected);
   }
 };
 
@@ -143,15 +148,16 @@ void put(Writer& w, const AimResult& a) {
   w.u8(a.fire ? 1 : 0);
   w.i32(a.armor_id);
   w.vec3(a.aim_point);
-  for (double v : {a.flight_time, a.impact_time, a.facing_angle, a.distance, a.lateral_error, a.vertical_error})
+  for (double v : {a.flight_time, a.impact_time, a.facing_angle, a.distance, a.lateral_error,
+                   a.vertical_error})
     w.f64(v);
 }
 
 AimResult getAim(Reader& r) {
   AimResult a;
   a.valid = r.flag();
-  a.ballistic_status = r.enumeration<BallisticStatus>(static_cast<uint8_t>(BallisticStatus::NotConverged),
-                                                      "ballistic status");
+  a.ballistic_status = r.enumeration<BallisticStatus>(
+      static_cast<uint8_t>(BallisticStatus::NotConverged), "ballistic status");
   for (double* v : {&a.yaw, &a.pitch, &a.yaw_rate_ff, &a.pitch_rate_ff}) *v = r.f64();
   a.fire = r.flag();
   a.armor_id = r.i32();
@@ -179,7 +185,8 @@ FrameDiagnostics decodeFields(const uint8_t* data, size_t size) {
   Reader r(data, size);
   const uint8_t version = r.u8();
   if (version != kDiagnosticsVersion)
-    Reader::fail(0, "diagnostics version " + std::to_string(kDiagnosticsVersion) + ", got " + std::to_string(version));
+    Reader::fail(0, "diagnostics version " + std::to_string(kDiagnosticsVersion) + ", got " +
+                        std::to_string(version));
   FrameDiagnostics diag;
   diag.t_capture_ns = r.i64();
   diag.t_imu_ns = r.i64();

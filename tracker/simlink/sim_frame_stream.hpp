@@ -137,7 +137,8 @@ inline std::optional<SerialArrival> decodeArrival(const uint8_t* in) {
 
 // Everything a frame sends before its pixels: the header (with `arrivals` set from the
 // records) and the arrival records.
-inline std::vector<uint8_t> encodeFramePrefix(SimFrameHeader header, const std::vector<SerialArrival>& arrivals) {
+inline std::vector<uint8_t> encodeFramePrefix(SimFrameHeader header,
+                                              const std::vector<SerialArrival>& arrivals) {
   header.arrivals = static_cast<uint32_t>(arrivals.size());
   const auto head = encodeHeader(header);
   std::vector<uint8_t> out(head.begin(), head.end());

@@ -31,7 +31,8 @@ SimSource::SimSource(std::string socket_path, const SourceOptions& options)
     throw DriverError("camera sim:" + path_ + ": socket path longer than " +
                       std::to_string(sizeof(addr.sun_path) - 1) + " characters");
   if (!options.serial_path.empty())
-    serial_ = std::make_unique<SerialPort>(options.serial_path, SerialPortOptions{options.baud, 0.5});
+    serial_ =
+        std::make_unique<SerialPort>(options.serial_path, SerialPortOptions{options.baud, 0.5});
 }
 
 SimSource::~SimSource() {
@@ -165,8 +166,8 @@ void SimSource::advance() {
 }
 
 bool SimSource::serialComplete() {
-  const auto limit = std::min(serial_deadline_,
-                              std::chrono::steady_clock::now() + std::chrono::milliseconds(kWaitMs));
+  const auto limit = std::min(
+      serial_deadline_, std::chrono::steady_clock::now() + std::chrono::milliseconds(kWaitMs));
   while (serial_bytes_read_ != header_.serial_bytes && serialFd() >= 0) {
     const auto now = std::chrono::steady_clock::now();
     if (now >= limit) return now >= serial_deadline_;
@@ -246,7 +247,8 @@ void SimSource::frameDone(const FrameOutcome& outcome) {
   }
 }
 
-TRACKER_REGISTER_SOURCE(sim, "sim:SOCKET         the simulator's frame stream (Unix socket, lockstep)",
+TRACKER_REGISTER_SOURCE(sim,
+                        "sim:SOCKET         the simulator's frame stream (Unix socket, lockstep)",
                         [](const std::string& target, const SourceOptions& options) {
                           return std::make_unique<SimSource>(target, options);
                         });
