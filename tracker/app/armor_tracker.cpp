@@ -82,9 +82,7 @@ std::string schemesHelp() {
   return out;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int runArmorTracker(int argc, char** argv) {
   CLI::App app{
       "armor_tracker: RoboMaster auto-aim tracker (camera + MCU serial link -> aim commands)"};
   AppOptions options;
@@ -196,4 +194,18 @@ int main(int argc, char** argv) {
     spdlog::error("fatal: {}", e.what());
     return kExitRuntimeError;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Last resort: whatever escapes (e.g. std::bad_alloc while setting up) is a runtime failure.
+  try {
+    return runArmorTracker(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "armor_tracker: fatal: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "armor_tracker: fatal: unknown exception\n");
+  }
+  return kExitRuntimeError;
 }

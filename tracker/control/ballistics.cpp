@@ -175,13 +175,13 @@ bool Ballistics::secantSearch(double range, double height, double pitch_guess,
 
 BallisticStatus Ballistics::bracketSearch(double range, double height, PitchSolution& out) const {
   // Height at the range grows with pitch on the low-arc branch: bracket it between the limits.
-  auto heightError = [&](double pitch, RangeCrossing& c) {
+  auto height_error = [&](double pitch, RangeCrossing& c) {
     c = crossRange(pitch, range);
     return c.reached ? c.height - height : -1e9;  // not reaching the range counts as "too low"
   };
   RangeCrossing c_lo, c_hi;
   double lo = params_.min_pitch, hi = params_.max_pitch;
-  double f_lo = heightError(lo, c_lo), f_hi = heightError(hi, c_hi);
+  double f_lo = height_error(lo, c_lo), f_hi = height_error(hi, c_hi);
   if (!c_hi.reached) return BallisticStatus::OutOfRange;
   if (f_hi < 0.0) return BallisticStatus::TooSteep;  // needs more than max_pitch (or more speed)
   if (c_lo.reached && f_lo > 0.0) return BallisticStatus::TooSteep;  // far below min_pitch
@@ -191,7 +191,7 @@ BallisticStatus Ballistics::bracketSearch(double range, double height, PitchSolu
     double p = lo_usable ? (lo * f_hi - hi * f_lo) / (f_hi - f_lo) : 0.5 * (lo + hi);
     if (!(p > lo && p < hi)) p = 0.5 * (lo + hi);
     RangeCrossing c;
-    const double f = heightError(p, c);
+    const double f = height_error(p, c);
     if (c.reached && std::abs(f) < params_.height_tolerance) {
       out = {p, c.time};
       return BallisticStatus::Ok;

@@ -129,8 +129,8 @@ std::string indexKeyPath(const std::string& parent, std::size_t index) {
 
 // ---- StrictValue ----
 
-StrictValue::StrictValue(YAML::Node node, std::string file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+StrictValue::StrictValue(const YAML::Node& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {}
 
 void StrictValue::fail(const std::string& problem) const {
   throw ConfigError(file_, path_, problem);
@@ -252,8 +252,8 @@ std::optional<StrictValue> StrictReader::take(const std::string& key) {
   if (!has(key)) return std::nullopt;
   if (std::find(consumed_.begin(), consumed_.end(), key) == consumed_.end())
     consumed_.push_back(key);
-  const YAML::Node& constMap = map_;  // const lookup: never inserts
-  return StrictValue(constMap[key], file_, keyPath(key));
+  const YAML::Node& const_map = map_;  // const lookup: never inserts
+  return StrictValue(const_map[key], file_, keyPath(key));
 }
 
 bool StrictReader::read(const std::string& key, double& out, const Range& range,

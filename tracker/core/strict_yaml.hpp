@@ -72,7 +72,7 @@ std::string indexKeyPath(const std::string& parent, std::size_t index);
 // One value at a key path of a file, read as a given type or rejected with a ConfigError.
 class StrictValue {
  public:
-  StrictValue(YAML::Node node, std::string file, std::string path);
+  StrictValue(const YAML::Node& node, std::string file, std::string path);
   const YAML::Node& node() const { return node_; }
   const std::string& file() const { return file_; }
   const std::string& path() const { return path_; }

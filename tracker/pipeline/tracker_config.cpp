@@ -206,7 +206,7 @@ std::string defaultTrackerConfigPath() {
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec && exe.is_absolute()) {
-    const std::string beside = (exe.parent_path() / TRACKER_CONFIG_FROM_BINDIR).lexically_normal();
+    std::string beside = (exe.parent_path() / TRACKER_CONFIG_FROM_BINDIR).lexically_normal();
     if (std::ifstream(beside).good()) return beside;
   }
   if (std::ifstream(TRACKER_DEFAULT_CONFIG).good()) return TRACKER_DEFAULT_CONFIG;

@@ -73,7 +73,6 @@ class SimSource : public EventSource {
   std::vector<uint8_t> unread_;          // read from the port, not yet handed on
   uint32_t serial_bytes_read_ = 0;       // since start, mod 2^32
   uint32_t serial_bytes_delivered_ = 0;  // of those, handed on
-  uint32_t handled_seq_ = 0;             // the frame being handled, for its ack
   std::deque<SourceEvent> pending_;
 };
 
