@@ -9,40 +9,18 @@
 
 #include "sim/process/child_process.hpp"
 #include "sim/run/runner.hpp"
+#include "sim/world/markup_escape.hpp"
 
 namespace fs = std::filesystem;
 
 namespace sim {
 namespace {
 
-std::string escapeHtml(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string cell(const nlohmann::json& value) {
   if (value.is_null()) return "";
-  if (value.is_string()) return escapeHtml(value.get<std::string>());
+  if (value.is_string()) return escapeMarkup(value.get<std::string>());
   if (value.is_number_float()) return fmt::format("{:.4g}", value.get<double>());
-  return escapeHtml(value.dump());
+  return escapeMarkup(value.dump());
 }
 
 std::string percent(const nlohmann::json& rate) {
@@ -63,15 +41,15 @@ std::string variantTable(const nlohmann::json& summary) {
 
 std::string resultsTable(const SweepPlan& plan, const std::vector<SweepRow>& rows) {
   std::string html = "<table>\n<tr><th>job</th><th>variant</th><th>seed</th>";
-  for (const std::string& key : plan.keys) html += "<th>" + escapeHtml(key) + "</th>";
-  for (const std::string& metric : metricNames()) html += "<th>" + escapeHtml(metric) + "</th>";
+  for (const std::string& key : plan.keys) html += "<th>" + escapeMarkup(key) + "</th>";
+  for (const std::string& metric : metricNames()) html += "<th>" + escapeMarkup(metric) + "</th>";
   html += "</tr>\n";
   for (const SweepRow& row : rows) {
     const SweepJob& job = *row.job;
-    html += "<tr><td>" + escapeHtml(job.id) + "</td><td>" +
-            escapeHtml(plan.definition.variants[static_cast<std::size_t>(job.variant)].name) +
+    html += "<tr><td>" + escapeMarkup(job.id) + "</td><td>" +
+            escapeMarkup(plan.definition.variants[static_cast<std::size_t>(job.variant)].name) +
             "</td><td>" + std::to_string(job.seed) + "</td>";
-    for (const std::string& value : job.values) html += "<td>" + escapeHtml(value) + "</td>";
+    for (const std::string& value : job.values) html += "<td>" + escapeMarkup(value) + "</td>";
     const nlohmann::json& metrics = row.result.at("metrics");
     for (const std::string& metric : metricNames())
       html += "<td>" + (metrics.contains(metric) ? cell(metrics[metric]) : std::string()) + "</td>";
@@ -109,14 +87,14 @@ std::vector<std::string> plotFiles(const std::string& dir) {
 std::string sweepIndexHtml(const SweepPlan& plan, const std::vector<SweepRow>& rows,
                            const nlohmann::json& summary, const std::vector<std::string>& plots) {
   std::string html = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>aimloop sweep: " +
-                     escapeHtml(plan.definition.base) +
+                     escapeMarkup(plan.definition.base) +
                      "</"
                      "title>\n<style>body{font-family:sans-serif;margin:2em}table{border-collapse:"
                      "collapse;font-size:small}"
                      "td,th{border:1px solid #ccc;padding:2px "
                      "6px;text-align:right}img{max-width:48%;margin:4px}</style>"
                      "</head><body>\n";
-  html += "<h1>Sweep of " + escapeHtml(plan.definition.base) + "</h1>\n";
+  html += "<h1>Sweep of " + escapeMarkup(plan.definition.base) + "</h1>\n";
   html += fmt::format(
       "<p>{} points × {} repeats × {} variants; {} of {} runs finished. "
       "<a href=\"results.csv\">results.csv</a> · <a href=\"summary.json\">summary.json</a></p>\n",
@@ -126,8 +104,8 @@ std::string sweepIndexHtml(const SweepPlan& plan, const std::vector<SweepRow>& r
   if (!plots.empty()) {
     html += "<h2>Plots</h2>\n<div>\n";
     for (const std::string& p : plots)
-      html += "<a href=\"" + escapeHtml(p) + "\"><img src=\"" + escapeHtml(p) + "\" alt=\"" +
-              escapeHtml(p) + "\"></a>\n";
+      html += "<a href=\"" + escapeMarkup(p) + "\"><img src=\"" + escapeMarkup(p) + "\" alt=\"" +
+              escapeMarkup(p) + "\"></a>\n";
     html += "</div>\n";
   }
   html += "<h2>Runs</h2>\n" + resultsTable(plan, rows) + "</body></html>\n";

@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <Eigen/Geometry>
 
+#include "sim/world/markup_escape.hpp"
+
 namespace sim {
 
 namespace mjcf {
@@ -74,33 +76,11 @@ std::string quat(const Eigen::Quaterniond& q) {
 // Text inside a double-quoted XML attribute. The loader already rejects these characters in
 // names; scenarios built in code get the same safety.
 std::string xmlAttribute(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        // XML 1.0 has no way to write most control characters, escaped or not.
-        if (static_cast<unsigned char>(c) < 0x20)
-          throw std::invalid_argument(
-              "scenario name: control characters cannot appear in the MJCF");
-        out += c;
-    }
-  }
-  return out;
+  // XML 1.0 has no way to write most control characters, escaped or not.
+  for (const char c : text)
+    if (static_cast<unsigned char>(c) < 0x20)
+      throw std::invalid_argument("scenario name: control characters cannot appear in the MJCF");
+  return escapeMarkup(text);
 }
 
 // Visual-only geoms: nothing collides (projectile hits use mj_ray against these geoms).
