@@ -21,10 +21,11 @@ aimloop_add_tests(tracker tracker)
 aimloop_add_tests(protocol tracker)
 if(AIMLOOP_BUILD_SIM)
   aimloop_add_tests(sim aimloop_sim)
-  aimloop_add_tests(robustness aimloop_sim)
-  # Closed-loop runs are too slow under sanitizers; the sanitizer build leaves them out.
+  # Closed-loop runs, and the robustness tests that start the binaries dozens of times with
+  # time limits, are too slow under sanitizers; the sanitizer build leaves them out.
   if(NOT AIMLOOP_SANITIZE)
     aimloop_add_tests(scenario aimloop_sim)
+    aimloop_add_tests(robustness aimloop_sim)
   endif()
 endif()
 

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -121,6 +122,9 @@ class MisbehavingTrackerTest : public ::testing::Test {
     dir_ = tmpl;
     std::ofstream(dir_ / "fake_tracker.py") << kFakeTracker;
     fs::permissions(dir_ / "fake_tracker.py", fs::perms::owner_all);
+    // Files an older aimloop left in /tmp (their pids may come round again) are not ours.
+    for (const fs::directory_entry& e : fs::directory_iterator("/tmp"))
+      stale_in_tmp_.insert(e.path().filename().string());
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -204,11 +208,16 @@ class MisbehavingTrackerTest : public ::testing::Test {
         << "left in TMPDIR: " << fs::directory_iterator(r.tmpdir)->path();
     // Nor anything where the socket used to go.
     const std::string prefix = "aimloop-" + std::to_string(r.aimloop) + "-";
-    for (const fs::directory_entry& e : fs::directory_iterator("/tmp"))
-      EXPECT_NE(e.path().filename().string().rfind(prefix, 0), 0u) << "left behind: " << e.path();
+    for (const fs::directory_entry& e : fs::directory_iterator("/tmp")) {
+      const std::string name = e.path().filename().string();
+      if (stale_in_tmp_.count(name) == 0) {
+        EXPECT_NE(name.rfind(prefix, 0), 0u) << "left behind: " << e.path();
+      }
+    }
   }
 
   fs::path dir_;
+  std::set<std::string> stale_in_tmp_;
 };
 
 TEST_F(MisbehavingTrackerTest, EachFailsTheRunWithStatus3AndLeavesNoProcessNorSocket) {
