@@ -11,6 +11,7 @@ set(_forbidden_perception "estimation|control|pipeline|protocol|drivers|app|siml
 set(_forbidden_estimation "control|pipeline|protocol|drivers|app|simlink")
 set(_forbidden_control "pipeline|protocol|drivers|app|simlink")
 set(_forbidden_pipeline "protocol|drivers|app|simlink")
+set(_forbidden_eval "protocol|drivers|app|simlink")
 set(_forbidden_drivers "app|simlink")
 set(_forbidden_app "simlink")
 set(_forbidden_simlink "app")

@@ -48,14 +48,25 @@ aimloop_tracker_stage(app SOURCES frame_processor.cpp tracker_loop.cpp
 aimloop_tracker_stage(simlink SOURCES sim_source.cpp diagnostics_wire.cpp
   DEPS tracker_drivers)
 
+# Labelled-footage evaluation of the detector (label readers/writer, matching, tracker_eval).
+aimloop_tracker_stage(eval
+  SOURCES plate_labels.cpp class_map.cpp voc_labels.cpp labelled_dataset.cpp plate_matcher.cpp
+          detector_eval.cpp eval_report.cpp
+  DEPS tracker_pipeline)
+
 # Everything the binary links, for tests and the simulator's in-process link.
 add_library(tracker INTERFACE)
-target_link_libraries(tracker INTERFACE tracker_app tracker_simlink)
+target_link_libraries(tracker INTERFACE tracker_app tracker_simlink tracker_eval)
 
 add_executable(armor_tracker app/armor_tracker.cpp)
 # The simulator's event source registers itself by URI scheme: keep its objects in the binary.
 target_link_libraries(armor_tracker PRIVATE tracker_app "$<LINK_LIBRARY:WHOLE_ARCHIVE,tracker_simlink>"
   CLI11::CLI11)
+# Target tracker_eval_bin (the library holds the name tracker_eval), binary bin/tracker_eval.
+add_executable(tracker_eval_bin eval/tracker_eval_main.cpp)
+target_link_libraries(tracker_eval_bin PRIVATE tracker_eval CLI11::CLI11)
+set_target_properties(tracker_eval_bin PROPERTIES OUTPUT_NAME tracker_eval)
+
 # The robot's package (component "tracker"): the binary, its config, the protocol doc.
 install(TARGETS armor_tracker RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tracker)
 install(FILES config/default.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/armor_tracker COMPONENT tracker)
