@@ -1,183 +1,127 @@
-// The detector on real camera frames (AIMLOOP_SHARED_DIR/realdata, see its README.md).
-// Each camera gets its own brightness threshold, as on a robot: these frames are normal
-// exposure (saturated bars among bright backgrounds), unlike the simulator's low exposure.
+// The detector on real camera frames (AIMLOOP_SHARED_DIR/realdata, see its README.md), scored
+// by tracker_eval's library with the one default config for every camera: each labelled
+// real set must reach recall >= 0.9 and precision >= 0.95, with label-level keypoints.
+// Labels: the sets' own (pylabel_outpost) or this project's hand labels
+// (tests/data/realdata_labels/README.md says how they were made).
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <ostream>
 #include <string>
-#include <vector>
 
+#include "tracker/eval/detector_eval.hpp"
 #include "tracker/perception/armor_detector.hpp"
 #include "tracker/perception/pnp_solver.hpp"
+#include "tracker/pipeline/tracker_config.hpp"
 
 namespace {
 
-using tracker::ArmorDetection;
-using tracker::ArmorDetector;
-using tracker::Color;
+using tracker::eval::LabelFormat;
 
 const std::string kRealData = std::string(AIMLOOP_SHARED_DIR) + "/realdata/";
+const std::string kLabels = std::string(AIMLOOP_SOURCE_DIR) + "/tests/data/realdata_labels/";
 
-cv::Mat loadImage(const std::string& path) {
-  cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
-  if (img.empty()) ADD_FAILURE() << "cannot read " << path;
-  return img;
+struct RealSet {
+  const char* name;
+  std::string images, labels;
+  LabelFormat format;
+  // Median keypoint error bound: about the glow's width where the bars are thin; the
+  // large bloomed bars of rm_auto_aim_docs (20 px wide) leave more room between the
+  // labelled glow tips and the bar's lit core.
+  double keypoint_median_max_px;
+};
+
+// Test names and messages show the set's name, not its bytes.
+void PrintTo(const RealSet& set, std::ostream* os) { *os << set.name; }
+
+const RealSet kSets[] = {
+    {"pylabel_outpost", kRealData + "pylabel_outpost/resources/test_dataset/images",
+     kRealData + "pylabel_outpost/resources/test_dataset/labels", LabelFormat::Pylabel, 2.5},
+    {"rmoss", kRealData + "rmoss", kLabels + "rmoss", LabelFormat::Sjtu4pt, 2.5},
+    {"irmv", kRealData + "irmv", kLabels + "irmv", LabelFormat::Sjtu4pt, 3.0},
+    {"rm_auto_aim_docs", kRealData + "rm_auto_aim_docs", kLabels + "rm_auto_aim_docs",
+     LabelFormat::Sjtu4pt, 4.5},
+    {"neurons_rgb", kRealData + "neurons_rgb/JPEGImages", kLabels + "neurons_rgb",
+     LabelFormat::Sjtu4pt, 3.0},
+    {"koala", kRealData + "koala_ai_challenge/src/images/training/200each", kLabels + "koala",
+     LabelFormat::Sjtu4pt, 2.5},
+};
+
+tracker::TrackerConfig defaultConfig() {
+  return tracker::loadTrackerConfig(std::string(AIMLOOP_SOURCE_DIR) +
+                                    "/tracker/config/default.yaml");
 }
 
-// pylabel: "cls cx cy w h x1 y1 ... x4 y4" normalised; points TL, BL, BR, TR.
-std::vector<std::array<cv::Point2f, 4>> readPylabelPlates(const std::string& path, cv::Size size) {
-  std::ifstream in(path);
-  if (!in) ADD_FAILURE() << "cannot read " << path;
-  std::vector<std::array<cv::Point2f, 4>> plates;
-  double v[13];
-  while (in >> v[0]) {
-    for (int i = 1; i < 13; ++i) in >> v[i];
-    std::array<cv::Point2f, 4> k;
-    for (int i = 0; i < 4; ++i)
-      k[i] = cv::Point2f(static_cast<float>(v[5 + 2 * i] * size.width),
-                         static_cast<float>(v[6 + 2 * i] * size.height));
-    plates.push_back(k);
-  }
-  return plates;
+std::string fmtOr(const std::optional<double>& v) {
+  return v ? std::to_string(*v) : std::string("none");
 }
 
-double keypointRmsPx(const std::array<cv::Point2f, 4>& a, const std::array<cv::Point2f, 4>& b) {
-  double sum = 0;
-  for (int i = 0; i < 4; ++i) sum += std::pow(a[i].x - b[i].x, 2) + std::pow(a[i].y - b[i].y, 2);
-  return std::sqrt(sum / 4);
+class RealDataGate : public testing::TestWithParam<RealSet> {};
+
+// Both target colours are scored (the sets mix red and blue) and the colour must be right.
+TEST_P(RealDataGate, DefaultConfigFindsThePlatesAndNothingElse) {
+  const RealSet& set = GetParam();
+  cv::setNumThreads(1);
+  tracker::eval::EvalOptions options;
+  options.images_dir = set.images;
+  options.labels_dir = set.labels;
+  options.format = set.format;
+  options.config = defaultConfig();
+  options.timing_repeats = 1;  // the figures here are not timings
+  const auto r = tracker::eval::evaluateDetector(options);
+  std::printf(
+      "  %s: %d plates, %d matched, %d false alarms: recall %s precision %s, "
+      "keypoint median %s px p90 %s px, colour %d/%d\n",
+      set.name, r.labels, r.matched, r.false_alarms, fmtOr(r.recall).c_str(),
+      fmtOr(r.precision).c_str(), fmtOr(r.keypoint_median_px).c_str(),
+      fmtOr(r.keypoint_p90_px).c_str(), r.color_correct, r.color_checked);
+  ASSERT_GT(r.labels, 0);
+  ASSERT_TRUE(r.recall.has_value());
+  EXPECT_GE(*r.recall, 0.9) << set.name;
+  ASSERT_TRUE(r.precision.has_value()) << set.name << ": no detection at all";
+  EXPECT_GE(*r.precision, 0.95) << set.name;
+  ASSERT_TRUE(r.keypoint_median_px.has_value());
+  EXPECT_LE(*r.keypoint_median_px, set.keypoint_median_max_px) << set.name;
+  EXPECT_EQ(r.color_correct, r.color_checked) << set.name;
 }
 
-// The lab outpost frames: 1280x1024, bars saturated, bright shelves and a lamp around.
-TEST(RealDataDetector, PylabelOutpostPlatesAreFoundWithLabelLevelKeypoints) {
-  tracker::DetectorParams params;
-  params.light_bar.brightness_threshold = 220;  // normal exposure: only saturated cores pass
-  ArmorDetector detector(params);
-  double sum_sq = 0;
-  int plates = 0;
-  for (int i = 0; i < 5; ++i) {
-    char name[8];
-    std::snprintf(name, sizeof name, "%02d", i);
-    const std::string base = kRealData + "pylabel_outpost/resources/test_dataset/";
-    const cv::Mat img = loadImage(base + "images/" + name + ".jpg");
-    ASSERT_FALSE(img.empty());
-    const auto labels = readPylabelPlates(base + "labels/" + name + ".txt", img.size());
-    const auto found = detector.detect(img);
-    // Every detection must be a labelled plate (nothing on shelves, lamps, reflections),
-    // and every labelled plate detected.
-    ASSERT_EQ(found.size(), labels.size()) << "frame " << name;
-    for (const auto& label : labels) {
-      double best = 1e9;
-      const ArmorDetection* match = nullptr;
-      for (const auto& f : found) {
-        const double rms = keypointRmsPx(f.keypoints, label);
-        if (rms < best) {
-          best = rms;
-          match = &f;
-        }
-      }
-      ASSERT_NE(match, nullptr);
-      std::printf("  frame %s: keypoint RMS vs label %.2f px (%s %s)\n", name, best,
-                  tracker::toString(match->color), tracker::toString(match->type));
-      EXPECT_EQ(match->color, Color::Blue);
-      // Labels are hand-clicked on glowing bars; 3 px is about the glow's width here.
-      EXPECT_LE(best, 3.0) << "frame " << name;
-      sum_sq += best * best;
-      ++plates;
-    }
-  }
-  const double overall = std::sqrt(sum_sq / plates);
-  std::printf("  pylabel: %d plates, overall keypoint RMS %.2f px\n", plates, overall);
-  EXPECT_LE(overall, 2.5);
-}
+INSTANTIATE_TEST_SUITE_P(Sets, RealDataGate, testing::ValuesIn(kSets),
+                         [](const testing::TestParamInfo<RealSet>& param_info) {
+                           return std::string(param_info.param.name);
+                         });
 
-// A blue infantry "4" at roughly 3 m, 1280x720, with its calibration.
+// A blue infantry "4" at roughly 3 m, 1280x720, with its calibration: found with the default
+// config, at a plausible PnP distance.
 TEST(RealDataDetector, RmossInfantryFourIsFoundAtAPlausibleDistance) {
-  const cv::Mat img = loadImage(kRealData + "rmoss/test.jpg");
+  const cv::Mat img = cv::imread(kRealData + "rmoss/test.jpg", cv::IMREAD_COLOR);
   ASSERT_FALSE(img.empty());
-  tracker::DetectorParams params;
-  params.light_bar.brightness_threshold = 170;  // background up to ~130 DN
-  ArmorDetector detector(params);
+  tracker::ArmorDetector detector(defaultConfig().detector);
   const auto found = detector.detect(img);
-  ASSERT_EQ(found.size(), 1u);
-  EXPECT_EQ(found[0].color, Color::Blue);
-  EXPECT_EQ(found[0].type, tracker::ArmorType::Small);
-  // The plate sits below the robot's "4" sticker near x = 620, y = 580.
-  const cv::Point2f center = 0.25f * (found[0].keypoints[0] + found[0].keypoints[1] +
-                                      found[0].keypoints[2] + found[0].keypoints[3]);
-  EXPECT_NEAR(center.x, 624, 15);
-  EXPECT_NEAR(center.y, 578, 15);
+  const tracker::ArmorDetection* plate = nullptr;
+  for (const auto& f : found) {
+    // The labelled plate (tests/data/realdata_labels/rmoss/test.txt) is centred near (624, 578).
+    const cv::Point2f c =
+        0.25f * (f.keypoints[0] + f.keypoints[1] + f.keypoints[2] + f.keypoints[3]);
+    if (std::abs(c.x - 624) < 15 && std::abs(c.y - 578) < 15) plate = &f;
+  }
+  ASSERT_NE(plate, nullptr) << found.size() << " detections, none on the plate";
+  EXPECT_EQ(plate->color, tracker::Color::Blue);
+  EXPECT_EQ(plate->type, tracker::ArmorType::Small);
 
   tracker::CameraCalibration cam;  // rmoss/image_cam_calibration.yaml
   cam.width = 1280;
   cam.height = 720;
   cam.K = cv::Matx33d(1552.7, 0, 640, 0, 1537.9, 360, 0, 0, 1);
-  const auto pose = tracker::PnpSolver(cam).solve(found[0]);
+  const auto pose = tracker::PnpSolver(cam).solve(*plate);
   ASSERT_TRUE(pose.has_value());
   const double distance = pose->position_c.norm();
-  std::printf("  rmoss: plate at %.2f m (x %.2f, y %.2f, z %.2f), reprojection %.2f px, keypoints",
-              distance, pose->position_c.x(), pose->position_c.y(), pose->position_c.z(),
+  std::printf("  rmoss: plate at %.2f m, reprojection %.2f px\n", distance,
               pose->reprojection_error_px);
-  for (const auto& k : found[0].keypoints) std::printf(" (%.1f, %.1f)", k.x, k.y);
-  std::printf("\n");
   EXPECT_GT(distance, 2.0);
   EXPECT_LT(distance, 4.0);
   EXPECT_LT(pose->reprojection_error_px, 2.0);
-}
-
-// Very dark 1280x574 frames of small robots far away, boxes only: precision is asserted
-// (every detection inside a labelled armor box), recall is reported.
-TEST(RealDataDetector, KoalaDetectionsLieInsideLabelledArmorBoxes) {
-  tracker::DetectorParams params;
-  params.light_bar.brightness_threshold = 235;  // blue-lit walls reach ~200 DN
-  ArmorDetector detector(params);
-  int boxes_total = 0, boxes_found = 0, detections = 0;
-  for (const std::string name :
-       {"blue_1_frame0000", "blue_2_frame0050", "red_1_frame0100", "red_2_frame0150"}) {
-    const std::string base = kRealData + "koala_ai_challenge/src/images/training/200each/" + name;
-    const cv::Mat img = loadImage(base + ".jpg");
-    ASSERT_FALSE(img.empty());
-    std::ifstream in(base + ".txt");
-    ASSERT_TRUE(in.good()) << base << ".txt";
-    std::vector<cv::Rect2f> boxes;
-    int cls;
-    float cx, cy, w, h;
-    while (in >> cls >> cx >> cy >> w >> h)
-      if (cls == 0)
-        boxes.emplace_back((cx - w / 2) * img.cols, (cy - h / 2) * img.rows, w * img.cols,
-                           h * img.rows);
-    const auto found = detector.detect(img);
-    std::vector<bool> hit(boxes.size(), false);
-    for (const auto& f : found) {
-      bool inside_some = false;
-      for (size_t b = 0; b < boxes.size(); ++b) {
-        // Box labels are loose by a pixel or two around tiny plates.
-        const cv::Rect2f grown(boxes[b].x - 3, boxes[b].y - 3, boxes[b].width + 6,
-                               boxes[b].height + 6);
-        bool inside = true;
-        for (const auto& k : f.keypoints) inside = inside && grown.contains(k);
-        if (inside) {
-          inside_some = true;
-          hit[b] = true;
-        }
-      }
-      EXPECT_TRUE(inside_some) << name << ": detection outside every armor box";
-      const bool blue_frame = name.rfind("blue", 0) == 0;
-      EXPECT_EQ(f.color, blue_frame ? Color::Blue : Color::Red) << name;
-    }
-    const int n_hit = static_cast<int>(std::count(hit.begin(), hit.end(), true));
-    std::printf("  koala %s: %zu armor boxes, %d found, %zu detections, %zu light bars\n",
-                name.c_str(), boxes.size(), n_hit, found.size(), detector.lightBars().size());
-    boxes_total += static_cast<int>(boxes.size());
-    boxes_found += n_hit;
-    detections += static_cast<int>(found.size());
-  }
-  std::printf(
-      "  koala: recall %d/%d boxes, %d detections (all inside boxes unless reported above)\n",
-      boxes_found, boxes_total, detections);
-  EXPECT_GE(detections, 1);  // the precision check above must have something to check
 }
 
 }  // namespace

@@ -112,9 +112,12 @@ void scoreMatches(FrameEval& f, EnemyColorMode enemy, EvalReport& report) {
 
 const char* toString(EnemyColorMode m) {
   switch (m) {
-    case EnemyColorMode::Red: return "red";
-    case EnemyColorMode::Blue: return "blue";
-    case EnemyColorMode::FromLabels: break;
+    case EnemyColorMode::Red:
+      return "red";
+    case EnemyColorMode::Blue:
+      return "blue";
+    case EnemyColorMode::FromLabels:
+      break;
   }
   return "from-labels";
 }
@@ -140,13 +143,13 @@ EvalReport evaluateDetector(const EvalOptions& options) {
     const cv::Mat img = readImage(path);
     FrameEval f;
     f.image_size = img.size();
-    f.frame = readLabelledFrame(path, options.labels_dir, options.format, img.size(),
-                                options.class_map);
+    f.frame =
+        readLabelledFrame(path, options.labels_dir, options.format, img.size(), options.class_map);
     f.detections = timedDetect(detector, img, options.timing_repeats, f.detect_ms);
     times.push_back(f.detect_ms);
-    report.classifier_ran = report.classifier_ran ||
-                            std::any_of(f.detections.begin(), f.detections.end(),
-                                        [](const ArmorDetection& d) { return d.number >= 0; });
+    report.classifier_ran =
+        report.classifier_ran || std::any_of(f.detections.begin(), f.detections.end(),
+                                             [](const ArmorDetection& d) { return d.number >= 0; });
     scoreFrame(f, options.enemy, report);
     scoreMatches(f, options.enemy, report);
     report.frames.push_back(std::move(f));
@@ -155,8 +158,7 @@ EvalReport evaluateDetector(const EvalOptions& options) {
     throw std::runtime_error(options.images_dir + ": expected images (.jpg, .png, .bmp), got none");
   if (report.labels > 0) report.recall = static_cast<double>(report.matched) / report.labels;
   if (report.matched + report.false_alarms > 0)
-    report.precision =
-        static_cast<double>(report.matched) / (report.matched + report.false_alarms);
+    report.precision = static_cast<double>(report.matched) / (report.matched + report.false_alarms);
   report.keypoint_median_px = quantile(report.keypoint_errors_px, 0.5);
   report.keypoint_p90_px = quantile(report.keypoint_errors_px, 0.9);
   report.detect_ms_median = quantile(times, 0.5);

@@ -36,10 +36,10 @@ struct FrameEval {
   std::vector<ArmorDetection> detections;  // every detection of the frame, both colours
   std::vector<int> target_labels;          // indices into frame.plates that are scored
   std::vector<int> scored_detections;      // indices into detections that are scored
-  std::vector<PlateMatch> matches;         // label / detection: indices into frame.plates / detections
-  std::vector<int> false_alarms;           // indices into detections
-  std::vector<int> ignored;                // detections inside an ignore box
-  std::vector<int> misses;                 // indices into frame.plates
+  std::vector<PlateMatch> matches;  // label / detection: indices into frame.plates / detections
+  std::vector<int> false_alarms;    // indices into detections
+  std::vector<int> ignored;         // detections inside an ignore box
+  std::vector<int> misses;          // indices into frame.plates
   double max_keypoint_error_px = 0;
   double detect_ms = 0;
 };

@@ -125,11 +125,10 @@ std::string evalJson(const EvalReport& r, const std::vector<std::string>& overla
       "  \"detect_ms_per_frame\": {{\"median\": {}, \"p90\": {}, \"threads\": 1, "
       "\"repeats\": {}}},\n"
       "  \"worst_frames\": [{}],\n  \"frames\": [\n{}\n  ]\n}}\n",
-      quoted(o.images_dir), quoted(o.labels_dir), quoted(toString(o.format)),
-      quoted(o.config_path), quoted(toString(o.enemy)), r.frames.size(), r.labels, r.matched,
-      r.false_alarms, r.ignored, num(r.recall), num(r.precision), num(r.keypoint_median_px, 3),
-      num(r.keypoint_p90_px, 3), r.keypoint_errors_px.size(),
-      num(ratio(r.color_correct, r.color_checked)), r.color_checked,
+      quoted(o.images_dir), quoted(o.labels_dir), quoted(toString(o.format)), quoted(o.config_path),
+      quoted(toString(o.enemy)), r.frames.size(), r.labels, r.matched, r.false_alarms, r.ignored,
+      num(r.recall), num(r.precision), num(r.keypoint_median_px, 3), num(r.keypoint_p90_px, 3),
+      r.keypoint_errors_px.size(), num(ratio(r.color_correct, r.color_checked)), r.color_checked,
       r.classifier_ran ? "true" : "false",
       num(r.classifier_ran ? ratio(r.number_correct, r.number_checked) : std::nullopt),
       r.number_checked, confusionJson(r), num(r.detect_ms_median), num(r.detect_ms_p90),
@@ -173,8 +172,8 @@ std::vector<std::string> writeOverlays(const EvalReport& r, const std::vector<in
   std::vector<std::string> written;
   for (size_t rank = 0; rank < frames.size(); ++rank) {
     const FrameEval& f = r.frames[frames[rank]];
-    const std::string rel = fmt::format("worst/{:02d}_{}.png", rank,
-                                        fs::path(f.frame.image_path).stem().string());
+    const std::string rel =
+        fmt::format("worst/{:02d}_{}.png", rank, fs::path(f.frame.image_path).stem().string());
     if (!cv::imwrite((fs::path(out_dir) / rel).string(), overlay(f)))
       throw std::runtime_error(out_dir + "/" + rel + ": cannot write");
     written.push_back(rel);

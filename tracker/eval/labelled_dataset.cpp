@@ -25,9 +25,9 @@ void applyClassMap(std::vector<LabelledPlate>& plates, LabelFormat format,
   if (class_map.empty()) return;
   std::vector<LabelledPlate> kept;
   for (LabelledPlate p : plates) {
-    const int cls = format == LabelFormat::Sjtu4pt ? toSjtu4ptClass(p.color, p.sticker)
-                                                   : (p.color == PlateColor::Red ? 8 : 0) +
-                                                         p.sticker;
+    const int cls = format == LabelFormat::Sjtu4pt
+                        ? toSjtu4ptClass(p.color, p.sticker)
+                        : (p.color == PlateColor::Red ? 8 : 0) + p.sticker;
     const auto meaning = class_map.find(std::to_string(cls));
     if (meaning) {
       if (!meaning->is_plate) continue;
@@ -43,9 +43,12 @@ void applyClassMap(std::vector<LabelledPlate>& plates, LabelFormat format,
 
 const char* toString(LabelFormat f) {
   switch (f) {
-    case LabelFormat::Sjtu4pt: return "sjtu4pt";
-    case LabelFormat::Pylabel: return "pylabel";
-    case LabelFormat::Voc: break;
+    case LabelFormat::Sjtu4pt:
+      return "sjtu4pt";
+    case LabelFormat::Pylabel:
+      return "pylabel";
+    case LabelFormat::Voc:
+      break;
   }
   return "voc";
 }

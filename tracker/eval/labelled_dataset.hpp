@@ -32,7 +32,6 @@ std::string labelPathFor(const std::string& image_path, const std::string& label
 // Reads one frame's labels; `image_size` for normalised formats. Throws LabelError (also for
 // a missing label file, naming the image it belongs to).
 LabelledFrame readLabelledFrame(const std::string& image_path, const std::string& labels_dir,
-                                LabelFormat format, cv::Size image_size,
-                                const ClassMap& class_map);
+                                LabelFormat format, cv::Size image_size, const ClassMap& class_map);
 
 }  // namespace tracker::eval

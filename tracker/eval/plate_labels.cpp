@@ -79,17 +79,22 @@ std::array<cv::Point2f, 4> cornerFields(const std::string& path, int line,
 
 const char* toString(PlateColor c) {
   switch (c) {
-    case PlateColor::Blue: return "blue";
-    case PlateColor::Red: return "red";
-    case PlateColor::Unlit: return "unlit";
-    case PlateColor::Purple: return "purple";
-    case PlateColor::Unknown: break;
+    case PlateColor::Blue:
+      return "blue";
+    case PlateColor::Red:
+      return "red";
+    case PlateColor::Unlit:
+      return "unlit";
+    case PlateColor::Purple:
+      return "purple";
+    case PlateColor::Unknown:
+      break;
   }
   return "unknown";
 }
 
 const char* stickerName(int sticker) {
-  static const char* const kNames[kStickerCount] = {"sentry", "1", "2",    "3",         "4",
+  static const char* const kNames[kStickerCount] = {"sentry", "1",       "2",    "3",         "4",
                                                     "5",      "outpost", "base", "base-large"};
   return sticker >= 0 && sticker < kStickerCount ? kNames[sticker] : "?";
 }
@@ -101,8 +106,8 @@ cv::Point2f LabelledPlate::center() const {
 
 float LabelledPlate::width() const {
   if (!has_corners) return box.width;
-  return 0.5f * static_cast<float>(cv::norm(corners[3] - corners[0]) +
-                                   cv::norm(corners[2] - corners[1]));
+  return 0.5f *
+         static_cast<float>(cv::norm(corners[3] - corners[0]) + cv::norm(corners[2] - corners[1]));
 }
 
 LabelError::LabelError(const std::string& file, int line, const std::string& problem)
@@ -176,8 +181,7 @@ std::vector<cv::Rect2f> readIgnoreBoxes(const std::string& path) {
     double v[4];
     for (size_t i = 0; i < 4; ++i)
       v[i] = numberField(path, line, f, i, Range::closed(-1e5, 1e5), "px");
-    if (v[2] <= v[0] || v[3] <= v[1])
-      throw LabelError(path, line, "expected x1 > x0 and y1 > y0");
+    if (v[2] <= v[0] || v[3] <= v[1]) throw LabelError(path, line, "expected x1 > x0 and y1 > y0");
     boxes.emplace_back(static_cast<float>(v[0]), static_cast<float>(v[1]),
                        static_cast<float>(v[2] - v[0]), static_cast<float>(v[3] - v[1]));
   });

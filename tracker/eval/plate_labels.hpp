@@ -40,8 +40,9 @@ struct LabelledPlate {
   std::array<cv::Point2f, 4> corners{};  // px: TL, BL, BR, TR at the light-bar tips
   cv::Rect2f box;                        // px: the corners' bounding box, or the box label
 
-  bool isTarget() const { return color == PlateColor::Blue || color == PlateColor::Red ||
-                                 color == PlateColor::Unknown; }
+  bool isTarget() const {
+    return color == PlateColor::Blue || color == PlateColor::Red || color == PlateColor::Unknown;
+  }
   cv::Point2f center() const;
   // Plate width for matching: mean top/bottom edge length (corners), else the box width.
   float width() const;

@@ -17,8 +17,7 @@ std::vector<PlateMatch> matchPlates(const std::vector<LabelledPlate>& labels,
     const float radius = 0.5f * labels[l].width();
     for (size_t d = 0; d < detections.size(); ++d) {
       const float dist = static_cast<float>(cv::norm(detectionCenter(detections[d]) - c));
-      if (dist <= radius)
-        candidates.push_back({static_cast<int>(l), static_cast<int>(d), dist});
+      if (dist <= radius) candidates.push_back({static_cast<int>(l), static_cast<int>(d), dist});
     }
   }
   std::stable_sort(candidates.begin(), candidates.end(),

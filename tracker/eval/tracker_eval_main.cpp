@@ -29,9 +29,10 @@ int runTrackerEval(int argc, char** argv) {
   const std::map<std::string, LabelFormat> formats = {{"sjtu4pt", LabelFormat::Sjtu4pt},
                                                       {"pylabel", LabelFormat::Pylabel},
                                                       {"voc", LabelFormat::Voc}};
-  const std::map<std::string, EnemyColorMode> enemies = {{"red", EnemyColorMode::Red},
-                                                         {"blue", EnemyColorMode::Blue},
-                                                         {"from-labels", EnemyColorMode::FromLabels}};
+  const std::map<std::string, EnemyColorMode> enemies = {
+      {"red", EnemyColorMode::Red},
+      {"blue", EnemyColorMode::Blue},
+      {"from-labels", EnemyColorMode::FromLabels}};
   app.add_option("--images", options.images_dir, "folder of frames (.jpg .png .bmp)")->required();
   app.add_option("--labels", options.labels_dir, "folder of label files, one per frame")
       ->required();
@@ -62,8 +63,7 @@ int runTrackerEval(int argc, char** argv) {
   try {
     if (options.config_path.empty()) options.config_path = tracker::defaultTrackerConfigPath();
     options.config = tracker::loadTrackerConfig(options.config_path);
-    if (!class_map_path.empty())
-      options.class_map = tracker::eval::ClassMap::load(class_map_path);
+    if (!class_map_path.empty()) options.class_map = tracker::eval::ClassMap::load(class_map_path);
     report = tracker::eval::evaluateDetector(options);
   } catch (const std::exception& e) {  // labels, config, folders, images: all input
     std::fprintf(stderr, "tracker_eval: %s\n", e.what());
@@ -71,8 +71,8 @@ int runTrackerEval(int argc, char** argv) {
   }
   try {
     std::filesystem::create_directories(out_dir);
-    const auto overlays = tracker::eval::writeOverlays(
-        report, tracker::eval::worstFrames(report, worst), out_dir);
+    const auto overlays =
+        tracker::eval::writeOverlays(report, tracker::eval::worstFrames(report, worst), out_dir);
     const std::string json_path = (std::filesystem::path(out_dir) / "eval.json").string();
     std::ofstream(json_path) << tracker::eval::evalJson(report, overlays);
     std::printf("%s", tracker::eval::evalSummary(report).c_str());
