@@ -68,14 +68,16 @@ cv::Point scaled(cv::Point2f p, double s) {
           static_cast<int>(std::lround((p.y + 0.5) * s - 0.5))};
 }
 
-void drawQuad(cv::Mat& img, const std::array<cv::Point2f, 4>& k, double s, cv::Scalar color) {
+void drawQuad(cv::Mat& img, const std::array<cv::Point2f, 4>& k, double s,
+              const cv::Scalar& color) {
   std::vector<cv::Point> pts;
+  pts.reserve(k.size());
   for (const auto& p : k) pts.push_back(scaled(p, s));
   cv::polylines(img, pts, true, color, 1, cv::LINE_AA);
   for (const auto& p : pts) cv::circle(img, p, 2, color, -1, cv::LINE_AA);
 }
 
-void drawLabel(cv::Mat& img, const LabelledPlate& p, double s, cv::Scalar color) {
+void drawLabel(cv::Mat& img, const LabelledPlate& p, double s, const cv::Scalar& color) {
   if (p.has_corners) {
     drawQuad(img, p.corners, s, color);
   } else {
@@ -175,7 +177,7 @@ std::vector<std::string> writeOverlays(const EvalReport& r, const std::vector<in
     const std::string rel =
         fmt::format("worst/{:02d}_{}.png", rank, fs::path(f.frame.image_path).stem().string());
     if (!cv::imwrite((fs::path(out_dir) / rel).string(), overlay(f)))
-      throw std::runtime_error(out_dir + "/" + rel + ": cannot write");
+      throw std::runtime_error(fmt::format("{}/{}: cannot write", out_dir, rel));
     written.push_back(rel);
   }
   return written;

@@ -94,9 +94,9 @@ const char* toString(PlateColor c) {
 }
 
 const char* stickerName(int sticker) {
-  static const char* const kNames[kStickerCount] = {"sentry", "1",       "2",    "3",         "4",
-                                                    "5",      "outpost", "base", "base-large"};
-  return sticker >= 0 && sticker < kStickerCount ? kNames[sticker] : "?";
+  static const char* const names[kStickerCount] = {"sentry", "1",       "2",    "3",         "4",
+                                                   "5",      "outpost", "base", "base-large"};
+  return sticker >= 0 && sticker < kStickerCount ? names[sticker] : "?";
 }
 
 cv::Point2f LabelledPlate::center() const {
