@@ -68,7 +68,7 @@ target_link_libraries(tracker_eval_bin PRIVATE tracker_eval CLI11::CLI11)
 set_target_properties(tracker_eval_bin PROPERTIES OUTPUT_NAME tracker_eval)
 
 # The robot's package (component "tracker"): the binary, its config, the protocol doc.
-install(TARGETS armor_tracker RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tracker)
+install(TARGETS armor_tracker tracker_eval_bin RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tracker)
 install(FILES config/default.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/armor_tracker COMPONENT tracker)
 install(FILES PROTOCOL.md ${CMAKE_SOURCE_DIR}/docs/deploy.md
         DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/armor-tracker COMPONENT tracker)

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <ostream>
+#include <stdexcept>
 #include <string>
 
 #include "tracker/eval/detector_eval.hpp"
@@ -33,9 +33,6 @@ struct RealSet {
   double keypoint_median_max_px;
 };
 
-// Test names and messages show the set's name, not its bytes.
-void PrintTo(const RealSet& set, std::ostream* os) { *os << set.name; }
-
 const RealSet kSets[] = {
     {"pylabel_outpost", kRealData + "pylabel_outpost/resources/test_dataset/images",
      kRealData + "pylabel_outpost/resources/test_dataset/labels", LabelFormat::Pylabel, 2.5},
@@ -58,11 +55,14 @@ std::string fmtOr(const std::optional<double>& v) {
   return v ? std::to_string(*v) : std::string("none");
 }
 
-class RealDataGate : public testing::TestWithParam<RealSet> {};
+const RealSet& setNamed(const std::string& name) {
+  for (const RealSet& set : kSets)
+    if (set.name == name) return set;
+  throw std::invalid_argument("no real set " + name);
+}
 
 // Both target colours are scored (the sets mix red and blue) and the colour must be right.
-TEST_P(RealDataGate, DefaultConfigFindsThePlatesAndNothingElse) {
-  const RealSet& set = GetParam();
+void expectDefaultConfigFindsThePlatesAndNothingElse(const RealSet& set) {
   cv::setNumThreads(1);
   tracker::eval::EvalOptions options;
   options.images_dir = set.images;
@@ -87,10 +87,19 @@ TEST_P(RealDataGate, DefaultConfigFindsThePlatesAndNothingElse) {
   EXPECT_EQ(r.color_correct, r.color_checked) << set.name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Sets, RealDataGate, testing::ValuesIn(kSets),
-                         [](const testing::TestParamInfo<RealSet>& param_info) {
-                           return std::string(param_info.param.name);
-                         });
+// One ctest per set (plain names, so that `ctest -R RealDataGate.Koala` picks one).
+TEST(RealDataGate, PylabelOutpost) {
+  expectDefaultConfigFindsThePlatesAndNothingElse(setNamed("pylabel_outpost"));
+}
+TEST(RealDataGate, Rmoss) { expectDefaultConfigFindsThePlatesAndNothingElse(setNamed("rmoss")); }
+TEST(RealDataGate, Irmv) { expectDefaultConfigFindsThePlatesAndNothingElse(setNamed("irmv")); }
+TEST(RealDataGate, RmAutoAimDocs) {
+  expectDefaultConfigFindsThePlatesAndNothingElse(setNamed("rm_auto_aim_docs"));
+}
+TEST(RealDataGate, NeuronsRgb) {
+  expectDefaultConfigFindsThePlatesAndNothingElse(setNamed("neurons_rgb"));
+}
+TEST(RealDataGate, Koala) { expectDefaultConfigFindsThePlatesAndNothingElse(setNamed("koala")); }
 
 // A blue infantry "4" at roughly 3 m, 1280x720, with its calibration: found with the default
 // config, at a plausible PnP distance.
