@@ -70,8 +70,8 @@ TEST(AdaptiveLightBar, BarsInsideAWideGlowAreFoundOnTheirCores) {
   cv::Mat img = synthetic::darkFrame(synthetic::testCamera());
   for (double x : {560.0, 700.0}) {
     // Red glow 26 px wide around a 40 px bar: the glow's blob is 1.5 times as long as wide.
-    synthetic::fillSupersampled(
-        img, {{{{x - 13, 480}, {x - 13, 520}, {x + 13, 520}, {x + 13, 480}}, cv::Scalar(30, 30, 150)}});
+    synthetic::fillSupersampled(img, {{{{x - 13, 480}, {x - 13, 520}, {x + 13, 520}, {x + 13, 480}},
+                                       cv::Scalar(30, 30, 150)}});
     synthetic::drawBar2d(img, {x, 482}, {x, 518}, 5, Color::Red);
   }
   ArmorDetector detector;
@@ -115,13 +115,12 @@ TEST(AdaptiveLightBar, ConfigKeysAreReadAndCheckedStrictly) {
         "detector: {background_percentile: 120}", "detector: {min_lit_level_dn: 0}",
         "detector: {lit_margin: 3}"}) {
     tracker::TrackerConfig c;
-    EXPECT_THROW(tracker::applyTrackerConfig(YAML::Load(bad), "test.yaml", c),
-                 tracker::ConfigError)
+    EXPECT_THROW(tracker::applyTrackerConfig(YAML::Load(bad), "test.yaml", c), tracker::ConfigError)
         << bad;
   }
   // The shipped default is the adaptive one.
-  const auto shipped = tracker::loadTrackerConfig(std::string(AIMLOOP_SOURCE_DIR) +
-                                                  "/tracker/config/default.yaml");
+  const auto shipped =
+      tracker::loadTrackerConfig(std::string(AIMLOOP_SOURCE_DIR) + "/tracker/config/default.yaml");
   EXPECT_EQ(shipped.detector.light_bar.brightness_threshold, 0);
 }
 

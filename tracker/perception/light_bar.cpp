@@ -451,8 +451,15 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
     cv::findContours(binary_(lit), contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, lit.tl());
 
   cores_.clear();
-  for (const auto& blob : contours_)
-    if (blob.size() >= 3 && blobAreaPx(blob) >= params_.min_area_px) coresOf(bgr, blob);
+  // A blob whose box is larger than 200 x 200 px is a lamp, a window or a lit wall, not a bar
+  // in its glow (a bar 1 m away from a 1280x1024 camera is about 60 x 12 px): not worth
+  // cutting. Small close-up crops, where a bar may fill the frame, keep every blob.
+  constexpr double kMaxBlobBoxPx = 200.0 * 200.0;
+  for (const auto& blob : contours_) {
+    if (blob.size() < 3 || blobAreaPx(blob) < params_.min_area_px) continue;
+    if (cv::boundingRect(blob).area() > kMaxBlobBoxPx) continue;
+    coresOf(bgr, blob);
+  }
   std::vector<LightBar> bars;
   for (const auto& core : cores_) addBar(bgr, core, bars);
   dropDuplicateBars(bars);
