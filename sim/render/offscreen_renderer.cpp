@@ -12,6 +12,12 @@
 namespace sim {
 namespace {
 constexpr int kMaxGeoms = 1000;  // the scene has a few dozen; the rest is room for decoration
+// Mirror passes cost a second scene render: only when a material asks for them (glossy floor).
+bool anyReflectiveMaterial(const mjModel* m) {
+  for (int i = 0; i < m->nmat; ++i)
+    if (m->mat_reflectance[i] > 0) return true;
+  return false;
+}
 }  // namespace
 
 OffscreenRenderer::OffscreenRenderer(const mjModel* model, const EglContext& context,
@@ -29,9 +35,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const EglContext& con
   camera_.fixedcamid = camera_id;
   mjv_defaultScene(&scene_);
   mjv_makeScene(model, &scene_, kMaxGeoms);
-  // Cheap, deterministic scene: no shadows, reflections, skybox, fog or haze.
+  // Cheap, deterministic scene: no shadows, skybox, fog or haze; reflections only when asked.
   scene_.flags[mjRND_SHADOW] = 0;
-  scene_.flags[mjRND_REFLECTION] = 0;
+  scene_.flags[mjRND_REFLECTION] = anyReflectiveMaterial(model) ? 1 : 0;
   scene_.flags[mjRND_SKYBOX] = 0;
   scene_.flags[mjRND_FOG] = 0;
   scene_.flags[mjRND_HAZE] = 0;

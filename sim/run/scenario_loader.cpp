@@ -37,6 +37,15 @@ const EnumNames<TranslationProfile::Kind> kTranslationKinds{
     {"strafe", TranslationProfile::Kind::Strafe},
     {"waypoints", TranslationProfile::Kind::Waypoints}};
 
+const EnumNames<Lighting> kLightings{{"flat", Lighting::Flat},
+                                     {"dim_hall", Lighting::DimHall},
+                                     {"bright_hall", Lighting::BrightHall}};
+const EnumNames<LightColor> kLightColors{{"enemy", LightColor::Enemy},
+                                         {"own", LightColor::Own},
+                                         {"red", LightColor::Red},
+                                         {"blue", LightColor::Blue},
+                                         {"white", LightColor::White}};
+
 // ---- shared ranges (documented in docs/scenario-format.md) ----
 
 const Range kSpinRate = Range::closed(-50, 50);    // rad/s
@@ -184,6 +193,59 @@ void readHostClock(StrictReader& r, HostClockSpec& c) {
   r.read("drift_ppm", c.drift_ppm, Range::closed(-1000, 1000), "ppm");
 }
 
+// Distractor lights: up to this many strips, radiance up to 100x the bars'.
+constexpr std::size_t kMaxLedStrips = 32;
+const Range kRadiance = Range::closed(0, 100);
+const Range kArenaPoint = Range::closed(-30, 30);  // m: inside the 30 x 30 m floor
+
+void readLedStrip(StrictReader& r, LedStripSpec& l) {
+  r.read("position", l.position, kArenaPoint, "m");
+  r.read("yaw", l.yaw, kStartYaw, "rad");
+  r.read("vertical", l.vertical);
+  r.read("length", l.length, Range::closed(0.01, 20), "m");
+  r.read("width", l.width, Range::closed(0.002, 0.5), "m");
+  r.readEnum("color", l.color, kLightColors);
+  r.read("radiance", l.radiance, kRadiance);
+}
+
+void readScreen(StrictReader& r, ScreenSpec& s) {
+  r.read("enabled", s.enabled);
+  r.read("position", s.position, kArenaPoint, "m");
+  r.read("yaw", s.yaw, kStartYaw, "rad");
+  r.read("size", s.size, Range::closed(0.05, 20), "m");
+  r.read("radiance", s.radiance, kRadiance);
+}
+
+void readOwnColorRobot(StrictReader& r, OwnColorRobotSpec& o) {
+  r.read("enabled", o.enabled);
+  r.read("position", o.position, kFieldCoord, "m");
+  r.read("yaw", o.yaw, kStartYaw, "rad");
+  r.read("number", o.number, 0, 8);
+}
+
+void readArena(StrictReader& r, ArenaSpec& a) {
+  r.readEnum("lighting", a.lighting, kLightings);
+  readSection(r, "floor", [&](StrictReader& f) {
+    f.read("glossy", a.glossy_floor);
+    f.read("reflectance", a.floor_reflectance, Range::closed(0, 1));
+  });
+  if (auto list = r.take("led_strips")) {
+    a.led_strips.clear();
+    for (const StrictValue& item : list->asSequence(0, kMaxLedStrips)) {
+      if (!item.node().IsMap())
+        item.fail("expected a mapping of strip keys, got " + tracker::describeNode(item.node()));
+      StrictReader strip(item);
+      LedStripSpec spec;
+      readLedStrip(strip, spec);
+      strip.finish();
+      a.led_strips.push_back(spec);
+    }
+  }
+  readSection(r, "screen", [&](StrictReader& s) { readScreen(s, a.screen); });
+  readSection(r, "own_color_robot",
+              [&](StrictReader& s) { readOwnColorRobot(s, a.own_color_robot); });
+}
+
 void readExpectations(StrictReader& r, std::vector<Expectation>& out) {
   out.clear();
   const std::vector<std::string> metrics = r.keys();  // take() below does not change keys()
@@ -209,6 +271,7 @@ Scenario readScenarioKeys(const YAML::Node& root, const std::string& file) {
   readSection(r, "shooter", [&](StrictReader& s) { readShooter(s, sc.shooter); });
   readSection(r, "link", [&](StrictReader& s) { readLink(s, sc.link); });
   readSection(r, "host_clock", [&](StrictReader& s) { readHostClock(s, sc.host_clock); });
+  readSection(r, "arena", [&](StrictReader& s) { readArena(s, sc.arena); });
   if (auto t = r.take("tracker")) {
     if (!t->node().IsMap())
       t->fail("expected a mapping of tracker config keys, got " + tracker::describeNode(t->node()));

@@ -10,15 +10,20 @@
 
 namespace sim {
 
+namespace {
+const char* const kCornerNames[4] = {"left_top", "left_bottom", "right_bottom", "right_top"};
+}  // namespace
+
 namespace mjcf {
 std::string armorBody(int i) { return fmt::format("armor{}", i); }
 std::string armorPlateGeom(int i) { return fmt::format("armor{}_plate", i); }
 std::string armorKeypointSite(int i, int keypoint) {
-  static const char* kCorner[4] = {"left_top", "left_bottom", "right_bottom", "right_top"};
   if (keypoint < 0 || keypoint > 3) throw std::out_of_range("armor keypoint index must be 0..3");
-  return fmt::format("armor{}_{}", i, kCorner[keypoint]);
+  return fmt::format("armor{}_{}", i, kCornerNames[keypoint]);
 }
 std::string armorCenterSite(int i) { return fmt::format("armor{}_center", i); }
+std::string ledStripGeom(int i) { return fmt::format("led_strip{}", i); }
+std::string ownColorArmorBody(int i) { return fmt::format("own_armor{}", i); }
 }  // namespace mjcf
 
 PlateDimensions plateDimensions(tracker::ArmorType type) {
@@ -35,6 +40,8 @@ PlateDimensions plateDimensions(tracker::ArmorType type) {
   d.plate_thickness = 0.010;
   return d;
 }
+
+StickerDimensions stickerDimensions(tracker::ArmorType /*type*/) { return {0.095, 0.115}; }
 
 std::vector<ArmorMount> armorMounts(const EnemySpec& enemy) {
   const int n = armorCount(enemy.type);
@@ -62,6 +69,28 @@ std::string stickerTextureFile(int number) {
 }
 
 std::string texturesDir() { return std::string(AIMLOOP_MODELS_DIR) + "/textures"; }
+
+std::vector<std::string> sceneTextureFiles(const Scenario& s) {
+  std::vector<std::string> files{stickerTextureFile(s.enemy.number)};
+  const OwnColorRobotSpec& own = s.arena.own_color_robot;
+  if (own.enabled && own.number != s.enemy.number) files.push_back(stickerTextureFile(own.number));
+  return files;
+}
+
+Eigen::Vector3d lightRgb(LightColor c, const Scenario& s) {
+  const bool enemy_red = s.enemy.color == tracker::Color::Red;
+  if (c == LightColor::Enemy) c = enemy_red ? LightColor::Red : LightColor::Blue;
+  if (c == LightColor::Own) c = enemy_red ? LightColor::Blue : LightColor::Red;
+  // Red and blue: the LED bar colours (whitish, so the core saturates like a real LED's).
+  switch (c) {
+    case LightColor::Red:
+      return {1.0, 0.45, 0.4};
+    case LightColor::Blue:
+      return {0.35, 0.55, 1.0};
+    default:
+      return {0.85, 0.9, 1.0};  // cool white
+  }
+}
 
 namespace {
 
@@ -112,24 +141,96 @@ void validate(const Scenario& s) {
         "enemy.r1 and enemy.r2 must exceed 0.05 m, got {} and {}", s.enemy.r1, s.enemy.r2));
   }
   stickerTextureFile(s.enemy.number);
+  stickerTextureFile(s.arena.own_color_robot.number);
+  if (!(s.arena.floor_reflectance >= 0.0 && s.arena.floor_reflectance <= 1.0)) {
+    throw std::invalid_argument(fmt::format("arena.floor.reflectance must be in [0, 1], got {}",
+                                            s.arena.floor_reflectance));
+  }
+  for (const LedStripSpec& strip : s.arena.led_strips) {
+    if (!(strip.length > 0.0 && strip.width > 0.0 && strip.radiance >= 0.0))
+      throw std::invalid_argument("arena.led_strips: length and width must be > 0, radiance >= 0");
+  }
+  const ScreenSpec& screen = s.arena.screen;
+  if (screen.enabled && !(screen.size.x() > 0.0 && screen.size.y() > 0.0 && screen.radiance >= 0))
+    throw std::invalid_argument("arena.screen: size must be > 0 and radiance >= 0");
+}
+
+std::string rgba(const Eigen::Vector3d& rgb) {
+  return fmt::format("{} {} {} 1", rgb.x(), rgb.y(), rgb.z());
 }
 
 std::string assets(const Scenario& s) {
-  const bool red = s.enemy.color == tracker::Color::Red;
+  const ArenaSpec& a = s.arena;
   // Light bars: emissive, whitish core colour so they saturate like real LEDs.
-  const std::string bar_rgba = red ? "1 0.45 0.4 1" : "0.35 0.55 1 1";
-  return fmt::format(R"(  <asset>
+  std::string out =
+      fmt::format(R"(  <asset>
     <texture name="sticker" type="2d" file="{}"/>
     <material name="sticker" texture="sticker" rgba="1 1 1 1" specular="0" shininess="0" reflectance="0"/>
     <material name="plate" rgba="0.13 0.13 0.14 1" specular="0.1" reflectance="0"/>
-    <material name="bar" rgba="{}" emission="1" specular="0" reflectance="0"/>
+    <material name="{}" rgba="{}" emission="1" specular="0" reflectance="0"/>
     <material name="enemy_body" rgba="0.22 0.22 0.24 1" specular="0" reflectance="0"/>
     <material name="our_body" rgba="0.3 0.3 0.3 1" specular="0" reflectance="0"/>
-    <material name="floor" rgba="0.18 0.18 0.2 1" specular="0" reflectance="0"/>
-  </asset>
+    <material name="floor" rgba="0.18 0.18 0.2 1" specular="{}" shininess="{}" reflectance="{}"/>
 )",
-                     stickerTextureFile(s.enemy.number), bar_rgba);
+                  stickerTextureFile(s.enemy.number), mjcf::kBarMaterial,
+                  rgba(lightRgb(LightColor::Enemy, s)), a.glossy_floor ? 0.3 : 0,
+                  a.glossy_floor ? 0.8 : 0, num(a.glossy_floor ? a.floor_reflectance : 0.0));
+  if (a.own_color_robot.enabled) {
+    out += fmt::format(R"(    <texture name="own_sticker" type="2d" file="{}"/>
+    <material name="own_sticker" texture="own_sticker" rgba="1 1 1 1" specular="0" shininess="0" reflectance="0"/>
+    <material name="{}" rgba="{}" emission="1" specular="0" reflectance="0"/>
+)",
+                       stickerTextureFile(a.own_color_robot.number), mjcf::kOwnColorBarMaterial,
+                       rgba(lightRgb(LightColor::Own, s)));
+  }
+  for (size_t i = 0; i < a.led_strips.size(); ++i) {
+    const LedStripSpec& strip = a.led_strips[i];
+    out += fmt::format(
+        R"(    <material name="{}{}" rgba="{}" emission="{}" specular="0" reflectance="0"/>
+)",
+        mjcf::kStripMaterialPrefix, i, rgba(lightRgb(strip.color, s)), num(strip.radiance));
+  }
+  if (a.screen.enabled) {
+    out += fmt::format(
+        R"(    <material name="{}" rgba="{}" emission="{}" specular="0" reflectance="0"/>
+)",
+        mjcf::kScreenMaterial, rgba(lightRgb(LightColor::White, s)), num(a.screen.radiance));
+  }
+  out += "  </asset>\n";
+  return out;
 }
+
+// A lighting preset: the headlight (light from the camera's side of the field, as ambient and
+// fill) and directional lights from above. All directional, so the floor needs no tessellation.
+struct LightingPreset {
+  double head_ambient;
+  double head_diffuse;
+  struct Directional {
+    const char* dir;
+    double diffuse;
+  };
+  std::vector<Directional> lights;
+};
+
+// Levels at the reference exposure (tests/sim/scene_test.cpp measures them; floor albedo
+// 0.18, robot bodies 0.22, sticker print 0.88): flat, the original look (floor 21 DN, robot
+// 29, print 133); dim_hall, a match hall lit over the field only, as real footage at 1-5 ms
+// shows it (irmv/*.jpg, num_raw.png: background 2-16, field floor 20-35, robots near black):
+// floor 28, robot 12, print 68, black beyond the field; bright_hall, a lit lab at normal
+// exposure (pylabel_outpost, neurons_rgb, rmoss: background 50-100): floor 67, robot 57.
+LightingPreset lightingPreset(Lighting l) {
+  switch (l) {
+    case Lighting::DimHall:
+      return {0.02, 0.15, {{"0.15 0.1 -1", 0.3}, {"-0.2 -0.15 -1", 0.3}}};
+    case Lighting::BrightHall:
+      return {0.40, 0.40, {{"0.3 0.2 -1", 0.7}, {"-0.3 0.1 -1", 0.4}}};
+    case Lighting::Flat:
+      break;
+  }
+  return {0.12, 0.3, {{"0.3 0.2 -1", 0.35}}};
+}
+
+std::string grey(double v) { return fmt::format("{} {} {}", v, v, v); }
 
 std::string header(const Scenario& s) {
   // Plane grid spacing 5 m and one quad per box face: all lights are directional, so finer
@@ -144,26 +245,83 @@ std::string header(const Scenario& s) {
   <visual>
     <global offwidth="{}" offheight="{}"/>
     <quality shadowsize="0" offsamples="0" numquads="1"/>
-    <headlight ambient="0.12 0.12 0.12" diffuse="0.3 0.3 0.3" specular="0 0 0"/>
+    <headlight ambient="{amb}" diffuse="{dif}" specular="0 0 0"/>
     <map znear="0.005" zfar="30"/>
   </visual>
 )",
                      xmlAttribute(s.name), num(1.0 / s.physics_rate), s.camera.width,
-                     s.camera.height);
+                     s.camera.height,
+                     fmt::arg("amb", grey(lightingPreset(s.arena.lighting).head_ambient)),
+                     fmt::arg("dif", grey(lightingPreset(s.arena.lighting).head_diffuse)));
 }
 
-std::string arena() {
-  return fmt::format(
-      R"(    <light name="sun" directional="true" castshadow="false" pos="0 0 6" dir="0.3 0.2 -1"
-           diffuse="0.35 0.35 0.35" specular="0 0 0"/>
-    <geom name="floor" type="plane" size="15 15 5" material="floor" group="{}" {}/>
+std::string lights(const ArenaSpec& a) {
+  const LightingPreset preset = lightingPreset(a.lighting);
+  std::string out;
+  for (size_t i = 0; i < preset.lights.size(); ++i) {
+    out += fmt::format(
+        R"(    <light name="field_light{}" directional="true" castshadow="false" pos="0 0 6" dir="{}"
+           diffuse="{}" specular="0 0 0"/>
 )",
-      mjcf::kArenaGroup, kNoContact);
+        i, preset.lights[i].dir, grey(preset.lights[i].diffuse));
+  }
+  return out;
 }
+
+// Orientation of a thin panel whose local +x is its lit face's normal, turned to `yaw`.
+Eigen::Quaterniond facing(double yaw) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+}
+
+std::string distractors(const ArenaSpec& a) {
+  std::string out;
+  constexpr double kThickness = 0.004;  // m: strips and screens are thin boxes
+  for (size_t i = 0; i < a.led_strips.size(); ++i) {
+    const LedStripSpec& strip = a.led_strips[i];
+    // Local frame: x the face normal, y along a horizontal strip, z along a vertical one.
+    const Eigen::Vector3d half =
+        strip.vertical ? Eigen::Vector3d(kThickness / 2, strip.width / 2, strip.length / 2)
+                       : Eigen::Vector3d(kThickness / 2, strip.length / 2, strip.width / 2);
+    out += fmt::format(
+        R"(    <geom name="{}" type="box" size="{}" pos="{}" quat="{}" material="{}{}" group="{}" {}/>
+)",
+        mjcf::ledStripGeom(static_cast<int>(i)), vec(half), vec(strip.position),
+        quat(facing(strip.yaw)), mjcf::kStripMaterialPrefix, i, mjcf::kArenaGroup, kNoContact);
+  }
+  if (a.screen.enabled) {
+    const ScreenSpec& sc = a.screen;
+    out += fmt::format(
+        R"(    <geom name="{}" type="box" size="{}" pos="{}" quat="{}" material="{}" group="{}" {}/>
+)",
+        mjcf::kScreenGeom, vec(kThickness / 2, sc.size.x() / 2, sc.size.y() / 2), vec(sc.position),
+        quat(facing(sc.yaw)), mjcf::kScreenMaterial, mjcf::kArenaGroup, kNoContact);
+  }
+  return out;
+}
+
+std::string arena(const ArenaSpec& a) {
+  return lights(a) +
+         fmt::format(
+             R"(    <geom name="{}" type="plane" size="15 15 5" material="floor" group="{}" {}/>
+)",
+             mjcf::kFloorGeom, mjcf::kArenaGroup, kNoContact) +
+         distractors(a);
+}
+
+// Names and materials of one robot's plates: the enemy's (ground truth reads them) or the
+// own-colour robot's.
+struct PlateStyle {
+  std::string body_prefix;  // "armor" or "own_armor"
+  const char* bar_material;
+  const char* sticker_material;
+  int group;
+};
 
 // One armor plate body: plate, sticker, two light bars and the named keypoint sites.
-std::string armorPlate(const ArmorMount& m) {
+std::string armorPlate(const ArmorMount& m, const PlateStyle& style) {
   const PlateDimensions d = plateDimensions(m.type);
+  const StickerDimensions sticker = stickerDimensions(m.type);
+  const std::string body = style.body_prefix + std::to_string(m.id);
   const Eigen::Vector3d pos(m.radius * std::cos(m.azimuth), m.radius * std::sin(m.azimuth),
                             m.height);
   // Radial frame, then a rotation about its y by -pitch tilts the normal up for pitch > 0.
@@ -177,33 +335,40 @@ std::string armorPlate(const ArmorMount& m) {
   const double half_len = d.bar_length / 2.0;
   const double plate_front = -d.bar_depth;  // the plate's front face, where the bars sit
   std::string out = fmt::format(
-      R"(      <body name="{}" pos="{}" quat="{}">
-        <geom name="{}" type="box" size="{}" pos="{}" material="plate" group="{}" {}/>
-        <geom name="armor{}_sticker" type="box" size="{}" pos="{}" quat="{}" material="sticker" group="{}" {}/>
-        <geom name="armor{}_bar_left" type="box" size="{}" pos="{}" material="bar" group="{}" {}/>
-        <geom name="armor{}_bar_right" type="box" size="{}" pos="{}" material="bar" group="{}" {}/>
-        <site name="{}" pos="0 0 0" size="0.005" group="{}"/>
+      R"(      <body name="{b}" pos="{pos}" quat="{q}">
+        <geom name="{b}_plate" type="box" size="{psize}" pos="{ppos}" material="plate" group="{g}" {nc}/>
+        <geom name="{b}_sticker" type="box" size="{ssize}" pos="{spos}" quat="{squat}" material="{smat}" group="{g}" {nc}/>
+        <geom name="{b}_bar_left" type="box" size="{bsize}" pos="{lpos}" material="{bmat}" group="{g}" {nc}/>
+        <geom name="{b}_bar_right" type="box" size="{bsize}" pos="{rpos}" material="{bmat}" group="{g}" {nc}/>
+        <site name="{b}_center" pos="0 0 0" size="0.005" group="{sg}"/>
 )",
-      mjcf::armorBody(m.id), vec(pos), quat(q), mjcf::armorPlateGeom(m.id),
-      vec(d.plate_thickness / 2, d.plate_width / 2, d.plate_height / 2),
-      vec(plate_front - d.plate_thickness / 2, 0, 0), mjcf::kEnemyGroup, kNoContact, m.id,
-      vec(0.032, 0.045, 0.0005), vec(plate_front + 0.0005, 0, 0), sticker_quat, mjcf::kEnemyGroup,
-      kNoContact, m.id, vec(d.bar_depth / 2, d.bar_width / 2, half_len),
-      vec(-d.bar_depth / 2, -half_spacing, 0), mjcf::kEnemyGroup, kNoContact, m.id,
-      vec(d.bar_depth / 2, d.bar_width / 2, half_len), vec(-d.bar_depth / 2, half_spacing, 0),
-      mjcf::kEnemyGroup, kNoContact, mjcf::armorCenterSite(m.id), mjcf::kSiteGroup);
+      fmt::arg("b", body), fmt::arg("pos", vec(pos)), fmt::arg("q", quat(q)),
+      fmt::arg("psize", vec(d.plate_thickness / 2, d.plate_width / 2, d.plate_height / 2)),
+      fmt::arg("ppos", vec(plate_front - d.plate_thickness / 2, 0, 0)), fmt::arg("g", style.group),
+      fmt::arg("nc", kNoContact),
+      fmt::arg("ssize", vec(sticker.width / 2, sticker.height / 2, 0.0005)),
+      fmt::arg("spos", vec(plate_front + 0.0005, 0, 0)), fmt::arg("squat", sticker_quat),
+      fmt::arg("smat", style.sticker_material),
+      fmt::arg("bsize", vec(d.bar_depth / 2, d.bar_width / 2, half_len)),
+      fmt::arg("lpos", vec(-d.bar_depth / 2, -half_spacing, 0)),
+      fmt::arg("rpos", vec(-d.bar_depth / 2, half_spacing, 0)),
+      fmt::arg("bmat", style.bar_material), fmt::arg("sg", mjcf::kSiteGroup));
   const double ys[4] = {-half_spacing, -half_spacing, half_spacing, half_spacing};
   const double zs[4] = {half_len, -half_len, -half_len, half_len};
   for (int k = 0; k < 4; ++k) {
     out += fmt::format(R"(        <site name="{}" pos="{}" size="0.003" group="{}"/>
 )",
-                       mjcf::armorKeypointSite(m.id, k), vec(0, ys[k], zs[k]), mjcf::kSiteGroup);
+                       fmt::format("{}_{}", body, kCornerNames[k]), vec(0, ys[k], zs[k]),
+                       mjcf::kSiteGroup);
   }
   out += "      </body>\n";
   return out;
 }
 
-std::string enemy(const EnemySpec& e) {
+// A robot's chassis, turret and plates, as a mocap (enemy) or fixed body.
+std::string robotBody(const EnemySpec& e, const std::string& name, const char* body_material,
+                      const PlateStyle& style, const std::string& geom_prefix,
+                      const std::string& body_attributes) {
   const std::vector<ArmorMount> mounts = armorMounts(e);
   double inner = 1e9, top = 0.0;
   for (const ArmorMount& m : mounts) {
@@ -215,16 +380,35 @@ std::string enemy(const EnemySpec& e) {
   const double body_bottom = std::max(0.03, e.armor_height - 0.09);
   const double body_top = std::max(top + 0.02, body_bottom + 0.05);
   std::string out = fmt::format(
-      R"(    <body name="{}" mocap="true" pos="{}">
-      <geom name="enemy_chassis" type="box" size="{}" pos="{}" material="enemy_body" group="{}" {}/>
-      <geom name="enemy_turret" type="box" size="0.08 0.06 0.05" pos="{}" material="enemy_body" group="{}" {}/>
+      R"(    <body name="{name}" {attrs}>
+      <geom name="{gp}_chassis" type="box" size="{csize}" pos="{cpos}" material="{mat}" group="{g}" {nc}/>
+      <geom name="{gp}_turret" type="box" size="0.08 0.06 0.05" pos="{tpos}" material="{mat}" group="{g}" {nc}/>
 )",
-      mjcf::kEnemyBody, vec(e.position.x(), e.position.y(), 0),
-      vec(half, half, (body_top - body_bottom) / 2), vec(0, 0, (body_top + body_bottom) / 2),
-      mjcf::kEnemyGroup, kNoContact, vec(0, 0, body_top + 0.05), mjcf::kEnemyGroup, kNoContact);
-  for (const ArmorMount& m : mounts) out += armorPlate(m);
+      fmt::arg("name", name), fmt::arg("attrs", body_attributes), fmt::arg("gp", geom_prefix),
+      fmt::arg("csize", vec(half, half, (body_top - body_bottom) / 2)),
+      fmt::arg("cpos", vec(0, 0, (body_top + body_bottom) / 2)), fmt::arg("mat", body_material),
+      fmt::arg("g", style.group), fmt::arg("nc", kNoContact),
+      fmt::arg("tpos", vec(0, 0, body_top + 0.05)));
+  for (const ArmorMount& m : mounts) out += armorPlate(m, style);
   out += "    </body>\n";
   return out;
+}
+
+std::string enemy(const EnemySpec& e) {
+  const PlateStyle style{"armor", mjcf::kBarMaterial, "sticker", mjcf::kEnemyGroup};
+  return robotBody(e, mjcf::kEnemyBody, "enemy_body", style, "enemy",
+                   fmt::format(R"(mocap="true" pos="{}")", vec(e.position.x(), e.position.y(), 0)));
+}
+
+// An infantry of our colour, standing still; arena group, so it blocks rays like a wall.
+std::string ownColorRobot(const OwnColorRobotSpec& own) {
+  EnemySpec spec;  // an infantry's default build
+  spec.number = own.number;
+  const PlateStyle style{"own_armor", mjcf::kOwnColorBarMaterial, "own_sticker", mjcf::kArenaGroup};
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(own.yaw, Eigen::Vector3d::UnitZ()));
+  return robotBody(
+      spec, mjcf::kOwnColorRobotBody, "enemy_body", style, "own",
+      fmt::format(R"(pos="{}" quat="{}")", vec(own.position.x(), own.position.y(), 0), quat(q)));
 }
 
 // Camera orientation on the pitch link: MuJoCo cameras look along their -z with y up, so
@@ -306,8 +490,9 @@ std::string sceneMjcf(const Scenario& s) {
   std::string xml = header(s);
   xml += assets(s);
   xml += "  <worldbody>\n";
-  xml += arena();
+  xml += arena(s.arena);
   xml += enemy(s.enemy);
+  if (s.arena.own_color_robot.enabled) xml += ownColorRobot(s.arena.own_color_robot);
   xml += ourRobot(s);
   xml += "  </worldbody>\n";
   xml += actuatorsAndSensors(s.gimbal);

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "sim/world/scenario.hpp"
 #include "tracker/core/types.hpp"
 
@@ -38,6 +40,16 @@ constexpr int kArenaGroup = 0;
 constexpr int kOurRobotGroup = 1;
 constexpr int kEnemyGroup = 2;
 constexpr int kSiteGroup = 4;  // hidden in renders
+// Emitters (the camera model's convention): a material whose name starts with this prefix is
+// a light; its emission is its radiance relative to the light bars', its rgba its colour.
+constexpr const char* kEmitterPrefix = "emit_";
+constexpr const char* kBarMaterial = "emit_bar";
+constexpr const char* kOwnColorBarMaterial = "emit_own_bar";  // the own-colour robot's bars
+constexpr const char* kStripMaterialPrefix = "emit_strip";    // emit_strip{i}, one per strip
+constexpr const char* kScreenMaterial = "emit_screen";
+constexpr const char* kFloorGeom = "floor";
+constexpr const char* kScreenGeom = "screen";
+constexpr const char* kOwnColorRobotBody = "own_color_robot";
 
 std::string armorBody(int i);       // "armor{i}"
 std::string armorPlateGeom(int i);  // "armor{i}_plate"
@@ -45,6 +57,9 @@ std::string armorPlateGeom(int i);  // "armor{i}_plate"
 // right_top.
 std::string armorKeypointSite(int i, int keypoint);  // e.g. "armor2_left_top"
 std::string armorCenterSite(int i);                  // "armor{i}_center"
+std::string ledStripGeom(int i);                     // "led_strip{i}"
+// The own-colour robot's plates: body "own_armor{i}", geoms "own_armor{i}_bar_left" etc.
+std::string ownColorArmorBody(int i);
 }  // namespace mjcf
 
 // Physical dimensions of one armor plate and its light bars (m).
@@ -58,6 +73,17 @@ struct PlateDimensions {
   double bar_depth;  // how far the bar stands proud of the plate (thin: side faces barely show)
 };
 PlateDimensions plateDimensions(tracker::ArmorType type);
+
+// The number sticker between the bars (m): the same print on small and large plates.
+// Assumption (docs/scenario-format.md "Stickers"): the official stickers are light prints on
+// black that fill the plate between the bars, about 95 x 115 mm, the digit or icon about 100
+// mm tall; measured on real plates (rm_auto_aim_docs/num_raw.png: the digit is 0.9 of the
+// 135 mm bar spacing tall and 0.64 of it wide) and kept inside the 125 mm plate.
+struct StickerDimensions {
+  double width;   // along the plate's y
+  double height;  // along the plate's z
+};
+StickerDimensions stickerDimensions(tracker::ArmorType type);
 
 // Where armor i sits on the enemy, in the enemy body frame (origin on the floor under the
 // robot centre, x forward at enemy yaw 0).
@@ -76,6 +102,11 @@ std::vector<ArmorMount> armorMounts(const EnemySpec& enemy);
 // The sticker texture file for an enemy number (0..8), relative to texturesDir().
 std::string stickerTextureFile(int number);
 std::string texturesDir();  // <source>/models/textures
+// Every texture file the scene references (each once), for the loader's file system.
+std::vector<std::string> sceneTextureFiles(const Scenario& scenario);
+
+// The RGB (0..1) of a light of colour `c` in `scenario` (team colours resolved).
+Eigen::Vector3d lightRgb(LightColor c, const Scenario& scenario);
 
 // The whole scene as MJCF text. Texture files are referenced by bare file name (the loader
 // adds them to MuJoCo's VFS from texturesDir()). Throws std::invalid_argument on specs it

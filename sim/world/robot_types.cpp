@@ -18,6 +18,18 @@ const char* toString(RobotType t) {
   return "?";
 }
 
+const char* toString(Lighting l) {
+  switch (l) {
+    case Lighting::Flat:
+      return "flat";
+    case Lighting::DimHall:
+      return "dim_hall";
+    case Lighting::BrightHall:
+      return "bright_hall";
+  }
+  return "?";
+}
+
 int armorCount(RobotType t) {
   switch (t) {
     case RobotType::Balance:

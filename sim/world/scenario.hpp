@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -134,6 +135,57 @@ struct HostClockSpec {
   double drift_ppm = 20.0;    // host clock rate error
 };
 
+// The arena's look: lighting, floor, and lights that are not the enemy's armor (for the
+// detector to ignore). Emitters follow one convention with the camera model: a geom whose
+// material name starts with "emit_" is a light, its material emission its radiance relative
+// to the light bars' and its rgba its colour.
+enum class Lighting {
+  Flat,        // the original flat light: every surface mid-lit from the camera and above
+  DimHall,     // a dark competition hall with the field lit from above (real match footage)
+  BrightHall,  // a lab or a brightly lit hall at normal exposure
+};
+
+// Colour of a distractor light: the team colours as the scenario's robots wear them, or fixed.
+enum class LightColor { Enemy, Own, Red, Blue, White };
+
+// A bar-like LED strip on a field element (a barrier edge, a ramp): the commonest false bar.
+struct LedStripSpec {
+  Eigen::Vector3d position{5.0, 1.4, 0.20};  // m: strip centre, world frame
+  double yaw = M_PI;                         // rad: direction its lit face looks (pi: at us)
+  bool vertical = false;                     // true: stands upright (like a light bar)
+  double length = 0.50;                      // m
+  double width = 0.012;                      // m, across the strip
+  LightColor color = LightColor::Enemy;      // field strips light in the team colours
+  double radiance = 1.0;                     // relative to the light bars' radiance
+};
+
+// A video screen or a lit panel at the field side: a big bright rectangle.
+struct ScreenSpec {
+  bool enabled = false;
+  Eigen::Vector3d position{7.0, -2.5, 1.2};  // m: screen centre, world frame
+  double yaw = M_PI;                         // rad: direction its face looks
+  Eigen::Vector2d size{1.6, 0.9};            // m: width, height
+  double radiance = 0.3;                     // relative to the light bars' radiance
+};
+
+// A robot of our own colour standing in the field: its plates light in our colour, so a
+// tracker that honours the enemy colour must ignore it.
+struct OwnColorRobotSpec {
+  bool enabled = false;
+  Eigen::Vector2d position{3.0, -0.9};  // m: centre, world x, y
+  double yaw = 0.4;                     // rad
+  int number = 4;                       // sticker 0..8
+};
+
+struct ArenaSpec {
+  Lighting lighting = Lighting::DimHall;
+  bool glossy_floor = false;       // a polished floor that mirrors the bars
+  double floor_reflectance = 0.3;  // 0..1, used when glossy
+  std::vector<LedStripSpec> led_strips;
+  ScreenSpec screen;
+  OwnColorRobotSpec own_color_robot;
+};
+
 // One `expect:` entry, e.g. hit_rate: ">= 0.8".
 struct Expectation {
   std::string metric;
@@ -155,11 +207,13 @@ struct Scenario {
   ShooterSpec shooter;
   LinkSpec link;
   HostClockSpec host_clock;
+  ArenaSpec arena;
   YAML::Node tracker;  // overrides of tracker config keys, validated by the tracker's loader
   std::vector<Expectation> expect;
 };
 
 const char* toString(RobotType t);
+const char* toString(Lighting l);
 
 // Number of armors and their nominal pitch for a robot type.
 int armorCount(RobotType t);

@@ -22,8 +22,8 @@ namespace {
 
 constexpr const char* kSceneFile = "aimloop_scene.xml";
 
-// Loads MJCF text from memory; the sticker texture goes into the same virtual file system.
-mjModel* loadModel(const std::string& xml, const std::string& texture_file) {
+// Loads MJCF text from memory; the sticker textures go into the same virtual file system.
+mjModel* loadModel(const std::string& xml, const std::vector<std::string>& texture_files) {
   auto vfs = std::make_unique<mjVFS>();  // ~2 MB: keep it off the stack
   mj_defaultVFS(vfs.get());
   if (mj_makeEmptyFileVFS(vfs.get(), kSceneFile, static_cast<int>(xml.size())) != 0) {
@@ -32,10 +32,12 @@ mjModel* loadModel(const std::string& xml, const std::string& texture_file) {
   const int index = mj_findFileVFS(vfs.get(), kSceneFile);
   std::memcpy(vfs->filedata[index], xml.data(), xml.size());
   // MuJoCo 2.2.2 stores the file under its base name; a directory argument fails here.
-  const std::string path = texturesDir() + "/" + texture_file;
-  if (mj_addFileVFS(vfs.get(), "", path.c_str()) != 0) {
-    mj_deleteVFS(vfs.get());
-    throw std::runtime_error(fmt::format("cannot read texture {}", path));
+  for (const std::string& file : texture_files) {
+    const std::string path = texturesDir() + "/" + file;
+    if (mj_addFileVFS(vfs.get(), "", path.c_str()) != 0) {
+      mj_deleteVFS(vfs.get());
+      throw std::runtime_error(fmt::format("cannot read texture {}", path));
+    }
   }
   char error[1000] = "";
   mjModel* model = mj_loadXML(kSceneFile, vfs.get(), error, sizeof(error));
@@ -94,7 +96,7 @@ World::World(const Scenario& scenario)
         fmt::format("gimbal.pitch {} lies outside [pitch_min {}, pitch_max {}]", g.pitch,
                     g.pitch_min, g.pitch_max));
   }
-  model_ = loadModel(sceneMjcf(scenario), stickerTextureFile(scenario.enemy.number));
+  model_ = loadModel(sceneMjcf(scenario), sceneTextureFiles(scenario));
   data_ = mj_makeData(model_);
   if (!data_) {
     mj_deleteModel(model_);
