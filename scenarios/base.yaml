@@ -40,3 +40,6 @@ shooter:
   speed_std: 0.3       # m/s
   dispersion_mrad: 2.0
   max_rate: 10.0       # shots/s
+
+arena:
+  lighting: dim_hall   # flat | dim_hall | bright_hall (flat: the original look)

@@ -217,13 +217,16 @@ struct LightingPreset {
 // 29, print 133); dim_hall, a match hall lit over the field only, as real footage at 1-5 ms
 // shows it (irmv/*.jpg, num_raw.png: background 2-16, field floor 20-35, robots near black):
 // floor 28, robot 12, print 68, black beyond the field; bright_hall, a lit lab at normal
-// exposure (pylabel_outpost, neurons_rgb, rmoss: background 50-100): floor 67, robot 57.
+// exposure (pylabel_outpost, neurons_rgb, rmoss: background 50-100): floor 64, robot 29, print
+// 159. Bars' green channel (red bars): 182, 150, 196.
 LightingPreset lightingPreset(Lighting l) {
   switch (l) {
     case Lighting::DimHall:
       return {0.02, 0.15, {{"0.15 0.1 -1", 0.3}, {"-0.2 -0.15 -1", 0.3}}};
     case Lighting::BrightHall:
-      return {0.40, 0.40, {{"0.3 0.2 -1", 0.7}, {"-0.3 0.1 -1", 0.4}}};
+      // Mostly from above: light on faces turned to the camera adds to the bars' own light
+      // in this LDR render and would wash their colour to white.
+      return {0.15, 0.15, {{"0.3 0.2 -1", 0.8}, {"-0.3 0.1 -1", 0.5}}};
     case Lighting::Flat:
       break;
   }
