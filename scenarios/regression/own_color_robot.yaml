@@ -1,12 +1,26 @@
 # A robot of our own colour (lit plates, sticker 4) standing 3.1 m away beside the line of
-# sight; the tracker must ignore it and track the enemy, an infantry spinning at 4 rad/s
-# 4.5 m away. Dim hall.
+# sight; the tracker must ignore it and track the enemy, an infantry spinning at 5 rad/s
+# 4.0 m away. Dim hall.
 extends: ../base.yaml
 name: own_color_robot
 duration: 3.0
 enemy:
-  position: [4.5, 0.3]
-  spin: {kind: constant, rate: 4.0}
+  position: [4.0, 0.3]
+  spin: {kind: constant, rate: 5.0}
 arena:
   lighting: dim_hall
   own_color_robot: {enabled: true, position: [3.0, -0.9], yaw: 0.4, number: 4}
+
+# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
+#   hit_rate 1.00 0.95 0.83 1.00 1.00 of 18/19/18/19/16 shots
+#   aim_error_rms 49.1 50.1 35.3 51.2 52.8 mrad; track_pos_rms 22.8 16.6 25.5 15.7 23.0 mm
+#   detect_recall min 0.728 (precision 0.998-1.000: the own robot's plates are not taken for
+#   the enemy's); attitude_rms max 0.208 deg; clock_map_error max 86.6 us
+# Bounds: the worst seed with margins (docs/regression.md).
+expect:
+  hit_rate: ">= 0.73"
+  aim_error_rms_mrad: "<= 66.0"
+  track_pos_rms_mm: "<= 31.9"
+  detect_recall: ">= 0.68"
+  attitude_rms_deg: "<= 0.32"
+  clock_map_error_max_us: "<= 130"

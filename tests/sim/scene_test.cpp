@@ -34,7 +34,7 @@ Eigen::Vector3d geomPos(const World& w, const std::string& name) {
 Eigen::Matrix3d geomR(const World& w, const std::string& name) {
   const int id = mj_name2id(w.model(), mjOBJ_GEOM, name.c_str());
   return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(w.data()->geom_xmat +
-                                                                         9 * id);
+                                                                        9 * id);
 }
 
 Eigen::Vector3d geomHalfSize(const World& w, const std::string& name) {
@@ -123,9 +123,8 @@ TEST(Scene, OwnColorRobotWearsOurColourAndIsNoGroundTruth) {
           EXPECT_GT(bar.rgb.x(), 0.9);
           EXPECT_LT(bar.rgb.z(), 0.5);
         }
-        EXPECT_NEAR((bar.rgb - enemy_bar.rgb).norm(), (lightRgb(LightColor::Red, s) -
-                                                       lightRgb(LightColor::Blue, s)).norm(),
-                    1e-6);
+        EXPECT_NEAR((bar.rgb - enemy_bar.rgb).norm(),
+                    (lightRgb(LightColor::Red, s) - lightRgb(LightColor::Blue, s)).norm(), 1e-6);
       }
     }
     const int body = mj_name2id(w.model(), mjOBJ_BODY, mjcf::kOwnColorRobotBody);
@@ -242,8 +241,9 @@ Levels renderLevels(Lighting lighting, const EglContext& context) {
       image.at<cv::Vec3b>(static_cast<int>(std::lround(b.y)), static_cast<int>(std::lround(b.x)));
   l.bar_red = bar[2];
   l.bar_green = bar[1];
-  std::printf("%-11s floor %5.1f  body %5.1f  sticker print %5.1f  bar red %5.1f green %5.1f (DN)\n",
-              toString(lighting), l.floor, l.body, l.sticker_print, l.bar_red, l.bar_green);
+  std::printf(
+      "%-11s floor %5.1f  body %5.1f  sticker print %5.1f  bar red %5.1f green %5.1f (DN)\n",
+      toString(lighting), l.floor, l.body, l.sticker_print, l.bar_red, l.bar_green);
   return l;
 }
 
@@ -304,6 +304,28 @@ TEST(SceneRender, GlossyFloorMirrorsTheBars) {
   }
   EXPECT_LT(mirror_red[0], floor_level[0] + 15) << "matte: no reflection";
   EXPECT_GT(mirror_red[1], floor_level[1] + 60) << "glossy: the bar's reflection";
+}
+
+// Every option at once renders the same bytes twice (the mirror pass included).
+TEST(SceneRender, EveryOptionRendersDeterministically) {
+  const EglContext context;
+  Scenario s = stillEnemy(Lighting::DimHall);
+  s.arena.glossy_floor = true;
+  s.arena.led_strips = {LedStripSpec{}};
+  s.arena.screen.enabled = true;
+  s.arena.own_color_robot.enabled = true;
+  cv::Mat frames[2];
+  for (cv::Mat& frame : frames) {
+    World w(s);
+    OffscreenRenderer renderer(w, context);
+    frame = renderer.render(w);
+  }
+  EXPECT_EQ(cv::norm(frames[0], frames[1], cv::NORM_INF), 0.0);
+  // The strip, the screen and the own robot's bars are in view: our colour (blue) shows.
+  cv::Mat channels[3];
+  cv::split(frames[0], channels);
+  const int blue_lit = cv::countNonZero((channels[0] > 200) & (channels[2] < 150));
+  EXPECT_GT(blue_lit, 20) << "the own-colour robot's bars";
 }
 
 // ---- scenario keys ----
