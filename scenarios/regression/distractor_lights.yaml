@@ -16,15 +16,15 @@ arena:
   screen: {enabled: true, position: [7.0, -2.5, 1.2], yaw: 3.1416, size: [1.6, 0.9]}
 
 # Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 0.82 1.00 1.00 of 17/17/17/18/17 shots
-#   aim_error_rms 48.6 48.1 33.9 49.0 50.2 mrad; track_pos_rms 18.4 21.4 19.8 19.2 17.2 mm
-#   detect_recall min 0.729 (precision 0.995-1.000: the strips and the screen are rejected);
+#   hit_rate 1.00 1.00 0.82 1.00 1.00 of 17 shots each
+#   aim_error_rms 49.0 49.3 34.6 49.8 51.4 mrad; track_pos_rms 20.2 19.7 20.7 17.6 18.5 mm
+#   detect_recall min 0.729 (precision 0.993-1.000: the strips and the screen are rejected);
 #   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.72"
-  aim_error_rms_mrad: "<= 62.8"
-  track_pos_rms_mm: "<= 26.8"
+  aim_error_rms_mrad: "<= 64.3"
+  track_pos_rms_mm: "<= 25.9"
   detect_recall: ">= 0.68"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

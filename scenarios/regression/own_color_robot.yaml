@@ -12,15 +12,15 @@ arena:
   own_color_robot: {enabled: true, position: [3.0, -0.9], yaw: 0.4, number: 4}
 
 # Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 0.95 0.83 1.00 1.00 of 18/19/18/19/16 shots
-#   aim_error_rms 49.1 50.1 35.3 51.2 52.8 mrad; track_pos_rms 22.8 16.6 25.5 15.7 23.0 mm
-#   detect_recall min 0.728 (precision 0.998-1.000: the own robot's plates are not taken for
-#   the enemy's); attitude_rms max 0.208 deg; clock_map_error max 86.6 us
+#   hit_rate 0.94 0.95 0.76 1.00 0.83 of 18/19/17/19/18 shots
+#   aim_error_rms 48.6 48.8 38.0 51.3 53.2 mrad; track_pos_rms 24.1 19.9 29.5 17.9 51.1 mm
+#   detect_recall min 0.723 (precision 1.000: the own robot's plates are never taken for the
+#   enemy's); attitude_rms max 0.207 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.73"
-  aim_error_rms_mrad: "<= 66.0"
-  track_pos_rms_mm: "<= 31.9"
-  detect_recall: ">= 0.68"
+  hit_rate: ">= 0.66"
+  aim_error_rms_mrad: "<= 66.5"
+  track_pos_rms_mm: "<= 63.9"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -215,14 +215,14 @@ struct LightingPreset {
 // Levels at the reference exposure (tests/sim/scene_test.cpp measures them; floor albedo
 // 0.18, robot bodies 0.22, sticker print 0.88): flat, the original look (floor 21 DN, robot
 // 29, print 133); dim_hall, a match hall lit over the field only, as real footage at 1-5 ms
-// shows it (irmv/*.jpg, num_raw.png: background 2-16, field floor 20-35, robots near black):
-// floor 28, robot 12, print 68, black beyond the field; bright_hall, a lit lab at normal
-// exposure (pylabel_outpost, neurons_rgb, rmoss: background 50-100): floor 64, robot 29, print
-// 159. Bars' green channel (red bars): 182, 150, 196.
+// shows it (irmv/*.jpg, num_raw.png: background 2-16, field floor 20-35, robots near black,
+// sticker print 35-43 on a plate of 0-7): floor 28, robot 5, print 42, black beyond the field;
+// bright_hall, a lit lab at normal exposure (pylabel_outpost, neurons_rgb, rmoss: background
+// 50-100): floor 64, robot 29, print 159. Bars' green channel (red bars): 182, 136, 196.
 LightingPreset lightingPreset(Lighting l) {
   switch (l) {
     case Lighting::DimHall:
-      return {0.02, 0.15, {{"0.15 0.1 -1", 0.3}, {"-0.2 -0.15 -1", 0.3}}};
+      return {0.02, 0.03, {{"0.15 0.1 -1", 0.3}, {"-0.2 -0.15 -1", 0.3}}};
     case Lighting::BrightHall:
       // Mostly from above: light on faces turned to the camera adds to the bars' own light
       // in this LDR render and would wash their colour to white.

@@ -249,7 +249,7 @@ Levels renderLevels(Lighting lighting, const EglContext& context) {
 
 // Target levels (DN at the reference exposure) from real footage, docs/scenario-format.md:
 // a dark match hall has a floor of 20-35 and nearly black robots; a lit lab 50-100. Measured
-// (640x512): flat floor 21, body 29, print 133; dim_hall 28, 12, 68; bright_hall 64, 29, 159.
+// (640x512): flat floor 21, body 29, print 133; dim_hall 28, 5, 42; bright_hall 64, 29, 159.
 TEST(SceneRender, LightingPresetsSetTheBackgroundLevel) {
   const EglContext context;
   const Levels flat = renderLevels(Lighting::Flat, context);
@@ -263,8 +263,10 @@ TEST(SceneRender, LightingPresetsSetTheBackgroundLevel) {
   EXPECT_GE(bright.floor, 55);
   EXPECT_LE(bright.floor, 100);
   EXPECT_GT(bright.body, dim.body + 10);
-  // Stickers stay readable but dim in the dark hall, bright in the lab.
-  EXPECT_GE(dim.sticker_print, 40);
+  // Stickers stay readable but dim in the dark hall (real: 35-43 DN on plates of 0-7 in
+  // rm_auto_aim_docs/num_raw.png and irmv/rm_test.jpg), bright in the lab.
+  EXPECT_GE(dim.sticker_print, 30);
+  EXPECT_LE(dim.sticker_print, 60);
   EXPECT_LT(dim.sticker_print, flat.sticker_print);
   EXPECT_GT(bright.sticker_print, 150);
   // The bars are lights: saturated whatever the room, and still red (room light adds to them
