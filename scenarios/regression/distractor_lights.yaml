@@ -1,0 +1,30 @@
+# Lights that look like bars: LED strips in the enemy's colour on the field elements behind
+# and beside the enemy (two long horizontal barrier strips, one short upright strip) and a
+# screen at the field side; dim hall. Infantry spinning at 5 rad/s, 4.0 m away.
+extends: ../base.yaml
+name: distractor_lights
+duration: 3.0
+enemy:
+  position: [4.0, 0.0]
+  spin: {kind: constant, rate: 5.0}
+arena:
+  lighting: dim_hall
+  led_strips:
+    - {position: [5.5, 1.3, 0.12], yaw: 3.1416, length: 1.2}
+    - {position: [5.5, -1.3, 0.12], yaw: 3.1416, length: 1.2}
+    - {position: [4.6, -1.2, 0.30], yaw: 3.1416, vertical: true, length: 0.08, width: 0.012}
+  screen: {enabled: true, position: [7.0, -2.5, 1.2], yaw: 3.1416, size: [1.6, 0.9]}
+
+# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
+#   hit_rate 1.00 1.00 0.82 1.00 1.00 of 17 shots each
+#   aim_error_rms 49.0 49.3 34.6 49.8 51.4 mrad; track_pos_rms 20.2 19.7 20.7 17.6 18.5 mm
+#   detect_recall min 0.729 (precision 0.993-1.000: the strips and the screen are rejected);
+#   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+# Bounds: the worst seed with margins (docs/regression.md).
+expect:
+  hit_rate: ">= 0.72"
+  aim_error_rms_mrad: "<= 64.3"
+  track_pos_rms_mm: "<= 25.9"
+  detect_recall: ">= 0.68"
+  attitude_rms_deg: "<= 0.32"
+  clock_map_error_max_us: "<= 130"
