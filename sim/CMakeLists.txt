@@ -19,7 +19,8 @@ aimloop_sim_stage(world SOURCES robot_mjcf.cpp robot_types.cpp world.cpp motion.
 set_source_files_properties(world/robot_mjcf.cpp sweep/report.cpp PROPERTIES COMPILE_DEFINITIONS
   "AIMLOOP_MODELS_DIR=\"${CMAKE_SOURCE_DIR}/models\"")
 aimloop_sim_stage(sensors
-  SOURCES camera_model.cpp imu_model.cpp frame_schedule.cpp ground_truth.cpp
+  SOURCES camera_model.cpp physical_camera.cpp noise_field.cpp imu_model.cpp frame_schedule.cpp
+          ground_truth.cpp
   DEPS aimloop_world)
 aimloop_sim_stage(plant
   SOURCES gimbal_firmware.cpp gimbal_script_controller.cpp shooter.cpp projectile.cpp

@@ -1,5 +1,7 @@
 #include "sim/render/offscreen_renderer.hpp"
 
+#include <algorithm>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -12,6 +14,9 @@
 namespace sim {
 namespace {
 constexpr int kMaxGeoms = 1000;  // the scene has a few dozen; the rest is room for decoration
+// Material-name convention shared with the scene (sim/world/robot_mjcf.cpp): emitters are
+// "emit_*", their emission is radiance relative to the scenario's LED radiance.
+constexpr const char* kEmitterPrefix = "emit_";
 }  // namespace
 
 OffscreenRenderer::OffscreenRenderer(const mjModel* model, const EglContext& context,
@@ -46,6 +51,14 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const EglContext& con
                     height_, gl_.offWidth, gl_.offHeight));
   }
   rgb_.resize(static_cast<size_t>(width_) * height_ * 3);
+  is_emitter_.assign(static_cast<size_t>(model->nmat), 0);
+  for (int m = 0; m < model->nmat; ++m) {
+    const char* name = model->names + model->name_matadr[m];
+    if (std::strncmp(name, kEmitterPrefix, std::strlen(kEmitterPrefix)) == 0) {
+      is_emitter_[static_cast<size_t>(m)] = 1;
+      emitter_materials_.push_back(m);
+    }
+  }
 }
 
 OffscreenRenderer::OffscreenRenderer(const World& world, const EglContext& context)
@@ -90,6 +103,60 @@ void OffscreenRenderer::draw(mjData* data, mjvCamera& camera, cv::Size size, con
   out.create(size.height, size.width, CV_8UC3);
   cv::flip(gl_rows, out, 0);
   cv::cvtColor(out, out, cv::COLOR_RGB2BGR);
+}
+
+// Without lights MuJoCo's fixed-function fragment is rgba * (emission + A), A a constant
+// ambient term of its GL state (0.3 with MuJoCo 2.2.2), so an emitter with emission 1 and
+// rgba colour / (1 + A) shows exactly its colour, and rgba 0 is black (and still writes
+// depth, so emitters stay occluded).
+void OffscreenRenderer::recolourForEmitters(mjvScene& scene) const {
+  scene.nlight = 0;
+  for (int i = 0; i < scene.ngeom; ++i) {
+    mjvGeom& g = scene.geoms[i];
+    int mat = -1;
+    if (g.objtype == mjOBJ_GEOM && g.objid >= 0) mat = model_->geom_matid[g.objid];
+    const bool emitter = mat >= 0 && is_emitter_[static_cast<size_t>(mat)];
+    g.texid = -1;
+    g.specular = 0.f;
+    g.shininess = 0.f;
+    if (emitter) {
+      const float level =
+          static_cast<float>(model_->mat_emission[mat] / OffscreenRenderer::kEmitterScale);
+      for (int c = 0; c < 3; ++c)
+        g.rgba[c] = std::min(1.f, model_->mat_rgba[4 * mat + c] * level) /
+                    static_cast<float>(1.0 + unlit_ambient_);
+      g.emission = 1.f;
+      g.reflectance = 0.f;
+    } else {
+      g.rgba[0] = g.rgba[1] = g.rgba[2] = 0.f;
+      g.emission = 0.f;  // reflectance kept: a glossy floor mirrors the emitters
+    }
+  }
+}
+
+// A from one render with every geom white and unlit: what any covered pixel shows.
+void OffscreenRenderer::measureUnlitAmbient(mjData* data) {
+  const SceneHook white = [](mjvScene& scene) {
+    scene.nlight = 0;
+    for (int i = 0; i < scene.ngeom; ++i) {
+      mjvGeom& g = scene.geoms[i];
+      g.texid = -1;
+      g.rgba[0] = g.rgba[1] = g.rgba[2] = 1.f;
+      g.emission = g.specular = g.reflectance = 0.f;
+    }
+  };
+  cv::Mat out;
+  draw(data, camera_, {width_, height_}, &white, out);
+  double max_value = 0.0;
+  cv::minMaxLoc(out.reshape(1), nullptr, &max_value);
+  unlit_ambient_ = max_value / 255.0;
+  ambient_measured_ = true;
+}
+
+void OffscreenRenderer::renderEmitters(mjData* data, cv::Mat& out) {
+  if (!ambient_measured_) measureUnlitAmbient(data);
+  const SceneHook hook = [this](mjvScene& scene) { recolourForEmitters(scene); };
+  draw(data, camera_, {width_, height_}, &hook, out);
 }
 
 cv::Mat OffscreenRenderer::render(mjData* data) {

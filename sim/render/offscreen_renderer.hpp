@@ -33,6 +33,15 @@ class OffscreenRenderer {
   cv::Mat render(mjData* data);
   cv::Mat render(World& world);
 
+  // The emitter pass: only the light of emissive geoms (material name "emit_*"), with the
+  // other geoms black so that they still occlude. An emitter pixel is its material's rgba
+  // times emission / kEmitterScale (so emission up to kEmitterScale stays below 255), with
+  // MSAA edge coverage; everything else is 0 (or the floor's reflection of emitters when the
+  // scene renders reflections). CV_8UC3 BGR like render().
+  static constexpr double kEmitterScale = 2.0;
+  void renderEmitters(mjData* data, cv::Mat& out);
+  bool hasEmitters() const { return !emitter_materials_.empty(); }
+
   // Called after mjv_updateScene and before mjr_render: may append geoms (scene.ngeom <
   // scene.maxgeom) or edit the ones there. Empty: render the model's geoms only.
   using SceneHook = std::function<void(mjvScene& scene)>;
@@ -55,6 +64,14 @@ class OffscreenRenderer {
   mjvOption option_;
   mjvCamera camera_;
   void draw(mjData* data, mjvCamera& camera, cv::Size size, const SceneHook* hook, cv::Mat& out);
+  void recolourForEmitters(mjvScene& scene) const;
+  void measureUnlitAmbient(mjData* data);
+
+  double unlit_ambient_ = 0.0;  // what an unlit white geom shows (A, see the .cpp)
+  bool ambient_measured_ = false;
+
+  std::vector<int> emitter_materials_;  // material ids named "emit_*"
+  std::vector<char> is_emitter_;        // per material id
 
   int width_ = 0, height_ = 0;
   std::vector<unsigned char> rgb_;  // bottom row first, as OpenGL reads it

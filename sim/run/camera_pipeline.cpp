@@ -2,6 +2,8 @@
 
 #include "sim/render/offscreen_renderer.hpp"
 
+#include <algorithm>
+
 namespace sim {
 
 namespace {
@@ -29,8 +31,13 @@ CameraPipeline::CameraPipeline(const Scenario& scenario, OffscreenRenderer* rend
 
 void CameraPipeline::startFrame() {
   frame_ = schedule_.next();
-  subframe_times_ = camera_.subframeTimes(frame_.exposure_mid);
+  plan_.clear();
+  for (double t : camera_.subframeTimes(frame_.exposure_mid)) plan_.push_back({t, false});
+  for (double t : camera_.emitterSubframeTimes(frame_.exposure_mid)) plan_.push_back({t, true});
+  std::stable_sort(plan_.begin(), plan_.end(),
+                   [](const PlannedRender& a, const PlannedRender& b) { return a.t < b.t; });
   subframes_.clear();
+  emitter_subframes_.clear();
   next_subframe_ = 0;
 }
 
@@ -43,20 +50,25 @@ void CameraPipeline::capture(World& world, double t) {
     own_ = ownTruth(world);
     truth_taken_ = true;
   }
-  while (next_subframe_ < subframe_times_.size() &&
-         subframe_times_[next_subframe_] <= t + half_step) {
+  while (next_subframe_ < plan_.size() && plan_[next_subframe_].t <= t + half_step) {
     if (renderer_) {
       const auto start = RunTiming::Clock::now();
-      subframes_.push_back(renderer_->render(world));
+      if (plan_[next_subframe_].emitters) {
+        cv::Mat emit;
+        renderer_->renderEmitters(world.mutableData(), emit);
+        emitter_subframes_.push_back(std::move(emit));
+      } else {
+        subframes_.push_back(renderer_->render(world));
+      }
       timing_.since(RunStage::Render, start);
     }
     ++next_subframe_;
   }
-  if (next_subframe_ < subframe_times_.size() || !truth_taken_) return;
+  if (next_subframe_ < plan_.size() || !truth_taken_) return;
   CapturedFrame frame{frame_, cv::Mat(), truth_, own_};
   if (renderer_) {
     const auto start = RunTiming::Clock::now();
-    frame.image = camera_.expose(subframes_, noise_rng_);
+    frame.image = camera_.expose(subframes_, emitter_subframes_, noise_rng_);
     timing_.since(RunStage::CameraModel, start);
   }
   pending_.push_back(std::move(frame));

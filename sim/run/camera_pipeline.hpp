@@ -54,9 +54,15 @@ class CameraPipeline {
   OffscreenRenderer* renderer_;
   RunTiming& timing_;
 
-  FrameTiming frame_;  // being exposed
-  std::vector<double> subframe_times_;
-  std::vector<cv::Mat> subframes_;
+  // One render to take during the exposure: the lit scene or the emitter pass.
+  struct PlannedRender {
+    double t;
+    bool emitters;
+  };
+
+  FrameTiming frame_;                // being exposed
+  std::vector<PlannedRender> plan_;  // in time order
+  std::vector<cv::Mat> subframes_, emitter_subframes_;
   std::size_t next_subframe_ = 0;
   bool truth_taken_ = false;
   FrameGroundTruth truth_;

@@ -134,7 +134,29 @@ void readGimbal(StrictReader& r, GimbalSpec& g) {
   r.read("pivot_height", g.pivot_height, Range::closed(0.05, 2.0), "m");
 }
 
+const EnumNames<CameraSpec::Model> kCameraModels{{"simple", CameraSpec::Model::Simple},
+                                                 {"realistic", CameraSpec::Model::Realistic}};
+
+void readSensor(StrictReader& r, SensorSpec& s) {
+  r.read("led_radiance", s.led_radiance, Range::closed(0, 1000));
+  r.read("crosstalk", s.crosstalk, Range::closed(0, 2));
+  r.read("psf_core_sigma_px", s.psf_core_sigma_px, Range::closed(0, 20), "px");
+  r.read("glow_fraction", s.glow_fraction, Range::openMax(0, 1));
+  r.read("glow_sigma_px", s.glow_sigma_px, Range::closed(0, 100), "px");
+  r.read("defocus_px", s.defocus_px, Range::closed(0, 20), "px");
+  r.read("vignetting", s.vignetting, Range::openMin(0, 1));
+  r.read("full_well_e", s.full_well_e, Range::closed(100, 1e6), "e-");
+  r.read("read_noise_e", s.read_noise_e, Range::closed(0, 1000), "e-");
+  r.read("dark_offset_dn", s.dark_offset_dn, Range::openMax(0, 255), "DN");
+  r.read("gain_db", s.gain_db, Range::closed(-20, 48), "dB");
+  r.read("bayer", s.bayer);
+  r.read("row_readout_us", s.row_readout_us, Range::closed(0, 1000), "us");
+  r.read("emitter_subframes", s.emitter_subframes, 1, 64);
+}
+
 void readCamera(StrictReader& r, CameraSpec& c) {
+  r.readEnum("model", c.model, kCameraModels);
+  readSection(r, "sensor", [&](StrictReader& s) { readSensor(s, c.sensor); });
   r.read("width", c.width, 16, 8192);
   r.read("height", c.height, 16, 8192);
   r.read("fovy_deg", c.fovy_deg, Range::open(kFovyMinDeg, kFovyMaxDeg), "deg");

@@ -1,5 +1,6 @@
 #include "sim/sensors/camera_model.hpp"
 
+#include "sim/sensors/noise_field.hpp"
 #include "sim/world/splitmix64.hpp"
 
 #include <algorithm>
@@ -29,6 +30,7 @@ void validate(const CameraSpec& c) {
   for (double k : c.distortion) {
     if (!std::isfinite(k)) fail("distortion coefficients must be finite");
   }
+  PhysicalCamera::validate(c.sensor);
 }
 
 // Undistortion by the fixed-point iteration OpenCV uses (x = (x_d - tangential(x)) /
@@ -47,29 +49,6 @@ cv::Point2d undistortNormalized(const cv::Point2d& distorted, const std::array<d
     y = (distorted.y - dy) / radial;
   }
   return {x, y};
-}
-
-// Read noise is drawn by inverse-CDF lookup: 16 random bits pick one of 65536 equiprobable
-// quantiles of N(0, 1) (tails reach 4.3 sigma); one 64-bit draw gives four samples.
-constexpr int kNoiseTableBits = 16;
-
-const std::vector<float>& unitGaussianQuantiles() {
-  static const std::vector<float> table = [] {
-    const int n = 1 << kNoiseTableBits;
-    std::vector<float> t(static_cast<size_t>(n));
-    for (int i = 0; i < n / 2; ++i) {
-      const double p = (i + 0.5) / n;  // below 0.5: the quantile is negative
-      double lo = -10.0, hi = 0.0;
-      for (int it = 0; it < 48; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
-      }
-      t[static_cast<size_t>(i)] = static_cast<float>(0.5 * (lo + hi));
-      t[static_cast<size_t>(n - 1 - i)] = -t[static_cast<size_t>(i)];
-    }
-    return t;
-  }();
-  return table;
 }
 
 }  // namespace
@@ -113,7 +92,25 @@ void CameraModel::buildDistortionMaps() {
   cv::convertMaps(map_x, map_y, map_fixed_, map_fraction_, CV_16SC2);
 }
 
+const PhysicalCamera& CameraModel::physical() const {
+  if (!physical_) physical_ = std::make_shared<const PhysicalCamera>(spec_);
+  return *physical_;
+}
+
+namespace {
+std::vector<double> shifted(std::vector<double> offsets, double t_mid) {
+  for (double& t : offsets) t += t_mid;
+  return offsets;
+}
+}  // namespace
+
+std::vector<double> CameraModel::emitterSubframeTimes(double t_mid) const {
+  if (!realistic()) return {};
+  return shifted(physical().subframeOffsets(spec_.sensor.emitter_subframes), t_mid);
+}
+
 std::vector<double> CameraModel::subframeTimes(double t_mid) const {
+  if (realistic()) return shifted(physical().subframeOffsets(spec_.blur_subframes), t_mid);
   const int n = spec_.blur_subframes;
   const double exposure = spec_.exposure_ms * 1e-3;
   std::vector<double> times;
@@ -148,7 +145,25 @@ cv::Mat CameraModel::distort(const cv::Mat& undistorted) const {
   return out;
 }
 
+cv::Mat CameraModel::expose(const std::vector<cv::Mat>& lit, const std::vector<cv::Mat>& emitters,
+                            std::mt19937_64& rng) const {
+  if (!realistic()) return expose(lit, rng);
+  if (lit.empty()) throw std::invalid_argument("camera: no sub-frames to expose");
+  const PhysicalCamera& phys = physical();
+  auto timed = [&](const std::vector<cv::Mat>& renders) {
+    const std::vector<double> t = phys.subframeOffsets(static_cast<int>(renders.size()));
+    std::vector<TimedRender> out;
+    for (size_t i = 0; i < renders.size(); ++i) {
+      // The lens maps both passes; the PSF then acts in the distorted image plane.
+      out.push_back({has_distortion_ ? distort(renders[i]) : renders[i], t[i]});
+    }
+    return out;
+  };
+  return phys.expose(timed(lit), timed(emitters), rng);
+}
+
 cv::Mat CameraModel::expose(const std::vector<cv::Mat>& subframes, std::mt19937_64& rng) const {
+  if (realistic()) return expose(subframes, std::vector<cv::Mat>{}, rng);
   if (subframes.empty()) throw std::invalid_argument("camera: no sub-frames to expose");
   for (const cv::Mat& f : subframes) {
     if (f.type() != CV_8UC3 || f.cols != spec_.width || f.rows != spec_.height) {

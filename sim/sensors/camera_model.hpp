@@ -1,24 +1,24 @@
-// The armor camera: pinhole intrinsics matching MuJoCo's render, exposure/gain, motion
-// blur from sub-frames, lens distortion (OpenCV model) and Gaussian read noise.
+// The armor camera: pinhole intrinsics matching MuJoCo's render, lens distortion (OpenCV
+// model) and the photometry: `model: realistic` (default) runs the lit render and the HDR
+// emitter pass through PhysicalCamera (physical_camera.hpp); `model: simple` scales one
+// render by exposure and gain, blurs sub-frames and adds Gaussian read noise.
 //
 // Pixel convention (OpenCV): pixel (u, v) has its centre at integer coordinates, so the
 // principal point of a centred optical axis is ((w - 1) / 2, (h - 1) / 2); OpenGL puts
 // pixel centres at half-integers of window coordinates, which is the same thing.
 #pragma once
 
+#include <memory>
 #include <random>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "sim/sensors/physical_camera.hpp"
 #include "sim/world/scenario.hpp"
 #include "tracker/core/types.hpp"
 
 namespace sim {
-
-// Exposure at which a render's pixel values pass through unchanged (gain 1). The arena's
-// lighting is set so that at this exposure the light bars saturate and the rest is dark.
-constexpr double kReferenceExposureMs = 2.0;
 
 class CameraModel {
  public:
@@ -34,9 +34,14 @@ class CameraModel {
   // Linear pixel scale of exposure and gain relative to the reference exposure.
   double brightnessScale() const { return spec_.exposure_ms / kReferenceExposureMs * spec_.gain; }
 
+  bool realistic() const { return spec_.model == CameraSpec::Model::Realistic; }
+
   // Times at which to render the sub-frames of a frame whose exposure is centred at
-  // t_mid: blur_subframes instants evenly spread across the exposure (midpoint rule).
+  // t_mid: blur_subframes instants evenly spread across the exposure (midpoint rule; with a
+  // rolling shutter, across the exposure plus the readout skew).
   std::vector<double> subframeTimes(double t_mid) const;
+  // The same for the emitter pass (realistic model: sensor.emitter_subframes; simple: none).
+  std::vector<double> emitterSubframeTimes(double t_mid) const;
   // Average of equally weighted sub-frames (CV_8UC3, same size) as CV_32FC3 (for callers
   // that want the blurred light; expose() sums them exactly in 16 bits itself).
   static cv::Mat combineSubframes(const std::vector<cv::Mat>& subframes);
@@ -46,6 +51,12 @@ class CameraModel {
   // Noise comes from `rng`: one draw per frame seeds that frame's noise field.
   cv::Mat expose(const std::vector<cv::Mat>& subframes, std::mt19937_64& rng) const;
   cv::Mat expose(const cv::Mat& frame, std::mt19937_64& rng) const;
+  // Lit sub-frames and emitter-pass sub-frames (OffscreenRenderer::renderEmitters) rendered
+  // at subframeTimes() and emitterSubframeTimes(); the simple model ignores the emitters.
+  cv::Mat expose(const std::vector<cv::Mat>& lit, const std::vector<cv::Mat>& emitters,
+                 std::mt19937_64& rng) const;
+  // The realistic photometry (made on first use: its tables are large).
+  const PhysicalCamera& physical() const;
   // Only the lens: the distorted image of an undistorted one (any type, same size).
   cv::Mat distort(const cv::Mat& undistorted) const;
 
@@ -63,6 +74,7 @@ class CameraModel {
   cv::Mat dist_;  // 1x5 CV_64F
   bool has_distortion_ = false;
   cv::Mat map_fixed_, map_fraction_;  // remap tables (fixed point) for the distorted output
+  mutable std::shared_ptr<const PhysicalCamera> physical_;
 };
 
 }  // namespace sim

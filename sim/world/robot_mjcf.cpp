@@ -116,13 +116,14 @@ void validate(const Scenario& s) {
 
 std::string assets(const Scenario& s) {
   const bool red = s.enemy.color == tracker::Color::Red;
-  // Light bars: emissive, whitish core colour so they saturate like real LEDs.
-  const std::string bar_rgba = red ? "1 0.45 0.4 1" : "0.35 0.55 1 1";
+  // Light bars: "emit_" emitters (the camera's HDR pass); rgba is the LED's own colour, which
+  // the camera's crosstalk and clipping turn into a whitish core (docs/camera-model.md).
+  const std::string bar_rgba = red ? "1 0.12 0.06 1" : "0.02 0.18 1 1";
   return fmt::format(R"(  <asset>
     <texture name="sticker" type="2d" file="{}"/>
     <material name="sticker" texture="sticker" rgba="1 1 1 1" specular="0" shininess="0" reflectance="0"/>
     <material name="plate" rgba="0.13 0.13 0.14 1" specular="0.1" reflectance="0"/>
-    <material name="bar" rgba="{}" emission="1" specular="0" reflectance="0"/>
+    <material name="emit_bar" rgba="{}" emission="1" specular="0" reflectance="0"/>
     <material name="enemy_body" rgba="0.22 0.22 0.24 1" specular="0" reflectance="0"/>
     <material name="our_body" rgba="0.3 0.3 0.3 1" specular="0" reflectance="0"/>
     <material name="floor" rgba="0.18 0.18 0.2 1" specular="0" reflectance="0"/>
@@ -180,8 +181,8 @@ std::string armorPlate(const ArmorMount& m) {
       R"(      <body name="{}" pos="{}" quat="{}">
         <geom name="{}" type="box" size="{}" pos="{}" material="plate" group="{}" {}/>
         <geom name="armor{}_sticker" type="box" size="{}" pos="{}" quat="{}" material="sticker" group="{}" {}/>
-        <geom name="armor{}_bar_left" type="box" size="{}" pos="{}" material="bar" group="{}" {}/>
-        <geom name="armor{}_bar_right" type="box" size="{}" pos="{}" material="bar" group="{}" {}/>
+        <geom name="armor{}_bar_left" type="box" size="{}" pos="{}" material="emit_bar" group="{}" {}/>
+        <geom name="armor{}_bar_right" type="box" size="{}" pos="{}" material="emit_bar" group="{}" {}/>
         <site name="{}" pos="0 0 0" size="0.005" group="{}"/>
 )",
       mjcf::armorBody(m.id), vec(pos), quat(q), mjcf::armorPlateGeom(m.id),

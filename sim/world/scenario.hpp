@@ -78,7 +78,35 @@ struct GimbalSpec {
 constexpr double kFovyMinDeg = 1.0;
 constexpr double kFovyMaxDeg = 170.0;
 
+// The physical camera's photometry (model realistic): HDR emitters, spectral crosstalk, lens
+// PSF, vignetting and a Bayer sensor with shot and read noise. Values and their sources:
+// docs/camera-model.md.
+struct SensorSpec {
+  // Emitters (geoms whose material name starts with "emit_"): radiance of an emission-1
+  // emitter as a multiple of the lit scene's white at the reference exposure (2 ms, 0 dB).
+  double led_radiance = 8.0;
+  // Camera RGB response to the LED's primaries, rows R, G, B out; columns R, G, B in.
+  std::array<double, 9> crosstalk{1.0, 0.10, 0.05, 0.12, 1.0, 0.22, 0.03, 0.15, 1.0};
+  double psf_core_sigma_px = 1.2;  // lens + pixel aperture, Gaussian std
+  double glow_fraction = 0.10;     // share of an emitter's energy in the wide glow
+  double glow_sigma_px = 5.0;      // wide glow (veiling glare), Gaussian std
+  double defocus_px = 0.0;         // extra blur of the whole image, Gaussian std (0: in focus)
+  double vignetting = 0.85;        // relative illumination at the image corner (1: none)
+  double full_well_e = 10000.0;    // electrons at saturation
+  double read_noise_e = 6.0;       // electrons rms (at the ADC, all gains)
+  double dark_offset_dn = 4.0;     // black level, DN
+  double gain_db = 0.0;            // analog gain; multiplies `gain`
+  bool bayer = true;               // RGGB mosaic + bilinear demosaic
+  double row_readout_us = 0.0;     // rolling shutter: row-to-row delay (0: global shutter)
+  int emitter_subframes = 3;       // emitter renders spread across the exposure (motion blur)
+};
+
 struct CameraSpec {
+  // simple: one render scaled by exposure and gain, Gaussian read noise, 8-bit clip.
+  // realistic: the lit render plus an HDR emitter pass through `sensor` (default).
+  enum class Model { Simple, Realistic };
+  Model model = Model::Realistic;
+  SensorSpec sensor;
   int width = 1280;
   int height = 1024;
   double fovy_deg = 40.0;  // deg, in (kFovyMinDeg, kFovyMaxDeg)

@@ -13,8 +13,10 @@
 namespace sim {
 namespace {
 
+// These tests are about the simple model (the realistic one: physical_camera_test.cpp).
 CameraSpec spec1280() {
   CameraSpec c;
+  c.model = CameraSpec::Model::Simple;
   c.read_noise = 0.0;
   return c;
 }

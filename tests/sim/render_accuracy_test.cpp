@@ -37,6 +37,7 @@ const std::array<double, 5> kLensDistortion{-0.15, 0.06, 0.0012, -0.0008, 0.0};
 
 Scenario sceneFor(const PoseCase& c, const std::array<double, 5>& distortion) {
   Scenario s;
+  s.camera.model = CameraSpec::Model::Simple;  // bar positions in a plain render
   s.camera.read_noise = 0.0;
   s.camera.distortion = distortion;
   s.enemy.spin = {SpinProfile::Kind::Constant, 0.0};

@@ -21,6 +21,7 @@ Scenario busyScenario(uint64_t seed) {
   s.seed = seed;
   s.camera.width = 640;
   s.camera.height = 512;
+  s.camera.model = CameraSpec::Model::Simple;  // the realistic one: physical_camera_test.cpp
   s.camera.blur_subframes = 3;
   s.camera.read_noise = 2.0;
   s.camera.distortion = {-0.12, 0.04, 0.001, 0.0005, 0.0};

@@ -1,0 +1,332 @@
+#include "sim/sensors/physical_camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <opencv2/imgproc.hpp>
+
+namespace sim {
+namespace {
+
+// An emitter-pass pixel of 255 is this many times the emitter's nominal colour
+// (OffscreenRenderer::kEmitterScale; repeated here so the model needs no renderer).
+constexpr double kEmitterPassScale = 2.0;
+constexpr int kBlock = 8;      // emitter search grid, px
+constexpr int kGlowDown = 4;   // the wide glow is blurred at 1/4 resolution
+constexpr double kPsfReachSigmas = 3.0;
+
+void validateSensor(const SensorSpec& s) {
+  auto fail = [](const std::string& what) {
+    throw std::invalid_argument("camera.sensor: " + what);
+  };
+  auto positive = [&](const char* key, double v) {
+    if (!(v > 0.0)) fail(fmt::format("{} must be > 0, got {}", key, v));
+  };
+  auto nonNegative = [&](const char* key, double v) {
+    if (!(v >= 0.0)) fail(fmt::format("{} must be >= 0, got {}", key, v));
+  };
+  nonNegative("led_radiance", s.led_radiance);
+  nonNegative("psf_core_sigma_px", s.psf_core_sigma_px);
+  nonNegative("glow_sigma_px", s.glow_sigma_px);
+  nonNegative("defocus_px", s.defocus_px);
+  nonNegative("read_noise_e", s.read_noise_e);
+  nonNegative("row_readout_us", s.row_readout_us);
+  positive("full_well_e", s.full_well_e);
+  if (!(s.glow_fraction >= 0.0 && s.glow_fraction < 1.0))
+    fail(fmt::format("glow_fraction must be in [0, 1), got {}", s.glow_fraction));
+  if (!(s.vignetting > 0.0 && s.vignetting <= 1.0))
+    fail(fmt::format("vignetting must be in (0, 1], got {}", s.vignetting));
+  if (!(s.dark_offset_dn >= 0.0 && s.dark_offset_dn < 255.0))
+    fail(fmt::format("dark_offset_dn must be in [0, 255), got {}", s.dark_offset_dn));
+  if (!std::isfinite(s.gain_db)) fail("gain_db must be finite");
+  if (s.emitter_subframes < 1)
+    fail(fmt::format("emitter_subframes must be >= 1, got {}", s.emitter_subframes));
+  for (double m : s.crosstalk)
+    if (!(m >= 0.0 && m <= 2.0)) fail(fmt::format("crosstalk entries must be in [0, 2], got {}", m));
+}
+
+// RGGB: which BGR channel the filter over pixel (x, y) passes.
+inline int cfaChannel(int x, int y) {
+  if ((y & 1) == 0) return (x & 1) == 0 ? 2 : 1;
+  return (x & 1) == 0 ? 1 : 0;
+}
+
+// Relative illumination (1 at the centre, `corner` at the corners): (1 + a r^2)^-2, the
+// cos^4-like falloff of a simple lens, r = 1 at the corner.
+cv::Mat vignettingMap(int w, int h, double corner) {
+  const double a = 1.0 / std::sqrt(corner) - 1.0;
+  const double cx = (w - 1) / 2.0, cy = (h - 1) / 2.0;
+  const double r_max2 = cx * cx + cy * cy;
+  cv::Mat map(h, w, CV_32F);
+  for (int y = 0; y < h; ++y) {
+    float* row = map.ptr<float>(y);
+    for (int x = 0; x < w; ++x) {
+      const double r2 = ((x - cx) * (x - cx) + (y - cy) * (y - cy)) / r_max2;
+      const double q = 1.0 + a * r2;
+      row[x] = static_cast<float>(1.0 / (q * q));
+    }
+  }
+  return map;
+}
+
+// Time bins of the renders: each owns the span halfway to its neighbours (the ends mirror
+// their inner half).
+std::vector<std::pair<double, double>> timeBins(const std::vector<TimedRender>& renders) {
+  std::vector<std::pair<double, double>> bins(renders.size());
+  for (size_t k = 0; k < renders.size(); ++k) {
+    const double t = renders[k].t;
+    const double before = k > 0 ? 0.5 * (t - renders[k - 1].t) : -1.0;
+    const double after = k + 1 < renders.size() ? 0.5 * (renders[k + 1].t - t) : -1.0;
+    bins[k] = {t - (before >= 0 ? before : after), t + (after >= 0 ? after : before)};
+  }
+  return bins;
+}
+
+}  // namespace
+
+void PhysicalCamera::validate(const SensorSpec& sensor) { validateSensor(sensor); }
+
+PhysicalCamera::PhysicalCamera(const CameraSpec& spec)
+    : spec_(spec),
+      s_(spec.sensor),
+      noise_(NoiseField::shared(static_cast<size_t>(spec.width) * spec.height *
+                                (spec.sensor.bayer ? 1 : 3))) {
+  validateSensor(s_);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      crosstalk_bgr_(i, j) = static_cast<float>(s_.crosstalk[static_cast<size_t>((2 - i) * 3 + (2 - j))]);
+  core_sigma_ = std::hypot(s_.psf_core_sigma_px, s_.defocus_px);
+  glow_sigma_ = std::hypot(s_.glow_sigma_px, s_.defocus_px);
+  reach_px_ = static_cast<int>(std::ceil(kPsfReachSigmas * std::max(core_sigma_, glow_sigma_))) +
+              2 * kGlowDown;
+  e_per_ref_dn_ = s_.full_well_e / 255.0 * spec.exposure_ms / kReferenceExposureMs;
+  const double gain = spec.gain * std::pow(10.0, s_.gain_db / 20.0);
+  dn_per_e_ = 255.0 / s_.full_well_e * gain;
+  cv::Mat v = vignettingMap(spec.width, spec.height, s_.vignetting) * e_per_ref_dn_;
+  if (s_.bayer) {
+    electrons_per_dn_ = v;
+  } else {
+    cv::merge(std::vector<cv::Mat>{v, v, v}, electrons_per_dn_);
+  }
+}
+
+std::vector<double> PhysicalCamera::subframeOffsets(int n) const {
+  const double span =
+      spec_.exposure_ms * 1e-3 + (spec_.height - 1) * s_.row_readout_us * 1e-6;
+  std::vector<double> t;
+  for (int i = 0; i < n; ++i) t.push_back(-span / 2 + (i + 0.5) * span / n);
+  return t;
+}
+
+cv::Mat PhysicalCamera::rowWeights(const std::vector<TimedRender>& renders) const {
+  const int n = static_cast<int>(renders.size());
+  cv::Mat w(spec_.height, n, CV_32F, cv::Scalar(1.0f / static_cast<float>(std::max(n, 1))));
+  if (n <= 1) return w;
+  const auto bins = timeBins(renders);
+  const double half_exposure = spec_.exposure_ms * 1e-3 / 2;
+  const double row_s = s_.row_readout_us * 1e-6;
+  for (int r = 0; r < spec_.height; ++r) {
+    const double centre = (r - (spec_.height - 1) / 2.0) * row_s;
+    const double lo = centre - half_exposure, hi = centre + half_exposure;
+    double total = 0.0;
+    std::vector<double> overlap(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) {
+      const auto& b = bins[static_cast<size_t>(k)];
+      overlap[static_cast<size_t>(k)] = std::max(0.0, std::min(hi, b.second) - std::max(lo, b.first));
+      total += overlap[static_cast<size_t>(k)];
+    }
+    float* row = w.ptr<float>(r);
+    if (total <= 0.0) {  // window between renders: the nearest one
+      int best = 0;
+      for (int k = 1; k < n; ++k)
+        if (std::abs(renders[static_cast<size_t>(k)].t - centre) <
+            std::abs(renders[static_cast<size_t>(best)].t - centre))
+          best = k;
+      for (int k = 0; k < n; ++k) row[k] = k == best ? 1.f : 0.f;
+    } else {
+      for (int k = 0; k < n; ++k) row[k] = static_cast<float>(overlap[static_cast<size_t>(k)] / total);
+    }
+  }
+  return w;
+}
+
+std::vector<cv::Rect> PhysicalCamera::emitterRegions(const std::vector<TimedRender>& emitters) const {
+  std::vector<cv::Rect> regions;
+  if (emitters.empty()) return regions;
+  cv::Mat any = emitters[0].image.clone();
+  for (size_t k = 1; k < emitters.size(); ++k) cv::bitwise_or(any, emitters[k].image, any);
+  const int gw = (spec_.width + kBlock - 1) / kBlock, gh = (spec_.height + kBlock - 1) / kBlock;
+  cv::Mat grid = cv::Mat::zeros(gh, gw, CV_8U);
+  const cv::Mat bytes = any.reshape(1);  // H x 3W
+  cv::Mat band_max;
+  for (int gy = 0; gy < gh; ++gy) {
+    const int y0 = gy * kBlock, y1 = std::min(spec_.height, y0 + kBlock);
+    cv::reduce(bytes.rowRange(y0, y1), band_max, 0, cv::REDUCE_MAX);
+    const uchar* p = band_max.ptr<uchar>();
+    for (int x = 0; x < bytes.cols; ++x)
+      if (p[x]) grid.at<uchar>(gy, x / (3 * kBlock)) = 255;
+  }
+  if (cv::countNonZero(grid) == 0) return regions;
+  const int pad = (reach_px_ + kBlock - 1) / kBlock;
+  cv::dilate(grid, grid, cv::getStructuringElement(cv::MORPH_RECT, {2 * pad + 1, 2 * pad + 1}));
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(grid, labels, stats, centroids, 8);
+  const cv::Rect frame(0, 0, spec_.width, spec_.height);
+  for (int i = 1; i < count; ++i) {
+    const cv::Rect g(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+                     stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    regions.push_back(cv::Rect(g.x * kBlock, g.y * kBlock, g.width * kBlock, g.height * kBlock) &
+                      frame);
+  }
+  // Bounding boxes of separate components may still overlap: merge until disjoint, so that
+  // no emitter pixel is counted twice.
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (size_t i = 0; i < regions.size() && !merged; ++i)
+      for (size_t j = i + 1; j < regions.size() && !merged; ++j)
+        if ((regions[i] & regions[j]).area() > 0) {
+          regions[i] |= regions[j];
+          regions.erase(regions.begin() + static_cast<std::ptrdiff_t>(j));
+          merged = true;
+        }
+  }
+  return regions;
+}
+
+cv::Mat PhysicalCamera::emitterIrradiance(const std::vector<TimedRender>& emitters,
+                                          const cv::Mat& weights, const cv::Rect& region) const {
+  // Emitter-pass DN to irradiance in lit-render DN at the reference exposure.
+  const double to_irradiance = kEmitterPassScale * s_.led_radiance;
+  cv::Mat acc = cv::Mat::zeros(region.size(), CV_32FC3), f;
+  const bool rolling = s_.row_readout_us > 0.0;
+  for (size_t k = 0; k < emitters.size(); ++k) {
+    const float w0 = weights.at<float>(region.y, static_cast<int>(k));
+    emitters[k].image(region).convertTo(f, CV_32F, to_irradiance * (rolling ? 1.0 : w0));
+    if (rolling) {
+      for (int r = 0; r < region.height; ++r)
+        f.row(r) *= weights.at<float>(region.y + r, static_cast<int>(k));
+    }
+    acc += f;
+  }
+  cv::transform(acc, acc, crosstalk_bgr_);
+  cv::Mat core;
+  if (core_sigma_ > 0.0)
+    cv::GaussianBlur(acc, core, cv::Size(0, 0), core_sigma_);
+  else
+    core = acc;
+  if (s_.glow_fraction <= 0.0 || glow_sigma_ <= 0.0) return core;
+  cv::Mat small, glow;
+  const cv::Size small_size((region.width + kGlowDown - 1) / kGlowDown,
+                            (region.height + kGlowDown - 1) / kGlowDown);
+  cv::resize(acc, small, small_size, 0, 0, cv::INTER_AREA);
+  cv::GaussianBlur(small, small, cv::Size(0, 0), glow_sigma_ / kGlowDown);
+  cv::resize(small, glow, region.size(), 0, 0, cv::INTER_LINEAR);
+  // resize keeps the mean value per area, so energy is kept up to the rounding of the size.
+  cv::Mat out;
+  cv::addWeighted(core, 1.0 - s_.glow_fraction, glow, s_.glow_fraction, 0.0, out);
+  return out;
+}
+
+// raw(region) += bgr sampled through the colour filter (or all of bgr without one).
+void PhysicalCamera::addMosaic(const cv::Mat& bgr, const cv::Rect& region, cv::Mat& raw) const {
+  if (!s_.bayer) {
+    raw(region) += bgr;
+    return;
+  }
+  for (int r = 0; r < region.height; ++r) {
+    const int y = region.y + r;
+    const float* src = bgr.ptr<float>(r);
+    float* dst = raw.ptr<float>(y) + region.x;
+    for (int c = 0; c < region.width; ++c) dst[c] += src[3 * c + cfaChannel(region.x + c, y)];
+  }
+}
+
+cv::Mat PhysicalCamera::sensorIrradiance(const std::vector<TimedRender>& lit,
+                                         const std::vector<TimedRender>& emitters) const {
+  if (lit.empty()) throw std::invalid_argument("camera: no lit render to expose");
+  for (const auto* set : {&lit, &emitters})
+    for (const TimedRender& r : *set)
+      if (r.image.type() != CV_8UC3 || r.image.cols != spec_.width || r.image.rows != spec_.height)
+        throw std::invalid_argument(fmt::format(
+            "camera: renders must be CV_8UC3 {}x{}, got type {} {}x{}", spec_.width,
+            spec_.height, r.image.type(), r.image.cols, r.image.rows));
+  const cv::Mat lit_w = rowWeights(lit);
+  const int w = spec_.width, h = spec_.height;
+  cv::Mat raw(h, w, s_.bayer ? CV_32F : CV_32FC3, cv::Scalar::all(0));
+  for (size_t k = 0; k < lit.size(); ++k) {
+    cv::Mat img = lit[k].image;
+    if (s_.defocus_px > 0.0) {
+      cv::Mat blurred;  // never write into the caller's render
+      cv::GaussianBlur(img, blurred, cv::Size(0, 0), s_.defocus_px);
+      img = blurred;
+    }
+    for (int y = 0; y < h; ++y) {
+      const float wk = lit_w.at<float>(y, static_cast<int>(k));
+      const uchar* src = img.ptr<uchar>(y);
+      float* dst = raw.ptr<float>(y);
+      if (s_.bayer) {
+        const int off0 = cfaChannel(0, y), off1 = cfaChannel(1, y);
+        for (int x = 0; x + 1 < w; x += 2) {
+          dst[x] += wk * src[3 * x + off0];
+          dst[x + 1] += wk * src[3 * x + 3 + off1];
+        }
+        if (w & 1) dst[w - 1] += wk * src[3 * (w - 1) + off0];
+      } else {
+        for (int i = 0; i < 3 * w; ++i) dst[i] += wk * src[i];
+      }
+    }
+  }
+  if (!emitters.empty()) {
+    const cv::Mat emit_w = rowWeights(emitters);
+    for (const cv::Rect& region : emitterRegions(emitters))
+      addMosaic(emitterIrradiance(emitters, emit_w, region), region, raw);
+  }
+  return raw;
+}
+
+cv::Mat PhysicalCamera::digitise(const cv::Mat& irradiance, std::mt19937_64& rng) const {
+  if (irradiance.size() != electrons_per_dn_.size() || irradiance.type() != electrons_per_dn_.type())
+    throw std::invalid_argument("camera: irradiance does not match the sensor");
+  const float* z = noise_->window(rng());
+  cv::Mat out(irradiance.size(), s_.bayer ? CV_8U : CV_8UC3);
+  const int n_row = irradiance.cols * irradiance.channels();
+  const float read_var = static_cast<float>(s_.read_noise_e * s_.read_noise_e);
+  const float full_well = static_cast<float>(s_.full_well_e);
+  constexpr int kRows = 8;  // a chunk of rows stays in L1/L2
+  cv::Mat e, sd;
+  for (int y0 = 0; y0 < irradiance.rows; y0 += kRows) {
+    const int y1 = std::min(irradiance.rows, y0 + kRows);
+    const cv::Mat src = irradiance.rowRange(y0, y1).reshape(1, 1);
+    const cv::Mat gain = electrons_per_dn_.rowRange(y0, y1).reshape(1, 1);
+    const cv::Mat noise(1, (y1 - y0) * n_row, CV_32F,
+                        const_cast<float*>(z + static_cast<size_t>(y0) * n_row));
+    cv::multiply(src, gain, e);         // electrons collected
+    cv::add(e, read_var, sd);           // variance: shot (= mean) + read
+    cv::sqrt(sd, sd);
+    cv::Mat tmp;
+    cv::multiply(sd, noise, tmp);
+    e += tmp;
+    cv::min(e, full_well, e);           // the well overflows (blooming is not modelled)
+    cv::Mat dst = out.rowRange(y0, y1).reshape(1, 1);
+    e.convertTo(dst, CV_8U, dn_per_e_, s_.dark_offset_dn);  // rounds and saturates
+  }
+  return out;
+}
+
+cv::Mat PhysicalCamera::demosaic(const cv::Mat& raw) {
+  if (raw.channels() == 3) return raw.clone();
+  cv::Mat bgr;
+  cv::demosaicing(raw, bgr, cv::COLOR_BayerBG2BGR);  // OpenCV's name for an RGGB sensor
+  return bgr;
+}
+
+cv::Mat PhysicalCamera::expose(const std::vector<TimedRender>& lit,
+                               const std::vector<TimedRender>& emitters,
+                               std::mt19937_64& rng) const {
+  const cv::Mat raw = digitise(sensorIrradiance(lit, emitters), rng);
+  return demosaic(raw);
+}
+
+}  // namespace sim
