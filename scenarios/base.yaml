@@ -23,6 +23,7 @@ gimbal:
   pivot_height: 0.40   # m
 
 camera:
+  model: realistic     # HDR light bars, bloom, Bayer sensor (docs/camera-model.md); simple: the old model
   width: 1280
   height: 1024
   fovy_deg: 40.0

@@ -13,8 +13,8 @@ namespace {
 // An emitter-pass pixel of 255 is this many times the emitter's nominal colour
 // (OffscreenRenderer::kEmitterScale; repeated here so the model needs no renderer).
 constexpr double kEmitterPassScale = 2.0;
-constexpr int kBlock = 8;      // emitter search grid, px
-constexpr int kGlowDown = 4;   // the wide glow is blurred at 1/4 resolution
+constexpr int kBlock = 8;     // emitter search grid, px
+constexpr int kGlowDown = 4;  // the wide glow is blurred at 1/4 resolution
 constexpr double kPsfReachSigmas = 3.0;
 
 void validateSensor(const SensorSpec& s) {
@@ -44,7 +44,8 @@ void validateSensor(const SensorSpec& s) {
   if (s.emitter_subframes < 1)
     fail(fmt::format("emitter_subframes must be >= 1, got {}", s.emitter_subframes));
   for (double m : s.crosstalk)
-    if (!(m >= 0.0 && m <= 2.0)) fail(fmt::format("crosstalk entries must be in [0, 2], got {}", m));
+    if (!(m >= 0.0 && m <= 2.0))
+      fail(fmt::format("crosstalk entries must be in [0, 2], got {}", m));
 }
 
 // RGGB: which BGR channel the filter over pixel (x, y) passes.
@@ -96,7 +97,8 @@ PhysicalCamera::PhysicalCamera(const CameraSpec& spec)
   validateSensor(s_);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      crosstalk_bgr_(i, j) = static_cast<float>(s_.crosstalk[static_cast<size_t>((2 - i) * 3 + (2 - j))]);
+      crosstalk_bgr_(i, j) =
+          static_cast<float>(s_.crosstalk[static_cast<size_t>((2 - i) * 3 + (2 - j))]);
   core_sigma_ = std::hypot(s_.psf_core_sigma_px, s_.defocus_px);
   glow_sigma_ = std::hypot(s_.glow_sigma_px, s_.defocus_px);
   reach_px_ = static_cast<int>(std::ceil(kPsfReachSigmas * std::max(core_sigma_, glow_sigma_))) +
@@ -113,8 +115,7 @@ PhysicalCamera::PhysicalCamera(const CameraSpec& spec)
 }
 
 std::vector<double> PhysicalCamera::subframeOffsets(int n) const {
-  const double span =
-      spec_.exposure_ms * 1e-3 + (spec_.height - 1) * s_.row_readout_us * 1e-6;
+  const double span = spec_.exposure_ms * 1e-3 + (spec_.height - 1) * s_.row_readout_us * 1e-6;
   std::vector<double> t;
   for (int i = 0; i < n; ++i) t.push_back(-span / 2 + (i + 0.5) * span / n);
   return t;
@@ -134,7 +135,8 @@ cv::Mat PhysicalCamera::rowWeights(const std::vector<TimedRender>& renders) cons
     std::vector<double> overlap(static_cast<size_t>(n));
     for (int k = 0; k < n; ++k) {
       const auto& b = bins[static_cast<size_t>(k)];
-      overlap[static_cast<size_t>(k)] = std::max(0.0, std::min(hi, b.second) - std::max(lo, b.first));
+      overlap[static_cast<size_t>(k)] =
+          std::max(0.0, std::min(hi, b.second) - std::max(lo, b.first));
       total += overlap[static_cast<size_t>(k)];
     }
     float* row = w.ptr<float>(r);
@@ -146,27 +148,32 @@ cv::Mat PhysicalCamera::rowWeights(const std::vector<TimedRender>& renders) cons
           best = k;
       for (int k = 0; k < n; ++k) row[k] = k == best ? 1.f : 0.f;
     } else {
-      for (int k = 0; k < n; ++k) row[k] = static_cast<float>(overlap[static_cast<size_t>(k)] / total);
+      for (int k = 0; k < n; ++k)
+        row[k] = static_cast<float>(overlap[static_cast<size_t>(k)] / total);
     }
   }
   return w;
 }
 
-std::vector<cv::Rect> PhysicalCamera::emitterRegions(const std::vector<TimedRender>& emitters) const {
+std::vector<cv::Rect> PhysicalCamera::emitterRegions(
+    const std::vector<TimedRender>& emitters) const {
   std::vector<cv::Rect> regions;
   if (emitters.empty()) return regions;
-  cv::Mat any = emitters[0].image.clone();
-  for (size_t k = 1; k < emitters.size(); ++k) cv::bitwise_or(any, emitters[k].image, any);
   const int gw = (spec_.width + kBlock - 1) / kBlock, gh = (spec_.height + kBlock - 1) / kBlock;
   cv::Mat grid = cv::Mat::zeros(gh, gw, CV_8U);
-  const cv::Mat bytes = any.reshape(1);  // H x 3W
-  cv::Mat band_max;
-  for (int gy = 0; gy < gh; ++gy) {
-    const int y0 = gy * kBlock, y1 = std::min(spec_.height, y0 + kBlock);
-    cv::reduce(bytes.rowRange(y0, y1), band_max, 0, cv::REDUCE_MAX);
-    const uchar* p = band_max.ptr<uchar>();
-    for (int x = 0; x < bytes.cols; ++x)
-      if (p[x]) grid.at<uchar>(gy, x / (3 * kBlock)) = 255;
+  for (const TimedRender& e : emitters) {
+    const cv::Mat bytes = e.image.reshape(1);  // H x 3W
+    for (int gy = 0; gy < gh; ++gy) {
+      const int y0 = gy * kBlock, y1 = std::min(spec_.height, y0 + kBlock);
+      const cv::Mat band = bytes.rowRange(y0, y1);
+      if (cv::countNonZero(band) == 0) continue;  // most bands: one SIMD pass, no emitter
+      uchar* cells = grid.ptr<uchar>(gy);
+      for (int y = y0; y < y1; ++y) {
+        const uchar* p = bytes.ptr<uchar>(y);
+        for (int x = 0; x < bytes.cols; ++x)
+          if (p[x]) cells[x / (3 * kBlock)] = 255;
+      }
+    }
   }
   if (cv::countNonZero(grid) == 0) return regions;
   const int pad = (reach_px_ + kBlock - 1) / kBlock;
@@ -249,9 +256,9 @@ cv::Mat PhysicalCamera::sensorIrradiance(const std::vector<TimedRender>& lit,
   for (const auto* set : {&lit, &emitters})
     for (const TimedRender& r : *set)
       if (r.image.type() != CV_8UC3 || r.image.cols != spec_.width || r.image.rows != spec_.height)
-        throw std::invalid_argument(fmt::format(
-            "camera: renders must be CV_8UC3 {}x{}, got type {} {}x{}", spec_.width,
-            spec_.height, r.image.type(), r.image.cols, r.image.rows));
+        throw std::invalid_argument(
+            fmt::format("camera: renders must be CV_8UC3 {}x{}, got type {} {}x{}", spec_.width,
+                        spec_.height, r.image.type(), r.image.cols, r.image.rows));
   const cv::Mat lit_w = rowWeights(lit);
   const int w = spec_.width, h = spec_.height;
   cv::Mat raw(h, w, s_.bayer ? CV_32F : CV_32FC3, cv::Scalar::all(0));
@@ -287,7 +294,8 @@ cv::Mat PhysicalCamera::sensorIrradiance(const std::vector<TimedRender>& lit,
 }
 
 cv::Mat PhysicalCamera::digitise(const cv::Mat& irradiance, std::mt19937_64& rng) const {
-  if (irradiance.size() != electrons_per_dn_.size() || irradiance.type() != electrons_per_dn_.type())
+  if (irradiance.size() != electrons_per_dn_.size() ||
+      irradiance.type() != electrons_per_dn_.type())
     throw std::invalid_argument("camera: irradiance does not match the sensor");
   const float* z = noise_->window(rng());
   cv::Mat out(irradiance.size(), s_.bayer ? CV_8U : CV_8UC3);
@@ -302,13 +310,13 @@ cv::Mat PhysicalCamera::digitise(const cv::Mat& irradiance, std::mt19937_64& rng
     const cv::Mat gain = electrons_per_dn_.rowRange(y0, y1).reshape(1, 1);
     const cv::Mat noise(1, (y1 - y0) * n_row, CV_32F,
                         const_cast<float*>(z + static_cast<size_t>(y0) * n_row));
-    cv::multiply(src, gain, e);         // electrons collected
-    cv::add(e, read_var, sd);           // variance: shot (= mean) + read
+    cv::multiply(src, gain, e);  // electrons collected
+    cv::add(e, read_var, sd);    // variance: shot (= mean) + read
     cv::sqrt(sd, sd);
     cv::Mat tmp;
     cv::multiply(sd, noise, tmp);
     e += tmp;
-    cv::min(e, full_well, e);           // the well overflows (blooming is not modelled)
+    cv::min(e, full_well, e);  // the well overflows (blooming is not modelled)
     cv::Mat dst = out.rowRange(y0, y1).reshape(1, 1);
     e.convertTo(dst, CV_8U, dn_per_e_, s_.dark_offset_dn);  // rounds and saturates
   }

@@ -86,7 +86,7 @@ struct SensorSpec {
   // emitter as a multiple of the lit scene's white at the reference exposure (2 ms, 0 dB).
   double led_radiance = 8.0;
   // Camera RGB response to the LED's primaries, rows R, G, B out; columns R, G, B in.
-  std::array<double, 9> crosstalk{1.0, 0.10, 0.05, 0.12, 1.0, 0.22, 0.03, 0.15, 1.0};
+  std::array<double, 9> crosstalk{1.0, 0.10, 0.05, 0.12, 1.0, 0.10, 0.03, 0.15, 1.0};
   double psf_core_sigma_px = 1.2;  // lens + pixel aperture, Gaussian std
   double glow_fraction = 0.10;     // share of an emitter's energy in the wide glow
   double glow_sigma_px = 5.0;      // wide glow (veiling glare), Gaussian std

@@ -29,7 +29,9 @@ CameraSpec smallSpec() {
 }
 
 // A dark lit scene (10 DN) and a vertical red LED bar 4 px wide, 60 px tall at the centre.
-std::vector<TimedRender> darkScene() { return {{cv::Mat(kH, kW, CV_8UC3, cv::Scalar::all(10)), 0}}; }
+std::vector<TimedRender> darkScene() {
+  return {{cv::Mat(kH, kW, CV_8UC3, cv::Scalar::all(10)), 0}};
+}
 std::vector<TimedRender> redBar(double x0 = 158) {
   cv::Mat e = cv::Mat::zeros(kH, kW, CV_8UC3);
   cv::rectangle(e, cv::Rect(static_cast<int>(x0), 98, 4, 60), emitterBgr(1, 0.12, 0.06),
@@ -125,16 +127,17 @@ TEST(PhysicalCamera, ShotNoiseVarianceGrowsLinearlyWithSignal) {
   // Least-squares line var = a + b mean: the slope is the DN per electron (photon transfer).
   const int n = static_cast<int>(means.size());
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (int i = 0; i < n; ++i) sx += means[i], sy += vars[i], sxx += means[i] * means[i],
-                              sxy += means[i] * vars[i];
+  for (int i = 0; i < n; ++i)
+    sx += means[i], sy += vars[i], sxx += means[i] * means[i], sxy += means[i] * vars[i];
   const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
   double worst = 0.0;
   for (int i = 0; i < n; ++i) {
     const double fit = (sy - slope * sx) / n + slope * means[i];
     worst = std::max(worst, std::abs(vars[i] - fit) / vars[i]);
   }
-  std::printf("photon transfer slope %.4f DN/e- (gain %.4f), worst deviation from the line %.1f%%\n",
-              slope, k, 100 * worst);
+  std::printf(
+      "photon transfer slope %.4f DN/e- (gain %.4f), worst deviation from the line %.1f%%\n", slope,
+      k, 100 * worst);
   EXPECT_NEAR(slope, k, 0.05 * k);
   EXPECT_LT(worst, 0.03);
 }
@@ -152,8 +155,8 @@ TEST(PhysicalCamera, DemosaicReproducesAFlatColourFieldWithin1Dn) {
     cv::absdiff(bgr, colour, diff);
     double worst = 0;
     cv::minMaxLoc(diff.reshape(1), nullptr, &worst);
-    std::printf("flat field BGR (%g %g %g): worst demosaic error %.0f DN\n", colour[0],
-                colour[1], colour[2], worst);
+    std::printf("flat field BGR (%g %g %g): worst demosaic error %.0f DN\n", colour[0], colour[1],
+                colour[2], worst);
     EXPECT_LE(worst, 1.0);
   }
 }
@@ -234,7 +237,8 @@ TEST(PhysicalCamera, GlowKeepsTheEmittersEnergy) {
   // Red channel in: 4 x 60 px x 127.5 DN x 2 x led_radiance; out: that times the red
   // crosstalk row's sum over the LED colour.
   const double in = 4 * 60 * 127.5 * 2 * c.sensor.led_radiance;
-  const double expected_red = in * (1.0 + 0.12 * c.sensor.crosstalk[1] + 0.06 * c.sensor.crosstalk[2]);
+  const double expected_red =
+      in * (1.0 + 0.12 * c.sensor.crosstalk[1] + 0.06 * c.sensor.crosstalk[2]);
   const double red = cv::sum(irr)[2];
   std::printf("red energy %.4g, expected %.4g\n", red, expected_red);
   EXPECT_NEAR(red, expected_red, 0.02 * expected_red);
@@ -258,7 +262,7 @@ TEST(CameraModel, SimplePresetIgnoresTheEmitterPassAndRealisticUsesIt) {
   EXPECT_EQ(core[2], 255);  // the bar's core saturates red and green, blue comes close
   EXPECT_EQ(core[1], 255);
   EXPECT_GT(core[0], 150);
-  EXPECT_LT(img.at<cv::Vec3b>(20, 20)[2], 30);                        // dark away from it
+  EXPECT_LT(img.at<cv::Vec3b>(20, 20)[2], 30);  // dark away from it
 }
 
 TEST(PhysicalCamera, BadSensorSpecsAreClearErrors) {
