@@ -35,10 +35,10 @@ TEST(CameraScenarioKeys, SensorKeysLoad) {
 }
 
 TEST(CameraScenarioKeys, BadValuesNameTheKey) {
-  for (const char* text : {"camera: {model: fancy}\n", "camera: {sensor: {vignetting: 0}}\n",
-                           "camera: {sensor: {glow_fraction: 1}}\n",
-                           "camera: {sensor: {crosstalk: [1, 0, 0]}}\n",
-                           "camera: {sensor: {bloom: 1}}\n"}) {
+  for (const char* text :
+       {"camera: {model: fancy}\n", "camera: {sensor: {vignetting: 0}}\n",
+        "camera: {sensor: {glow_fraction: 1}}\n", "camera: {sensor: {crosstalk: [1, 0, 0]}}\n",
+        "camera: {sensor: {bloom: 1}}\n"}) {
     try {
       load(text);
       ADD_FAILURE() << "accepted: " << text;
