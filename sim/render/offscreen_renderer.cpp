@@ -34,9 +34,11 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const EglContext& con
   camera_.fixedcamid = camera_id;
   mjv_defaultScene(&scene_);
   mjv_makeScene(model, &scene_, kMaxGeoms);
-  // Cheap, deterministic scene: no shadows, reflections, skybox, fog or haze.
+  // Cheap, deterministic scene: no shadows, skybox, fog or haze. Reflections stay on: MuJoCo
+  // draws them only for planes whose material has reflectance > 0 (a glossy floor, which then
+  // mirrors the light bars in the emitter pass too); with reflectance 0 they cost nothing.
   scene_.flags[mjRND_SHADOW] = 0;
-  scene_.flags[mjRND_REFLECTION] = 0;
+  scene_.flags[mjRND_REFLECTION] = 1;
   scene_.flags[mjRND_SKYBOX] = 0;
   scene_.flags[mjRND_FOG] = 0;
   scene_.flags[mjRND_HAZE] = 0;
