@@ -37,13 +37,17 @@ aimloop_sim_stage(run
   SOURCES scenario_loader.cpp runner.cpp camera_pipeline.cpp run_timing.cpp metrics.cpp
           expectations.cpp result_file.cpp
   DEPS aimloop_links aimloop_render nlohmann_json::nlohmann_json)
+# Classifier training data and labelled frames (`aimloop dataset`, docs/classifier.md).
+aimloop_sim_stage(dataset
+  SOURCES sjtu4pt.cpp dataset_recorder.cpp dataset_command.cpp
+  DEPS aimloop_run CLI11::CLI11)
 aimloop_sim_stage(sweep
   SOURCES command.cpp merge.cpp progress.cpp report.cpp result_check.cpp runner.cpp spec.cpp
   DEPS aimloop_run aimloop_process)
 
 # Every stage, for tests and benchmarks.
 add_library(aimloop_sim INTERFACE)
-target_link_libraries(aimloop_sim INTERFACE aimloop_sweep)
+target_link_libraries(aimloop_sim INTERFACE aimloop_sweep aimloop_dataset)
 
 add_executable(aimloop app/aimloop.cpp)
 target_link_libraries(aimloop PRIVATE aimloop_sim CLI11::CLI11)

@@ -36,8 +36,10 @@ aimloop_tracker_stage(pipeline SOURCES tracker_config.cpp tracker.cpp tracker_fe
 # (CPack installs under /usr, not CMAKE_INSTALL_PREFIX).
 file(RELATIVE_PATH _config_from_bindir ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_DATADIR}/armor_tracker/default.yaml)
+file(RELATIVE_PATH _model_from_bindir ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/armor_tracker/number_classifier.onnx)
 set_source_files_properties(pipeline/tracker_config.cpp PROPERTIES COMPILE_DEFINITIONS
-  "TRACKER_DEFAULT_CONFIG=\"${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml\";TRACKER_INSTALLED_CONFIG=\"${CMAKE_INSTALL_FULL_DATADIR}/armor_tracker/default.yaml\";TRACKER_CONFIG_FROM_BINDIR=\"${_config_from_bindir}\"")
+  "TRACKER_DEFAULT_CONFIG=\"${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml\";TRACKER_INSTALLED_CONFIG=\"${CMAKE_INSTALL_FULL_DATADIR}/armor_tracker/default.yaml\";TRACKER_CONFIG_FROM_BINDIR=\"${_config_from_bindir}\";TRACKER_DEFAULT_MODEL=\"${CMAKE_SOURCE_DIR}/models/number_classifier.onnx\";TRACKER_INSTALLED_MODEL=\"${CMAKE_INSTALL_FULL_DATADIR}/armor_tracker/number_classifier.onnx\";TRACKER_MODEL_FROM_BINDIR=\"${_model_from_bindir}\"")
 aimloop_tracker_stage(drivers
   SOURCES camera_registry.cpp v4l2_camera.cpp file_camera.cpp serial_port.cpp serial_log.cpp
           mcu_link.cpp clock_mapper.cpp message_conversions.cpp source_registry.cpp
@@ -58,6 +60,7 @@ target_link_libraries(armor_tracker PRIVATE tracker_app "$<LINK_LIBRARY:WHOLE_AR
   CLI11::CLI11)
 # The robot's package (component "tracker"): the binary, its config, the protocol doc.
 install(TARGETS armor_tracker RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tracker)
-install(FILES config/default.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/armor_tracker COMPONENT tracker)
+install(FILES config/default.yaml ${CMAKE_SOURCE_DIR}/models/number_classifier.onnx
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/armor_tracker COMPONENT tracker)
 install(FILES PROTOCOL.md ${CMAKE_SOURCE_DIR}/docs/deploy.md
         DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/armor-tracker COMPONENT tracker)

@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include "sim/dataset/dataset_command.hpp"
 #include "sim/links/tracker_setup.hpp"
 #include "sim/process/child_process.hpp"
 #include "sim/render/egl_context.hpp"
@@ -253,6 +254,9 @@ int main(int argc, char** argv) {
   merge->add_flag("--plot", merge_args.plot,
                   "Also draw the plots (tools/plot_sweep) into OUT/plots");
 
+  sim::DatasetCommandArgs dataset_args;
+  CLI::App* dataset = sim::addDatasetSubcommand(app, dataset_args);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -264,6 +268,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return runCommand(args);
     if (sweep->parsed()) return sim::sweepCommand(sweep_args, "/proc/self/exe");
     if (merge->parsed()) return sim::mergeCommand(merge_args);
+    if (dataset->parsed()) return sim::datasetCommand(dataset_args);
     return devicesCommand();
   } catch (const tracker::ConfigError& e) {
     std::fprintf(stderr, "aimloop: %s\n", e.what());

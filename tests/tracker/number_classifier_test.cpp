@@ -1,14 +1,21 @@
-// Number classifier hook: the plate patch warp, and clear errors for missing/bad models.
-// No model ships, so the net itself is not run here.
+// Number classifier: the plate patch warp, its normalisation, clear errors for missing/bad
+// models, and the shipped model (models/number_classifier.onnx) on held-out simulator crops
+// (tests/data/classifier, cut by `aimloop dataset` from seed-7 runs it was not trained on).
 #include "tracker/perception/number_classifier.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include "synthetic_armor.hpp"
+#include "tracker/pipeline/tracker_config.hpp"
 
 namespace {
 
@@ -107,6 +114,89 @@ TEST(OnnxNumberClassifier, GarbageModelIsAClearErrorNamingTheFile) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
+}
+
+TEST(NumberPatch, NormalisationGivesZeroMeanUnitSpread) {
+  cv::Mat patch(28, 20, CV_8U);
+  cv::randu(patch, 0, 255);
+  const cv::Mat n = tracker::normalizeNumberPatch(patch);
+  ASSERT_EQ(n.type(), CV_32F);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(n, mean, stddev);
+  EXPECT_NEAR(mean[0], 0.0, 1e-4);
+  EXPECT_NEAR(stddev[0], 1.0, 1e-4);
+  // A flat dark patch with 2 DN of noise stays faint: the spread is floored at 8 DN.
+  cv::Mat flat(28, 20, CV_8U);
+  cv::randn(flat, 20, 2);
+  cv::meanStdDev(tracker::normalizeNumberPatch(flat), mean, stddev);
+  EXPECT_LT(stddev[0], 0.3);
+}
+
+TEST(NumberClasses, NamesAndStickers) {
+  EXPECT_STREQ(tracker::numberClassName(0), "sentry");
+  EXPECT_STREQ(tracker::numberClassName(3), "3");
+  EXPECT_STREQ(tracker::numberClassName(tracker::kOutpostClass), "outpost");
+  EXPECT_STREQ(tracker::numberClassName(tracker::kNegativeClass), "negative");
+  EXPECT_STREQ(tracker::numberClassName(-1), "unknown");
+  EXPECT_EQ(tracker::numberClassOfSticker(8), tracker::kBaseClass);  // base-large is base
+  EXPECT_EQ(tracker::numberClassOfSticker(5), 5);
+  EXPECT_THROW(tracker::numberClassOfSticker(9), std::invalid_argument);
+}
+
+TEST(ShippedNumberModel, IsSmall) {
+  const std::string path = tracker::defaultNumberModelPath();
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  EXPECT_LT(std::filesystem::file_size(path), 1u << 20);
+}
+
+// 12 crops per class (9 classes); accuracy bound: the training report's held-out accuracy
+// (docs/classifier.md) less a margin for this small sample.
+TEST(ShippedNumberModel, ClassifiesHeldOutSimulatorCrops) {
+  const std::string dir = std::string(AIMLOOP_SOURCE_DIR) + "/tests/data/classifier/";
+  std::ifstream index(dir + "heldout.csv");
+  ASSERT_TRUE(index.good());
+  std::string line;
+  std::getline(index, line);  // header
+  std::vector<cv::Mat> patches;
+  std::vector<int> truth;
+  while (std::getline(index, line)) {
+    std::stringstream row(line);
+    std::string file, cls;
+    std::getline(row, file, ',');
+    std::getline(row, cls, ',');
+    patches.push_back(cv::imread(dir + file, cv::IMREAD_GRAYSCALE));
+    ASSERT_FALSE(patches.back().empty()) << file;
+    truth.push_back(std::stoi(cls));
+  }
+  ASSERT_EQ(patches.size(), 108u);
+  tracker::OnnxNumberClassifier classifier(tracker::defaultNumberModelPath());
+  const auto results = classifier.classifyPatches(patches);
+  int correct = 0, plates_rejected = 0, negatives_kept = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    correct += results[i].number == truth[i];
+    const bool negative = results[i].number == tracker::kNegativeClass;
+    plates_rejected += truth[i] != tracker::kNegativeClass && negative;
+    negatives_kept += truth[i] == tracker::kNegativeClass && !negative;
+  }
+  std::printf("  %d of %zu right; plates called negative %d, negatives kept %d\n", correct,
+              results.size(), plates_rejected, negatives_kept);
+  EXPECT_GE(correct, 104);  // >= 96 %
+  EXPECT_LE(plates_rejected, 2);
+  EXPECT_LE(negatives_kept, 1);
+}
+
+// The batch path (all plates of a frame in one forward pass) gives what one-by-one gives.
+TEST(ShippedNumberModel, BatchEqualsOneByOne) {
+  const PlateScene a = plateWithStripe(0.0, 2.0), b = plateWithStripe(30.0, 3.0);
+  tracker::OnnxNumberClassifier classifier(tracker::defaultNumberModelPath());
+  const auto both = classifier.classify(a.bgr, {a.armor, a.armor});
+  const auto one = classifier.classify(b.bgr, {b.armor});
+  const auto batch = classifier.classify(b.bgr, {a.armor, b.armor});
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0].number, both[1].number);
+  EXPECT_FLOAT_EQ(both[0].score, both[1].score);
+  EXPECT_EQ(batch[1].number, one[0].number);
+  EXPECT_NEAR(batch[1].score, one[0].score, 1e-5);
 }
 
 }  // namespace

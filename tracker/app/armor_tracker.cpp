@@ -187,6 +187,9 @@ int runArmorTracker(int argc, char** argv) {
     const int status = TrackerLoop(options.processing, config, *source).run(g_stop);
     source.reset();  // close the devices before exiting
     return status;
+  } catch (const tracker::ConfigError& e) {  // e.g. the number classifier's model
+    spdlog::error("config: {}", e.what());
+    return kExitBadInput;
   } catch (const DriverError& e) {
     spdlog::error("{}", e.what());
     return kExitBadInput;

@@ -64,6 +64,18 @@ measurement_noise:                 # seed eq. (16)-(21)
   depth_noise_per_m: 0.003         # sigma_z = k * z^2
   angle_noise_rad: 3.6e-4          # sigma_alpha = sigma_beta
 
+# Number classifier (docs/classifier.md): a small CNN on the sticker between the bars, run
+# through OpenCV dnn. Plates it calls negative (lamps, screens, bars of two plates) or scores
+# below min_score are dropped; the class picks the target and the spinning-robot model.
+classifier:
+  enabled: true
+  model: ""                        # ONNX file, relative to this file; "": the shipped
+                                   # models/number_classifier.onnx (installed: share/armor_tracker)
+  min_score: 0.5                   # best class probability below it: unsure, dropped
+  priority: [1, 3, 4, 5, sentry, 2, outpost, base]   # most wanted first; unlisted: never aimed at
+  select_model: true               # outpost -> 3 armors, large 3/4/5 (balance) -> 2, others 4
+  model_switch_frames: 5           # frames a class must lead before the model changes
+
 estimator: spinning_robot          # spinning_robot | armor_cv
 
 armor_cv:                          # the seed's 6-state constant-velocity filter

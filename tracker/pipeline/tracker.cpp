@@ -1,9 +1,13 @@
 #include "tracker/pipeline/tracker.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "tracker/core/angles.hpp"
+#include "tracker/core/strict_yaml.hpp"
 #include "tracker/estimation/measurement_noise.hpp"
 
 namespace tracker {
@@ -32,6 +36,26 @@ std::unique_ptr<TargetEstimator> makeEstimator(const TrackerConfig& config) {
   return std::make_unique<SpinningRobotFilter>(config.spinning_robot);
 }
 
+std::unique_ptr<NumberClassifier> makeNumberClassifier(const TrackerConfig& config) {
+  if (!config.classifier.enabled) return nullptr;
+  const std::string path = numberModelPath(config);
+  try {
+    return std::make_unique<OnnxNumberClassifier>(path, NumberPatchParams{},
+                                                  config.classifier.min_score);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(
+        path, "classifier.model",
+        std::string(e.what()) + " (set classifier.model, or classifier.enabled: false)");
+  }
+}
+
+int armorCountForClass(int number, ArmorType type, int fallback) {
+  if (number == kOutpostClass) return 3;
+  if (number >= 3 && number <= 5 && type == ArmorType::Large) return 2;
+  if (number >= kSentryClass && number <= 5) return 4;
+  return fallback;
+}
+
 Tracker::Tracker(const TrackerConfig& config)
     : config_(config),
       enemy_color_(config.enemy_color),
@@ -40,7 +64,9 @@ Tracker::Tracker(const TrackerConfig& config)
       extrinsics_(config.extrinsics),
       attitude_(config.attitude),
       history_(config.pose_history),
+      classifier_(makeNumberClassifier(config)),
       estimator_(makeEstimator(config)),
+      armor_count_(config.spinning_robot.armor_count),
       state_machine_(config.state_machine),
       aim_(config.aim, config.ballistics) {}
 
@@ -52,7 +78,6 @@ std::vector<SolvedArmor> Tracker::solveTargets(const std::vector<ArmorDetection>
                                                double t, const Eigen::Quaterniond& q_nb) const {
   std::vector<SolvedArmor> out;
   for (const ArmorDetection& d : detections) {
-    if (d.color != enemy_color_) continue;
     const std::optional<ArmorPose> pose = pnp_.solve(d);
     if (!pose) continue;
     SolvedArmor s{d, *pose, {}};
@@ -70,6 +95,75 @@ std::vector<SolvedArmor> Tracker::solveTargets(const std::vector<ArmorDetection>
     out.push_back(s);
   }
   return out;
+}
+
+void Tracker::classify(const cv::Mat& bgr, FrameDiagnostics& diag) {
+  if (!classifier_ || diag.detections.empty()) return;
+  const std::vector<NumberClassification> classes = classifier_->classify(bgr, diag.detections);
+  std::vector<ArmorDetection> kept;
+  kept.reserve(diag.detections.size());
+  for (std::size_t i = 0; i < classes.size(); ++i) {
+    if (classes[i].number < 0 || classes[i].number == kNegativeClass) {
+      ++diag.classifier_rejected;
+      continue;
+    }
+    ArmorDetection d = diag.detections[i];
+    d.number = classes[i].number;
+    kept.push_back(d);
+  }
+  diag.detections = std::move(kept);
+}
+
+std::vector<ArmorDetection> Tracker::selectTarget(const std::vector<ArmorDetection>& detections,
+                                                  int& target_number) const {
+  target_number = -1;
+  std::vector<ArmorDetection> out;
+  if (!classifier_) {
+    for (const ArmorDetection& d : detections)
+      if (d.color == enemy_color_) out.push_back(d);
+    return out;
+  }
+  const std::vector<int>& priority = config_.classifier.priority;
+  auto rank = [&priority](int number) {
+    const auto it = std::find(priority.begin(), priority.end(), number);
+    return it == priority.end() ? -1 : static_cast<int>(it - priority.begin());
+  };
+  int best_rank = -1;
+  for (const ArmorDetection& d : detections) {
+    const int r = rank(d.number);
+    if (d.color == enemy_color_ && r >= 0 && (best_rank < 0 || r < best_rank)) best_rank = r;
+  }
+  if (best_rank < 0) return out;
+  target_number = priority[static_cast<std::size_t>(best_rank)];
+  for (const ArmorDetection& d : detections)
+    if (d.color == enemy_color_ && d.number == target_number) out.push_back(d);
+  return out;
+}
+
+void Tracker::selectModel(int target_number, const std::vector<ArmorDetection>& targets) {
+  if (!config_.classifier.select_model || config_.estimator != EstimatorKind::SpinningRobot ||
+      targets.empty())
+    return;
+  const int large =
+      static_cast<int>(std::count_if(targets.begin(), targets.end(), [](const ArmorDetection& d) {
+        return d.type == ArmorType::Large;
+      }));
+  const ArmorType type =
+      2 * large > static_cast<int>(targets.size()) ? ArmorType::Large : ArmorType::Small;
+  const int wanted = armorCountForClass(target_number, type, config_.spinning_robot.armor_count);
+  if (wanted == armor_count_) {
+    pending_frames_ = 0;
+    return;
+  }
+  pending_frames_ = wanted == pending_armor_count_ ? pending_frames_ + 1 : 1;
+  pending_armor_count_ = wanted;
+  if (pending_frames_ < config_.classifier.model_switch_frames) return;
+  // A different robot (or a first look at it): start its own model from scratch.
+  TrackerConfig changed = config_;
+  changed.spinning_robot.armor_count = wanted;
+  estimator_ = makeEstimator(changed);
+  armor_count_ = wanted;
+  pending_frames_ = 0;
 }
 
 AimCommand makeAimCommand(const AimResult* aim, double t, double lead,
@@ -103,6 +197,7 @@ std::optional<AimCommand> Tracker::onFrame(const cv::Mat& bgr, int64_t t_capture
   const double t = diag.t_imu_ns * kNsToS;
 
   diag.detections = detector_.detect(bgr);
+  classify(bgr, diag);  // part of the detect stage's time: its budget includes the classifier
   diag.timing_ms.detect = msSince(start);
 
   const std::optional<Eigen::Quaterniond> q_nb = history_.at(t_capture_ns);
@@ -114,7 +209,10 @@ std::optional<AimCommand> Tracker::onFrame(const cv::Mat& bgr, int64_t t_capture
   diag.q_nb = *q_nb;
 
   auto stage = SteadyClock::now();
-  diag.targets = solveTargets(diag.detections, t, *q_nb);
+  const std::vector<ArmorDetection> wanted = selectTarget(diag.detections, diag.target_number);
+  selectModel(diag.target_number, wanted);
+  diag.estimator_armor_count = config_.estimator == EstimatorKind::SpinningRobot ? armor_count_ : 0;
+  diag.targets = solveTargets(wanted, t, *q_nb);
   diag.timing_ms.pnp = msSince(stage);
 
   stage = SteadyClock::now();

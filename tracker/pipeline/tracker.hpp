@@ -16,6 +16,7 @@
 #include "tracker/estimation/pose_history.hpp"
 #include "tracker/estimation/target_model.hpp"
 #include "tracker/perception/armor_detector.hpp"
+#include "tracker/perception/number_classifier.hpp"
 #include "tracker/perception/pnp_solver.hpp"
 #include "tracker/pipeline/tracker_config.hpp"
 
@@ -38,7 +39,12 @@ struct FrameDiagnostics {
   int64_t t_imu_ns = 0;      // the same instant on the IMU clock
   bool attitude_valid = false;
   Eigen::Quaterniond q_nb = Eigen::Quaterniond::Identity();  // at the frame
-  std::vector<ArmorDetection> detections;                    // every armor found, both colors
+  // Every armor found, both colors, with its class; those the classifier called negative
+  // or was unsure of are left out (classifier_rejected counts them).
+  std::vector<ArmorDetection> detections;
+  int classifier_rejected = 0;
+  int target_number = -1;         // the class aimed at this frame (-1: none, or no classifier)
+  int estimator_armor_count = 0;  // the spinning-robot model's armor count (0: other estimator)
   std::vector<SolvedArmor> targets;
   std::vector<PredictedArmor> predicted;  // the estimator's armors at the frame time
   bool estimator_initialized = false;
@@ -69,6 +75,14 @@ class Tracker {
  private:
   std::vector<SolvedArmor> solveTargets(const std::vector<ArmorDetection>& detections, double t,
                                         const Eigen::Quaterniond& q_nb) const;
+  // Classifies the detections, dropping negative and unsure ones.
+  void classify(const cv::Mat& bgr, FrameDiagnostics& diag);
+  // The enemy plates of the most wanted class present (all of them without a classifier).
+  std::vector<ArmorDetection> selectTarget(const std::vector<ArmorDetection>& detections,
+                                           int& target_number) const;
+  // Switches the spinning-robot model to the armor count the target's class implies, once
+  // that class has led for model_switch_frames frames in a row.
+  void selectModel(int target_number, const std::vector<ArmorDetection>& targets);
 
   const TrackerConfig config_;  // fixed at construction: run-time facts are state below
   Color enemy_color_;
@@ -77,7 +91,11 @@ class Tracker {
   CameraExtrinsics extrinsics_;
   AttitudeEkf attitude_;
   PoseHistory history_;
+  std::unique_ptr<NumberClassifier> classifier_;  // null: classifier disabled
   std::unique_ptr<TargetEstimator> estimator_;
+  int armor_count_;              // the spinning-robot model's, as built
+  int pending_armor_count_ = 0;  // the count the recent frames ask for
+  int pending_frames_ = 0;
   TrackStateMachine state_machine_;
   AimController aim_;
   FrameDiagnostics diagnostics_;
@@ -93,5 +111,13 @@ AimCommand makeAimCommand(const AimResult* aim, double t, double lead,
                           const Eigen::Quaterniond& q_nb, TrackState state);
 
 std::unique_ptr<TargetEstimator> makeEstimator(const TrackerConfig& config);
+
+// The ONNX classifier of config.classifier (null when disabled). Throws ConfigError naming the
+// model file and key classifier.model when it is missing or not a usable net.
+std::unique_ptr<NumberClassifier> makeNumberClassifier(const TrackerConfig& config);
+
+// The spinning-robot armor count a target class implies (outpost 3, a large 3/4/5 plate:
+// balance 2, other robots 4), or `fallback` for a class that says nothing (base, unknown).
+int armorCountForClass(int number, ArmorType type, int fallback);
 
 }  // namespace tracker

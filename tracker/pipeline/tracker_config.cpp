@@ -1,5 +1,6 @@
 #include "tracker/pipeline/tracker_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +8,7 @@
 
 #include "tracker/core/angles.hpp"
 #include "tracker/core/strict_yaml.hpp"
+#include "tracker/perception/number_classifier.hpp"
 
 namespace tracker {
 
@@ -155,6 +157,41 @@ void readStateMachine(StrictReader& r, TrackStateMachineParams& s) {
   r.read("max_missed_frames", s.max_missed_frames, 1, 100000);
 }
 
+const EnumNames<int>& numberClassNames() {
+  static const EnumNames<int> names = {{"sentry", 0}, {"1", 1}, {"2", 2},       {"3", 3},
+                                       {"4", 4},      {"5", 5}, {"outpost", 6}, {"base", 7}};
+  return names;
+}
+
+// A relative model path is relative to the file that names it.
+std::string resolveBeside(const std::string& file, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute()) return path;
+  return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+}
+
+void readClassifier(StrictReader& r, ClassifierConfig& c) {
+  r.read("enabled", c.enabled);
+  std::string model;
+  if (r.read("model", model) && !model.empty()) {
+    c.model = resolveBeside(r.file(), model);
+    if (!std::ifstream(c.model).good())
+      r.fail("model", "expected a readable ONNX file, \"" + c.model + "\" cannot be read");
+  }
+  r.read("min_score", c.min_score, Range::closed(0.0, 1.0));
+  if (auto v = r.take("priority")) {
+    c.priority.clear();
+    for (const StrictValue& e : v->asSequence(1, kNumberClassCount - 1)) {
+      const int cls = e.asEnum(numberClassNames());
+      if (std::find(c.priority.begin(), c.priority.end(), cls) != c.priority.end())
+        r.fail("priority", std::string("class ") + numberClassName(cls) + " listed twice");
+      c.priority.push_back(cls);
+    }
+  }
+  r.read("select_model", c.select_model);
+  r.read("model_switch_frames", c.model_switch_frames, 1, 1000);
+}
+
 }  // namespace
 
 const char* toString(EstimatorKind k) {
@@ -190,6 +227,7 @@ void applyTrackerConfig(const YAML::Node& node, const std::string& file, Tracker
   r.readSection("ballistics", [&](StrictReader& s) { readBallistics(s, c.ballistics); });
   r.readSection("aim", [&](StrictReader& s) { readAim(s, c.aim); });
   r.readSection("state_machine", [&](StrictReader& s) { readStateMachine(s, c.state_machine); });
+  r.readSection("classifier", [&](StrictReader& s) { readClassifier(s, c.classifier); });
   r.finish();
 }
 
@@ -211,6 +249,21 @@ std::string defaultTrackerConfigPath() {
   }
   if (std::ifstream(TRACKER_DEFAULT_CONFIG).good()) return TRACKER_DEFAULT_CONFIG;
   return TRACKER_INSTALLED_CONFIG;
+}
+
+std::string defaultNumberModelPath() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec && exe.is_absolute()) {
+    std::string beside = (exe.parent_path() / TRACKER_MODEL_FROM_BINDIR).lexically_normal();
+    if (std::ifstream(beside).good()) return beside;
+  }
+  if (std::ifstream(TRACKER_DEFAULT_MODEL).good()) return TRACKER_DEFAULT_MODEL;
+  return TRACKER_INSTALLED_MODEL;
+}
+
+std::string numberModelPath(const TrackerConfig& config) {
+  return config.classifier.model.empty() ? defaultNumberModelPath() : config.classifier.model;
 }
 
 }  // namespace tracker

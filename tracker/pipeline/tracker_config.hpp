@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -26,6 +27,20 @@ namespace tracker {
 enum class EstimatorKind { ArmorCv, SpinningRobot };
 const char* toString(EstimatorKind k);
 
+// The number classifier stage (tracker/perception/number_classifier.hpp, docs/classifier.md).
+struct ClassifierConfig {
+  bool enabled = true;
+  std::string model;       // resolved path; empty: defaultNumberModelPath()
+  double min_score = 0.5;  // below it a plate's class is unsure and the plate is dropped
+  // Which robot to aim at when several are in view: classes, most wanted first; a class not
+  // listed is never a target. Default: hero, infantry, sentry, engineer, outpost, base.
+  std::vector<int> priority = {1, 3, 4, 5, 0, 2, 6, 7};
+  // The target's class picks the spinning-robot model: outpost 3 armors, a large 3/4/5
+  // (balance) 2, any other robot 4; base keeps spinning_robot.armor_count.
+  bool select_model = true;
+  int model_switch_frames = 5;  // frames in a row a class must lead before the model changes
+};
+
 struct TrackerConfig {
   Color enemy_color = Color::Red;  // until the MCU's first status message (Tracker::setEnemyColor)
   CameraCalibration camera;
@@ -41,6 +56,7 @@ struct TrackerConfig {
   BallisticsParams ballistics;
   AimParams aim;
   TrackStateMachineParams state_machine;
+  ClassifierConfig classifier;
 };
 
 // Reads `node` (a mapping, possibly partial) onto `config`; throws ConfigError naming
@@ -56,5 +72,13 @@ TrackerConfig loadTrackerConfig(const std::string& path);
 // its bin/) when it exists, else the repository's tracker/config/default.yaml when it exists
 // (build trees, tools, tests), else the configured install prefix's copy.
 std::string defaultTrackerConfigPath();
+
+// The shipped number classifier, found the same way: the installed copy beside the running
+// executable (../share/armor_tracker/number_classifier.onnx), else the repository's
+// models/number_classifier.onnx, else the configured install prefix's copy.
+std::string defaultNumberModelPath();
+
+// config.classifier.model, or the default when it is empty.
+std::string numberModelPath(const TrackerConfig& config);
 
 }  // namespace tracker

@@ -1,0 +1,18 @@
+# Classifier data: sticker 7 (base), blue infantry, 4.5 m +- 1.20 m, spin 6.0 rad/s,
+# exposure 4.0 ms x gain 1.0. Open loop (aimloop dataset); no expectations.
+extends: ../base.yaml
+name: n7_blue
+seed: 26
+duration: 2.0
+enemy:
+  type: infantry
+  color: blue
+  number: 7
+  position: [4.5, 0.15]
+  spin: {kind: constant, rate: 6.0}
+  translation: {kind: strafe, axis: [1, 0], amplitude: 1.20, period: 2.0}
+camera:
+  fps: 50.0
+  exposure_ms: 4.0
+  gain: 1.0
+  read_noise: 3.0
