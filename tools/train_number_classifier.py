@@ -54,6 +54,30 @@ def load_crops(folder):
     return images, np.array(labels, dtype=np.int64), sources
 
 
+def font_digits(per_class, rng, height, width):
+    """Digits 1-5 drawn in OpenCV's Hershey fonts, bold and filling most of the patch: real
+    stickers' digits are heavier and larger than the simulator's of 2026-12 (docs/classifier.md).
+    Drawn at 4x and shrunk, so the strokes are anti-aliased like a camera's."""
+    images, labels = [], []
+    fonts = [cv2.FONT_HERSHEY_SIMPLEX, cv2.FONT_HERSHEY_DUPLEX, cv2.FONT_HERSHEY_TRIPLEX]
+    s = 4
+    for digit in range(1, 6):
+        for _ in range(per_class):
+            canvas = np.full((height * s, width * s), rng.uniform(5, 70), np.float32)
+            font = fonts[rng.integers(len(fonts))]
+            thickness = int(rng.integers(3, 9))
+            (tw, th), _ = cv2.getTextSize(str(digit), font, 1.0, thickness)
+            scale = rng.uniform(0.6, 0.95) * height * s / th
+            (tw, th), _ = cv2.getTextSize(str(digit), font, scale, thickness)
+            x = (width * s - tw) / 2 + rng.uniform(-0.08, 0.08) * width * s
+            y = (height * s + th) / 2 + rng.uniform(-0.06, 0.06) * height * s
+            cv2.putText(canvas, str(digit), (int(x), int(y)), font, scale,
+                        float(rng.uniform(110, 255)), thickness, cv2.LINE_AA)
+            images.append(cv2.resize(canvas, (width, height), interpolation=cv2.INTER_AREA))
+            labels.append(digit)
+    return images, np.array(labels, dtype=np.int64)
+
+
 def augment(image, rng):
     """A small random change of the cut: keypoint error, blur, noise, brightness."""
     h, w = image.shape
@@ -129,6 +153,8 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--epochs", type=int, default=40)
     ap.add_argument("--batch", type=int, default=128)
+    ap.add_argument("--font-digits", type=int, default=0,
+                    help="per digit 1-5, this many bold font-drawn patches join the training set")
     args = ap.parse_args()
 
     random.seed(args.seed)
@@ -143,8 +169,12 @@ def main():
         i, l, _ = load_crops(folder)
         images += i
         labels.append(l)
-    labels = np.concatenate(labels)
     height, width = images[0].shape
+    if args.font_digits:
+        f_images, f_labels = font_digits(args.font_digits, rng, height, width)
+        images += f_images
+        labels.append(f_labels)
+    labels = np.concatenate(labels)
     counts = np.bincount(labels, minlength=len(CLASS_NAMES))
     print("training crops per class:", dict(zip(CLASS_NAMES, counts.tolist())))
     held_images, held_labels, held_sources = load_crops(args.heldout)
@@ -188,7 +218,8 @@ def main():
                         "accuracy": float(np.mean(pred[idx] == held_labels[idx]))}
     report = {"classes": CLASS_NAMES, "confusion": m.tolist(), "accuracy": float(np.trace(m) / m.sum()),
               "by_source": by_source, "train_crops_per_class": counts.tolist(),
-              "seed": args.seed, "epochs": args.epochs, "patch": [width, height]}
+              "seed": args.seed, "epochs": args.epochs, "font_digits": args.font_digits,
+              "patch": [width, height]}
     with open(os.path.join(args.report, "confusion.json"), "w") as f:
         json.dump(report, f, indent=2)
     with open(os.path.join(args.report, "confusion.md"), "w") as f:

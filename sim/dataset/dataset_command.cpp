@@ -36,7 +36,8 @@ int datasetCommand(const DatasetCommandArgs& args) {
   std::error_code ec;
   std::filesystem::create_directories(args.out, ec);
   if (ec || !std::filesystem::is_directory(args.out, ec))
-    throw tracker::ConfigError("--out", "", "cannot create the dataset folder \"" + args.out + "\"");
+    throw tracker::ConfigError("--out", "",
+                               "cannot create the dataset folder \"" + args.out + "\"");
   std::vector<std::string> overrides = args.sets;
   if (args.seed >= 0) overrides.push_back("seed=" + std::to_string(args.seed));
   // Every file is checked before the first (slow) run starts.

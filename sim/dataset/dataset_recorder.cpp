@@ -44,7 +44,8 @@ float barLength(cv::Point2f top, cv::Point2f bottom) {
 
 // The true plate a detection lies on: centre within half the plate's width. Plates partly
 // outside the image count too (their detections are real plates, not negatives).
-const ArmorGroundTruth* matchTruth(const tracker::ArmorDetection& d, const FrameGroundTruth& truth) {
+const ArmorGroundTruth* matchTruth(const tracker::ArmorDetection& d,
+                                   const FrameGroundTruth& truth) {
   const cv::Point2f c = centreOf(d.keypoints);
   for (const ArmorGroundTruth& a : truth.armors) {
     if (a.t_c.z() <= 0.0) continue;  // behind the camera: its pixels mean nothing
@@ -211,7 +212,8 @@ void DatasetRecorder::writeFrame(const Scenario& sc, int frame_index, const cv::
     const float span = length * (1.8f + 2.4f * unit(rng));
     const float tilt = (unit(rng) - 0.5f) * 0.5f;  // rad
     const cv::Point2f c(unit(rng) * size.width, unit(rng) * size.height);
-    const cv::Point2f across(std::cos(tilt), std::sin(tilt)), along(-std::sin(tilt), std::cos(tilt));
+    const cv::Point2f across(std::cos(tilt), std::sin(tilt)),
+        along(-std::sin(tilt), std::cos(tilt));
     tracker::ArmorDetection d;
     d.keypoints = {c - 0.5f * span * across - 0.5f * length * along,
                    c - 0.5f * span * across + 0.5f * length * along,
@@ -254,12 +256,12 @@ std::vector<int> DatasetRecorder::finish() {
                        r.scenario, r.frame, r.sticker, r.color, r.armor_id, r.distance_m,
                        r.view_deg, r.yaw_deg, r.in_view, r.facing, r.unoccluded);
   }
-  nlohmann::json summary = {{"frames", frames_written_},
-                            {"crops", crops_.size()},
-                            {"scenarios", scenarios_},
-                            {"every", opt_.every},
-                            {"patch", {{"width_px", opt_.patch.width_px},
-                                       {"height_px", opt_.patch.height_px}}}};
+  nlohmann::json summary = {
+      {"frames", frames_written_},
+      {"crops", crops_.size()},
+      {"scenarios", scenarios_},
+      {"every", opt_.every},
+      {"patch", {{"width_px", opt_.patch.width_px}, {"height_px", opt_.patch.height_px}}}};
   for (int c = 0; c < tracker::kNumberClassCount; ++c)
     summary["crops_per_class"][tracker::numberClassName(c)] = counts[c];
   std::ofstream(fs::path(opt_.out_dir) / "summary.json") << summary.dump(2) << '\n';

@@ -22,10 +22,10 @@ namespace sim {
 
 struct DatasetOptions {
   std::string out_dir;
-  int every = 5;                   // keep every N-th delivered frame
-  int background_per_frame = 2;    // random background negatives per kept frame
-  int egl_device = -1;             // -1: first working EGL device
-  bool write_images = true;        // false: crops and labels only
+  int every = 5;                 // keep every N-th delivered frame
+  int background_per_frame = 2;  // random background negatives per kept frame
+  int egl_device = -1;           // -1: first working EGL device
+  bool write_images = true;      // false: crops and labels only
   tracker::NumberPatchParams patch;
 };
 

@@ -27,6 +27,9 @@ cv::Mat frameWithArmors(int count) {
 tracker::TrackerConfig benchConfig() {
   tracker::TrackerConfig config = tracker::loadTrackerConfig(tracker::defaultTrackerConfigPath());
   config.camera = synthetic::testCamera();
+  // The synthetic plates carry no sticker (the classifier drops them as no plate); its cost
+  // is measured in tracker_detect_bench (classifyPlates, detectAndClassify).
+  config.classifier.enabled = false;
   return config;
 }
 

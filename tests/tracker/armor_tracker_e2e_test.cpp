@@ -233,12 +233,14 @@ class TrackerProcess {
 };
 
 // The synthetic camera's calibration; the config leaves the enemy blue, so only the
-// status message ("we are blue") makes the red armor a target.
+// status message ("we are blue") makes the red armor a target. The synthetic plate has no
+// sticker, which the number classifier rightly calls no plate: it is off here.
 fs::path writeConfig(const fs::path& dir) {
   const fs::path path = dir / "tracker.yaml";
   std::ofstream(path) << "enemy_color: blue\n"
                          "camera:\n  width: 1280\n  height: 1024\n  fx: 1400\n  fy: 1400\n"
-                         "  cx: 639.5\n  cy: 511.5\n  distortion: [0, 0, 0, 0, 0]\n";
+                         "  cx: 639.5\n  cy: 511.5\n  distortion: [0, 0, 0, 0, 0]\n"
+                         "classifier:\n  enabled: false\n";
   return path;
 }
 

@@ -68,9 +68,7 @@ TEST(ClassifierConfig, MissingModelFileIsAConfigErrorNamingKeyAndPath) {
 TEST(ClassifierConfig, TrackerWithUnloadableModelThrowsConfigError) {
   TrackerConfig c;
   c.classifier.model = ::testing::TempDir() + "not_a_model.onnx";
-  {
-    std::ofstream(c.classifier.model) << "garbage";
-  }
+  { std::ofstream(c.classifier.model) << "garbage"; }
   try {
     tracker::Tracker t(c);
     FAIL() << "expected a ConfigError";
