@@ -12,6 +12,8 @@ namespace {
 cv::Point2f lerp(cv::Point2f a, cv::Point2f b, float t) { return a + t * (b - a); }
 
 constexpr double kMinPatchSpreadDn = 8.0;
+constexpr std::array<const char*, kNumberClassCount> kClassNames = {
+    "sentry", "1", "2", "3", "4", "5", "outpost", "base", "negative"};
 
 }  // namespace
 
@@ -62,9 +64,9 @@ cv::Mat normalizeNumberPatch(const cv::Mat& grey_patch) {
 }
 
 const char* numberClassName(int number_class) {
-  static const char* const kNames[kNumberClassCount] = {"sentry", "1",       "2",    "3",       "4",
-                                                        "5",      "outpost", "base", "negative"};
-  return number_class >= 0 && number_class < kNumberClassCount ? kNames[number_class] : "unknown";
+  return number_class >= 0 && number_class < kNumberClassCount
+             ? kClassNames[static_cast<std::size_t>(number_class)]
+             : "unknown";
 }
 
 int numberClassOfSticker(int sticker) {
