@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <memory>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "tracker/perception/armor_detector.hpp"
+#include "tracker/perception/number_classifier.hpp"
+#include "tracker/pipeline/tracker.hpp"
 
 namespace tracker::eval {
 
@@ -35,13 +38,16 @@ cv::Mat readImage(const std::string& path) {
 }
 
 // Detections of one frame, and the median time of `repeats` runs (wall clock: timing only).
-std::vector<ArmorDetection> timedDetect(ArmorDetector& detector, const cv::Mat& img, int repeats,
-                                        double& ms) {
+// The tracker's detect stage: the detector, then the number classifier when one is configured.
+std::vector<ArmorDetection> timedDetect(ArmorDetector& detector, NumberClassifier* classifier,
+                                        const cv::Mat& img, int repeats, double& ms) {
   std::vector<ArmorDetection> found;
   std::vector<double> times;
   for (int r = 0; r < std::max(1, repeats); ++r) {
     const auto start = std::chrono::steady_clock::now();
     found = detector.detect(img);
+    int rejected = 0;
+    if (classifier) found = keepClassifiedPlates(*classifier, img, found, rejected);
     times.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
             .count());
@@ -138,6 +144,7 @@ EvalReport evaluateDetector(const EvalOptions& options) {
   EvalReport report;
   report.options = options;
   ArmorDetector detector(options.config.detector);
+  const std::unique_ptr<NumberClassifier> classifier = makeNumberClassifier(options.config);
   std::vector<double> times;
   for (const std::string& path : listImages(options.images_dir)) {
     const cv::Mat img = readImage(path);
@@ -145,7 +152,8 @@ EvalReport evaluateDetector(const EvalOptions& options) {
     f.image_size = img.size();
     f.frame =
         readLabelledFrame(path, options.labels_dir, options.format, img.size(), options.class_map);
-    f.detections = timedDetect(detector, img, options.timing_repeats, f.detect_ms);
+    f.detections =
+        timedDetect(detector, classifier.get(), img, options.timing_repeats, f.detect_ms);
     times.push_back(f.detect_ms);
     report.classifier_ran =
         report.classifier_ran || std::any_of(f.detections.begin(), f.detections.end(),

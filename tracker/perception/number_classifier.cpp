@@ -144,4 +144,22 @@ std::vector<NumberClassification> OnnxNumberClassifier::classifyPatches(
   return out;
 }
 
+std::vector<ArmorDetection> keepClassifiedPlates(NumberClassifier& classifier, const cv::Mat& bgr,
+                                                 const std::vector<ArmorDetection>& plates,
+                                                 int& rejected) {
+  std::vector<ArmorDetection> kept;
+  if (plates.empty()) return kept;
+  const std::vector<NumberClassification> classes = classifier.classify(bgr, plates);
+  kept.reserve(plates.size());
+  for (std::size_t i = 0; i < classes.size(); ++i) {
+    if (classes[i].number < 0 || classes[i].number == kNegativeClass) {
+      ++rejected;
+      continue;
+    }
+    kept.push_back(plates[i]);
+    kept.back().number = classes[i].number;
+  }
+  return kept;
+}
+
 }  // namespace tracker

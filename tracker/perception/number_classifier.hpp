@@ -65,6 +65,12 @@ cv::Mat normalizeNumberPatch(const cv::Mat& grey_patch);
 // Runs an ONNX net (input Nx1xHxW normalised patches; output Nx9 class probabilities) on a
 // batch of plates. Throws std::runtime_error naming the file if it is missing, unreadable or
 // gives the wrong output shape.
+// The plates the classifier keeps, with their class set: those it called negative or was
+// unsure of are dropped (and counted in `rejected`). One batch for the whole frame.
+std::vector<ArmorDetection> keepClassifiedPlates(NumberClassifier& classifier, const cv::Mat& bgr,
+                                                 const std::vector<ArmorDetection>& plates,
+                                                 int& rejected);
+
 class OnnxNumberClassifier : public NumberClassifier {
  public:
   explicit OnnxNumberClassifier(const std::string& model_path, NumberPatchParams params = {},

@@ -98,20 +98,9 @@ std::vector<SolvedArmor> Tracker::solveTargets(const std::vector<ArmorDetection>
 }
 
 void Tracker::classify(const cv::Mat& bgr, FrameDiagnostics& diag) {
-  if (!classifier_ || diag.detections.empty()) return;
-  const std::vector<NumberClassification> classes = classifier_->classify(bgr, diag.detections);
-  std::vector<ArmorDetection> kept;
-  kept.reserve(diag.detections.size());
-  for (std::size_t i = 0; i < classes.size(); ++i) {
-    if (classes[i].number < 0 || classes[i].number == kNegativeClass) {
-      ++diag.classifier_rejected;
-      continue;
-    }
-    ArmorDetection d = diag.detections[i];
-    d.number = classes[i].number;
-    kept.push_back(d);
-  }
-  diag.detections = std::move(kept);
+  if (!classifier_) return;
+  diag.detections =
+      keepClassifiedPlates(*classifier_, bgr, diag.detections, diag.classifier_rejected);
 }
 
 std::vector<ArmorDetection> Tracker::selectTarget(const std::vector<ArmorDetection>& detections,
