@@ -40,10 +40,14 @@ aimloop_sim_stage(run
 aimloop_sim_stage(sweep
   SOURCES command.cpp merge.cpp progress.cpp report.cpp result_check.cpp runner.cpp spec.cpp
   DEPS aimloop_run aimloop_process)
+# `aimloop realism`: simulated twins of labelled real plates and their statistics.
+aimloop_sim_stage(realism
+  SOURCES calibration.cpp plate_pose.cpp plate_render.cpp plate_stats.cpp report.cpp command.cpp
+  DEPS aimloop_run tracker_eval)
 
 # Every stage, for tests and benchmarks.
 add_library(aimloop_sim INTERFACE)
-target_link_libraries(aimloop_sim INTERFACE aimloop_sweep)
+target_link_libraries(aimloop_sim INTERFACE aimloop_sweep aimloop_realism)
 
 add_executable(aimloop app/aimloop.cpp)
 target_link_libraries(aimloop PRIVATE aimloop_sim CLI11::CLI11)

@@ -15,6 +15,7 @@
 
 #include "sim/links/tracker_setup.hpp"
 #include "sim/process/child_process.hpp"
+#include "sim/realism/command.hpp"
 #include "sim/render/egl_context.hpp"
 #include "sim/run/result_file.hpp"
 #include "sim/run/runner.hpp"
@@ -253,6 +254,45 @@ int main(int argc, char** argv) {
   merge->add_flag("--plot", merge_args.plot,
                   "Also draw the plots (tools/plot_sweep) into OUT/plots");
 
+  // Sim versus real on labelled footage: docs/realism.md.
+  sim::RealismCommandArgs realism_args;
+  CLI::App* realism = app.add_subcommand(
+      "realism", "Render labelled real plates in the simulator and compare crop statistics");
+  realism->add_option("--real", realism_args.real, "Image folder of a data set (repeatable)")
+      ->required()
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  realism->add_option("--labels", realism_args.labels, "Its label folder (one per --real)")
+      ->required()
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  realism->add_option("--format", realism_args.formats, "sjtu4pt | pylabel (once, or per set)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  realism->add_option("--calib", realism_args.calibs, "Calibration YAML (once, or per set)")
+      ->required()
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  realism
+      ->add_option("--exposure-ms", realism_args.exposure_ms,
+                   "Exposure of the render, ms (once, or per set; default: the scenario's)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  realism->add_option("--name", realism_args.names, "Set names in the report (one per --real)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  realism->add_option("--set", realism_args.sets, "Override a scenario key (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  realism->add_option("--scenario", realism_args.scenario, "Scenario for arena and camera model")
+      ->capture_default_str();
+  realism->add_option("--tracker-config", realism_args.tracker_config,
+                      "Tracker config for the detector's brightness threshold");
+  realism->add_option("--out", realism_args.out, "Output folder")->required();
+  realism->add_option("--egl-device", realism_args.egl_device, "EGL device index (-1: first)")
+      ->transform(tracker::cli::integer(-1, 255));
+  realism->add_flag("--quiet", realism_args.quiet, "No table on stdout");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -264,6 +304,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return runCommand(args);
     if (sweep->parsed()) return sim::sweepCommand(sweep_args, "/proc/self/exe");
     if (merge->parsed()) return sim::mergeCommand(merge_args);
+    if (realism->parsed()) return sim::realismCommand(realism_args);
     return devicesCommand();
   } catch (const tracker::ConfigError& e) {
     std::fprintf(stderr, "aimloop: %s\n", e.what());

@@ -34,7 +34,7 @@ Eigen::Vector3d geomPos(const World& w, const std::string& name) {
 Eigen::Matrix3d geomR(const World& w, const std::string& name) {
   const int id = mj_name2id(w.model(), mjOBJ_GEOM, name.c_str());
   return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(w.data()->geom_xmat +
-                                                                         9 * id);
+                                                                        9 * id);
 }
 
 Eigen::Vector3d geomHalfSize(const World& w, const std::string& name) {
@@ -123,9 +123,8 @@ TEST(Scene, OwnColorRobotWearsOurColourAndIsNoGroundTruth) {
           EXPECT_GT(bar.rgb.x(), 0.9);
           EXPECT_LT(bar.rgb.z(), 0.5);
         }
-        EXPECT_NEAR((bar.rgb - enemy_bar.rgb).norm(), (lightRgb(LightColor::Red, s) -
-                                                       lightRgb(LightColor::Blue, s)).norm(),
-                    1e-6);
+        EXPECT_NEAR((bar.rgb - enemy_bar.rgb).norm(),
+                    (lightRgb(LightColor::Red, s) - lightRgb(LightColor::Blue, s)).norm(), 1e-6);
       }
     }
     const int body = mj_name2id(w.model(), mjOBJ_BODY, mjcf::kOwnColorRobotBody);

@@ -20,9 +20,9 @@ using tracker::eval::PlateColor;
 class LabelFiles : public testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("plate_labels_test_" + std::to_string(::getpid()) + "_" +
-            testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() / ("plate_labels_test_" + std::to_string(::getpid()) + "_" +
+                                     testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -49,9 +49,9 @@ const cv::Size kSize(1000, 500);
 TEST_F(LabelFiles, Sjtu4ptRoundTripsThroughTheWriter) {
   const LabelledPlate a = tracker::eval::plateFromCorners(
       PlateColor::Red, 3, {{{100.5f, 200.f}, {101.f, 250.f}, {220.f, 251.f}, {219.5f, 199.f}}});
-  const LabelledPlate b = tracker::eval::plateFromCorners(
-      PlateColor::Purple, tracker::eval::kStickerBaseLarge,
-      {{{10.f, 20.f}, {10.f, 40.f}, {90.f, 40.f}, {90.f, 20.f}}});
+  const LabelledPlate b =
+      tracker::eval::plateFromCorners(PlateColor::Purple, tracker::eval::kStickerBaseLarge,
+                                      {{{10.f, 20.f}, {10.f, 40.f}, {90.f, 40.f}, {90.f, 20.f}}});
   const std::string path = (dir_ / "f.txt").string();
   tracker::eval::writeSjtu4pt(path, {a, b}, kSize);
   const auto read = tracker::eval::readSjtu4pt(path, kSize);
@@ -90,18 +90,20 @@ TEST_F(LabelFiles, Sjtu4ptClassIsColourTimesNinePlusSticker) {
 TEST_F(LabelFiles, BadSjtu4ptLinesNameFileLineAndExpectation) {
   const std::string short_line = write("a.txt", "4 0.1 0.2 0.1 0.3 0.2 0.3 0.2 0.2\n\n4 0.1 0.2\n");
   EXPECT_EQ(errorOf([&] { tracker::eval::readSjtu4pt(short_line, kSize); }),
-            short_line +
-                ":3: expected 9 fields (class x1 y1 x2 y2 x3 y3 x4 y4), got 3");
+            short_line + ":3: expected 9 fields (class x1 y1 x2 y2 x3 y3 x4 y4), got 3");
   const std::string bad_class = write("b.txt", "36 0.1 0.2 0.1 0.3 0.2 0.3 0.2 0.2\n");
-  EXPECT_NE(errorOf([&] { tracker::eval::readSjtu4pt(bad_class, kSize); })
-                .find(bad_class + ":1: field 1 (class): expected an integer in [0, 35]"),
+  EXPECT_NE(errorOf([&] {
+              tracker::eval::readSjtu4pt(bad_class, kSize);
+            }).find(bad_class + ":1: field 1 (class): expected an integer in [0, 35]"),
             std::string::npos);
   const std::string bad_number = write("c.txt", "4 0.1 0.2 0.1 x 0.2 0.3 0.2 0.2\n");
-  EXPECT_NE(errorOf([&] { tracker::eval::readSjtu4pt(bad_number, kSize); })
-                .find(bad_number + ":1: field 5 (normalised y): expected a number"),
+  EXPECT_NE(errorOf([&] {
+              tracker::eval::readSjtu4pt(bad_number, kSize);
+            }).find(bad_number + ":1: field 5 (normalised y): expected a number"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { tracker::eval::readSjtu4pt((dir_ / "none.txt").string(), kSize); })
-                .find("expected a readable label file"),
+  EXPECT_NE(errorOf([&] {
+              tracker::eval::readSjtu4pt((dir_ / "none.txt").string(), kSize);
+            }).find("expected a readable label file"),
             std::string::npos);
 }
 
@@ -119,9 +121,11 @@ TEST_F(LabelFiles, PylabelClassesAreBlueThenRedByEight) {
   EXPECT_NEAR(plates[0].corners[1].y, 275, 1e-3);
   EXPECT_NEAR(plates[0].width(), 200, 1e-3);
   EXPECT_NEAR(plates[0].center().x, 500, 1e-3);
-  const std::string bad = write("q.txt", "16 0.5 0.5 0.2 0.1 0.4 0.45 0.4 0.55 0.6 0.55 0.6 0.45\n");
-  EXPECT_NE(errorOf([&] { tracker::eval::readPylabel(bad, kSize); })
-                .find(bad + ":1: field 1 (class): expected an integer in [0, 15]"),
+  const std::string bad =
+      write("q.txt", "16 0.5 0.5 0.2 0.1 0.4 0.45 0.4 0.55 0.6 0.55 0.6 0.45\n");
+  EXPECT_NE(errorOf([&] {
+              tracker::eval::readPylabel(bad, kSize);
+            }).find(bad + ":1: field 1 (class): expected an integer in [0, 15]"),
             std::string::npos);
 }
 
@@ -142,17 +146,19 @@ TEST_F(LabelFiles, VocBoxesOfArmorObjectsAreThePlates) {
   EXPECT_NEAR(plates[0].width(), 34, 1e-6);
 
   // A class map can call a robot a plate of a given colour and sticker, or drop a name.
-  const std::string map_path = write("m.yaml", "Robot_Red: {color: blue, sticker: 2}\n"
-                                               "armor_Red: ignore\n");
+  const std::string map_path = write("m.yaml",
+                                     "Robot_Red: {color: blue, sticker: 2}\n"
+                                     "armor_Red: ignore\n");
   const auto mapped = tracker::eval::readVoc(xml, tracker::eval::ClassMap::load(map_path));
   ASSERT_EQ(mapped.size(), 1u);
   EXPECT_EQ(mapped[0].color, PlateColor::Blue);
   EXPECT_EQ(mapped[0].sticker, 2);
   EXPECT_NEAR(mapped[0].box.width, 299, 1e-6);
 
-  const std::string broken = write("w.xml", "<annotation>\n<object>\n<name>armor_Blue</name>\n"
-                                            "<bndbox><xmin>1</xmin><ymin>2</ymin>"
-                                            "<xmax>3</xmax></bndbox>\n</object>\n</annotation>\n");
+  const std::string broken = write("w.xml",
+                                   "<annotation>\n<object>\n<name>armor_Blue</name>\n"
+                                   "<bndbox><xmin>1</xmin><ymin>2</ymin>"
+                                   "<xmax>3</xmax></bndbox>\n</object>\n</annotation>\n");
   EXPECT_EQ(errorOf([&] { tracker::eval::readVoc(broken, {}); }),
             broken + ":4: expected a <ymax> element in this object");
 }

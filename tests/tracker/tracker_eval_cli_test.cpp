@@ -20,9 +20,9 @@ namespace fs = std::filesystem;
 class TrackerEvalCli : public testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("tracker_eval_cli_test_" + std::to_string(::getpid()) + "_" +
-            testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() / ("tracker_eval_cli_test_" + std::to_string(::getpid()) + "_" +
+                                     testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_ / "images");
     fs::create_directories(dir_ / "labels");
   }
@@ -31,8 +31,8 @@ class TrackerEvalCli : public testing::Test {
   // Exit status of tracker_eval with `args`; its stdout+stderr in output_.
   int run(const std::string& args) {
     const fs::path log = dir_ / "log.txt";
-    const std::string cmd = std::string(AIMLOOP_BIN_DIR) + "/tracker_eval " + args + " > " +
-                            log.string() + " 2>&1";
+    const std::string cmd =
+        std::string(AIMLOOP_BIN_DIR) + "/tracker_eval " + args + " > " + log.string() + " 2>&1";
     const int status = std::system(cmd.c_str());
     std::ifstream in(log);
     std::stringstream s;
@@ -94,9 +94,8 @@ TEST_F(TrackerEvalCli, ScoresASyntheticSetAndWritesEvalJson) {
 }
 
 TEST_F(TrackerEvalCli, AMissingFolderExits2) {
-  EXPECT_EQ(run("--images " + (dir_ / "nope").string() + " --labels " +
-                (dir_ / "labels").string() + " --format sjtu4pt --out " +
-                (dir_ / "out").string()),
+  EXPECT_EQ(run("--images " + (dir_ / "nope").string() + " --labels " + (dir_ / "labels").string() +
+                " --format sjtu4pt --out " + (dir_ / "out").string()),
             2);
   EXPECT_NE(output_.find((dir_ / "nope").string() + ": expected a folder"), std::string::npos)
       << output_;
