@@ -278,6 +278,11 @@ int main(int argc, char** argv) {
                    "Exposure of the render, ms (once, or per set; default: the scenario's)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  realism
+      ->add_option("--lighting", realism_args.lighting,
+                   "arena.lighting of the render: flat, dim_hall, bright_hall (once, or per set)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   realism->add_option("--name", realism_args.names, "Set names in the report (one per --real)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);

@@ -1,7 +1,7 @@
 #include "sim/realism/calibration.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -101,12 +101,12 @@ Calibration readCalibration(const std::string& path) {
   Calibration c;
   c.source = path;
   if (root["nominal"]) return nominalFrom(root["nominal"], path);
-  c.image_size = {optionalSize(root, path, "image_width"), optionalSize(root, path, "image_height")};
+  c.image_size = {optionalSize(root, path, "image_width"),
+                  optionalSize(root, path, "image_height")};
   const std::vector<double> k = matrixData(root, path, "camera_matrix", {9});
   c.K = cv::Matx33d(k.data());
   const double fx = c.K(0, 0), fy = c.K(1, 1);
-  if (!(fx > 0 && fy > 0) || c.K(1, 0) != 0 || c.K(2, 0) != 0 || c.K(2, 1) != 0 ||
-      c.K(2, 2) != 1)
+  if (!(fx > 0 && fy > 0) || c.K(1, 0) != 0 || c.K(2, 0) != 0 || c.K(2, 1) != 0 || c.K(2, 2) != 1)
     throw ConfigError(path, "camera_matrix.data",
                       "expected [fx, s, cx, 0, fy, cy, 0, 0, 1] with fx, fy > 0");
   std::vector<double> d(5, 0.0);
@@ -120,11 +120,11 @@ Calibration nominalCalibration(cv::Size image_size, double focal_mm, double sens
   Calibration c;
   c.image_size = image_size;
   const double f = focal_mm / sensor_width_mm * image_size.width;
-  c.K = cv::Matx33d(f, 0, (image_size.width - 1) / 2.0, 0, f, (image_size.height - 1) / 2.0, 0,
-                    0, 1);
+  c.K =
+      cv::Matx33d(f, 0, (image_size.width - 1) / 2.0, 0, f, (image_size.height - 1) / 2.0, 0, 0, 1);
   c.distortion = cv::Mat::zeros(1, 5, CV_64F);
-  c.source = fmt::format("nominal: {} mm lens, {} mm wide sensor, centred, f = {:.0f} px",
-                         focal_mm, sensor_width_mm, f);
+  c.source = fmt::format("nominal: {} mm lens, {} mm wide sensor, centred, f = {:.0f} px", focal_mm,
+                         sensor_width_mm, f);
   return c;
 }
 
@@ -142,8 +142,8 @@ Calibration scaledTo(const Calibration& calibration, cv::Size image_size) {
   Calibration c = calibration;
   const double sx = static_cast<double>(image_size.width) / calibration.image_size.width;
   const double sy = static_cast<double>(image_size.height) / calibration.image_size.height;
-  c.K = cv::Matx33d(c.K(0, 0) * sx, c.K(0, 1) * sx, (c.K(0, 2) + 0.5) * sx - 0.5, 0,
-                    c.K(1, 1) * sy, (c.K(1, 2) + 0.5) * sy - 0.5, 0, 0, 1);
+  c.K = cv::Matx33d(c.K(0, 0) * sx, c.K(0, 1) * sx, (c.K(0, 2) + 0.5) * sx - 0.5, 0, c.K(1, 1) * sy,
+                    (c.K(1, 2) + 0.5) * sy - 0.5, 0, 0, 1);
   c.image_size = image_size;
   return c;
 }

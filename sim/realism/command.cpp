@@ -28,6 +28,7 @@ struct DataSet {
   LabelFormat format = LabelFormat::Sjtu4pt;
   realism::Calibration calibration;
   double exposure_ms = 0;  // 0: the scenario's
+  std::string lighting;    // "": the scenario's
 };
 
 // A per-set option given once (for every set) or once per set.
@@ -36,9 +37,9 @@ const T& perSet(const std::vector<T>& values, size_t i, size_t sets, const char*
                 const T& fallback) {
   if (values.empty()) return fallback;
   if (values.size() != 1 && values.size() != sets)
-    throw ConfigError(option, "",
-                      fmt::format("expected 1 or {} values (one per --real), got {}", sets,
-                                  values.size()));
+    throw ConfigError(
+        option, "",
+        fmt::format("expected 1 or {} values (one per --real), got {}", sets, values.size()));
   return values.size() == 1 ? values[0] : values[i];
 }
 
@@ -73,9 +74,9 @@ std::vector<DataSet> dataSets(const RealismCommandArgs& args) {
     s.name = folder.parent_path().filename().string();
     if (!args.names.empty()) {
       if (args.names.size() != n)
-        throw ConfigError("--name", "",
-                          fmt::format("expected one name per --real ({}), got {}", n,
-                                      args.names.size()));
+        throw ConfigError(
+            "--name", "",
+            fmt::format("expected one name per --real ({}), got {}", n, args.names.size()));
       s.name = args.names[i];
     }
     s.format = parseFormat(perSet(args.formats, i, n, "--format", std::string("sjtu4pt")));
@@ -84,6 +85,7 @@ std::vector<DataSet> dataSets(const RealismCommandArgs& args) {
     if (s.exposure_ms < 0 || s.exposure_ms > 1000)
       throw ConfigError("--exposure-ms", "",
                         fmt::format("expected a value in (0, 1000] ms, got {}", s.exposure_ms));
+    s.lighting = perSet(args.lighting, i, n, "--lighting", std::string());
     sets.push_back(s);
   }
   return sets;
@@ -96,9 +98,11 @@ cv::Mat crop(const cv::Mat& image, const std::array<cv::Point2f, 4>& corners) {
 }
 
 // Every labelled target plate with corners of one set, real and simulated.
-void measureSet(const DataSet& set, const Scenario& base, int threshold, const EglContext& egl,
-                std::vector<realism::PlateRecord>& out, int& skipped) {
-  Scenario scenario = base;
+void measureSet(const DataSet& set, const RealismCommandArgs& args, int threshold,
+                const EglContext& egl, std::vector<realism::PlateRecord>& out, int& skipped) {
+  std::vector<std::string> overrides = args.sets;
+  if (!set.lighting.empty()) overrides.insert(overrides.begin(), "arena.lighting=" + set.lighting);
+  Scenario scenario = loadScenario(args.scenario, overrides);
   if (set.exposure_ms > 0) scenario.camera.exposure_ms = set.exposure_ms;
   for (const std::string& image_path : tracker::eval::listImages(set.images)) {
     const cv::Mat image = cv::imread(image_path, cv::IMREAD_COLOR);
@@ -122,7 +126,8 @@ void measureSet(const DataSet& set, const Scenario& base, int threshold, const E
       plate.sticker = label.sticker;
       plate.image_size = image.size();
       const uint64_t seed = deriveSeed(scenario.seed, out.size() + 1000);
-      const realism::RenderedPlate sim = realism::renderPlate(scenario, calibration, plate, egl, seed);
+      const realism::RenderedPlate sim =
+          realism::renderPlate(scenario, calibration, plate, egl, seed);
 
       realism::PlateRecord r;
       r.set = set.name;
@@ -131,11 +136,11 @@ void measureSet(const DataSet& set, const Scenario& base, int threshold, const E
       r.color = colorName(plate.color);
       r.sticker = plate.sticker;
       const tracker::ArmorType type = realism::armorTypeForSticker(plate.sticker);
-      r.real_pose = realism::solvePlatePose(plate.corners, type, calibration.K,
-                                            calibration.distortion);
+      r.real_pose =
+          realism::solvePlatePose(plate.corners, type, calibration.K, calibration.distortion);
       for (size_t k = 0; k < 4; ++k)
-        r.render_tip_error_px = std::max(
-            r.render_tip_error_px, cv::norm(sim.tips[k] - cv::Point2d(plate.corners[k])));
+        r.render_tip_error_px =
+            std::max(r.render_tip_error_px, cv::norm(sim.tips[k] - cv::Point2d(plate.corners[k])));
       const realism::StatsInput in{plate.corners, plate.color, type, threshold};
       r.real = realism::measurePlate(image, in);
       r.sim = realism::measurePlate(sim.image, in);
@@ -160,7 +165,8 @@ nlohmann::json settingsJson(const RealismCommandArgs& args, const std::vector<Da
                     {"labels", s.labels},
                     {"format", tracker::eval::toString(s.format)},
                     {"calibration", s.calibration.source},
-                    {"exposure_ms", s.exposure_ms > 0 ? s.exposure_ms : base.camera.exposure_ms}});
+                    {"exposure_ms", s.exposure_ms > 0 ? s.exposure_ms : base.camera.exposure_ms},
+                    {"lighting", s.lighting.empty() ? toString(base.arena.lighting) : s.lighting}});
   }
   j["sets"] = list;
   return j;
@@ -170,7 +176,9 @@ nlohmann::json settingsJson(const RealismCommandArgs& args, const std::vector<Da
 
 int realismCommand(const RealismCommandArgs& args) {
   const std::vector<DataSet> sets = dataSets(args);
-  const Scenario base = loadScenario(args.scenario, args.sets);
+  const Scenario base = loadScenario(args.scenario, args.sets);  // bad keys fail before rendering
+  for (const DataSet& set : sets)
+    if (!set.lighting.empty()) loadScenario(args.scenario, {"arena.lighting=" + set.lighting});
   const tracker::TrackerConfig config = tracker::loadTrackerConfig(
       args.tracker_config.empty() ? tracker::defaultTrackerConfigPath() : args.tracker_config);
   const int threshold = config.detector.light_bar.brightness_threshold;
@@ -182,15 +190,23 @@ int realismCommand(const RealismCommandArgs& args) {
   const EglContext egl(args.egl_device);
   std::vector<realism::PlateRecord> plates;
   int skipped = 0;
-  for (const DataSet& set : sets) measureSet(set, base, threshold, egl, plates, skipped);
+  for (const DataSet& set : sets) {
+    try {
+      measureSet(set, args, threshold, egl, plates, skipped);
+    } catch (const tracker::eval::LabelError& e) {
+      throw ConfigError("--labels", "", e.what());  // bad input: status 2
+    }
+  }
   if (plates.empty())
-    throw ConfigError(args.labels.front(), "", "expected at least one labelled red or blue plate "
-                                               "with corners and a number, found none");
+    throw ConfigError(args.labels.front(), "",
+                      "expected at least one labelled red or blue plate "
+                      "with corners and a number, found none");
 
   const std::vector<realism::StatSummary> summary = realism::summarise(plates);
   const std::filesystem::path out(args.out);
-  writeJsonAtomically((out / "realism.json").string(),
-                      realism::realismJson(plates, summary, settingsJson(args, sets, base, threshold)));
+  writeJsonAtomically(
+      (out / "realism.json").string(),
+      realism::realismJson(plates, summary, settingsJson(args, sets, base, threshold)));
   cv::imwrite((out / "contact_sheet.png").string(), realism::contactSheet(plates));
   if (!args.quiet) {
     std::printf("%zu plates (%d labels skipped: no corners, colour or number)\n", plates.size(),

@@ -20,8 +20,8 @@ tracker::ArmorType armorTypeForSticker(int sticker);
 std::array<cv::Point3d, 4> plateTips(tracker::ArmorType type);
 
 struct PlatePose {
-  cv::Matx33d R;  // plate frame -> camera frame (OpenCV axes)
-  cv::Vec3d t;    // plate centre in the camera frame, m
+  cv::Matx33d R;                 // plate frame -> camera frame (OpenCV axes)
+  cv::Vec3d t;                   // plate centre in the camera frame, m
   double reprojection_px = 0.0;  // RMS over the four tips
   double distance() const { return cv::norm(t); }
   // Angle between the plate's outward normal (-z) and the line of sight to it, rad.

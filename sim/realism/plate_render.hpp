@@ -33,9 +33,9 @@ struct PlateToRender {
 };
 
 struct RenderedPlate {
-  cv::Mat image;          // CV_8UC3 at the real image's size, through the camera model
-  PlatePose pose;         // with the simulator's camera (what was rendered)
-  cv::Matx33d K;          // the simulator's camera
+  cv::Mat image;                    // CV_8UC3 at the real image's size, through the camera model
+  PlatePose pose;                   // with the simulator's camera (what was rendered)
+  cv::Matx33d K;                    // the simulator's camera
   std::array<cv::Point2d, 4> tips;  // the rendered bar tips projected, px
 };
 

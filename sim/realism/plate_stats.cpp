@@ -40,14 +40,15 @@ cv::Mat maxChannel(const cv::Mat& bgr) {
 cv::Matx33d plateHomography(const std::array<cv::Point2f, 4>& corners, tracker::ArmorType type) {
   const std::array<cv::Point3d, 4> tips = plateTips(type);
   std::vector<cv::Point2f> src, dst(corners.begin(), corners.end());
-  for (const cv::Point3d& p : tips) src.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+  for (const cv::Point3d& p : tips)
+    src.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
   return cv::Matx33d(cv::getPerspectiveTransform(src, dst));
 }
 
 std::vector<cv::Point> projectedRect(const cv::Matx33d& H, double hx, double hy) {
   std::vector<cv::Point> out;
-  for (const cv::Point2d p : {cv::Point2d(-hx, -hy), cv::Point2d(-hx, hy), cv::Point2d(hx, hy),
-                              cv::Point2d(hx, -hy)}) {
+  for (const cv::Point2d p :
+       {cv::Point2d(-hx, -hy), cv::Point2d(-hx, hy), cv::Point2d(hx, hy), cv::Point2d(hx, -hy)}) {
     const cv::Vec3d q = H * cv::Vec3d(p.x, p.y, 1);
     out.emplace_back(static_cast<int>(std::lround(q[0] / q[2])),
                      static_cast<int>(std::lround(q[1] / q[2])));
@@ -88,8 +89,8 @@ double bilinear(const cv::Mat& v, cv::Point2d p) {
 }
 
 struct BarStats {
-  double lit_aspect = kNaN, saturated = kNaN, halo_fwhm = kNaN, core_own = kNaN,
-         rim_own = kNaN, bar_mean_dn = kNaN;
+  double lit_aspect = kNaN, saturated = kNaN, halo_fwhm = kNaN, core_own = kNaN, rim_own = kNaN,
+         bar_mean_dn = kNaN;
 };
 
 // The profile of V across the bar through its middle half, 0.25 px steps out to `reach`.
@@ -162,9 +163,9 @@ double meanOfFinite(double a, double b) {
 }  // namespace
 
 const std::vector<std::string>& statNames() {
-  static const std::vector<std::string> names{
-      "lit_aspect",  "saturated",     "halo_fwhm",       "core_own",
-      "rim_own",     "bar_mean_dn",   "background_dn",   "sticker_contrast"};
+  static const std::vector<std::string> names{"lit_aspect",    "saturated",       "halo_fwhm",
+                                              "core_own",      "rim_own",         "bar_mean_dn",
+                                              "background_dn", "sticker_contrast"};
   return names;
 }
 

@@ -57,8 +57,7 @@ cv::Rect plateWindow(const std::array<cv::Point2f, 4>& corners, cv::Size image_s
 
 // One bar's lit region in `value` (CV_8U): the component nearest `mid` (within `reach` px),
 // empty when none. Exposed for tests.
-std::vector<cv::Point> litRegion(const cv::Mat& value, int threshold, cv::Point2f mid,
-                                 float reach);
+std::vector<cv::Point> litRegion(const cv::Mat& value, int threshold, cv::Point2f mid, float reach);
 // FWHM (px) of the profile above `background`, around its maximum; NaN if it has no peak.
 double fwhm(const std::vector<double>& profile, double step_px, double background);
 

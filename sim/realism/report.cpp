@@ -29,6 +29,18 @@ nlohmann::json statsJson(const PlateStats& s) {
   return j;
 }
 
+nlohmann::json summaryJson(const std::vector<StatSummary>& summary) {
+  nlohmann::json stats = nlohmann::json::object();
+  for (const StatSummary& s : summary) {
+    stats[s.name] = {{"real_median", number(s.real_median)},
+                     {"sim_median", number(s.sim_median)},
+                     {"ratio", number(s.ratio)},
+                     {"plates", s.plates},
+                     {"in_band", s.inBand()}};
+  }
+  return stats;
+}
+
 cv::Mat cellOf(const cv::Mat& crop, int cell) {
   cv::Mat out(cell, cell, CV_8UC3, cv::Scalar(40, 40, 40));
   if (crop.empty()) return out;
@@ -74,15 +86,19 @@ nlohmann::json realismJson(const std::vector<PlateRecord>& plates,
   nlohmann::json j;
   j["settings"] = settings;
   j["ratio_band"] = {kRatioLow, kRatioHigh};
-  nlohmann::json stats = nlohmann::json::object();
-  for (const StatSummary& s : summary) {
-    stats[s.name] = {{"real_median", number(s.real_median)},
-                     {"sim_median", number(s.sim_median)},
-                     {"ratio", number(s.ratio)},
-                     {"plates", s.plates},
-                     {"in_band", s.inBand()}};
+  j["statistics"] = summaryJson(summary);
+  // The same per data set (lighting and exposure differ between sets).
+  std::vector<std::string> names;
+  for (const PlateRecord& p : plates)
+    if (std::find(names.begin(), names.end(), p.set) == names.end()) names.push_back(p.set);
+  nlohmann::json per_set = nlohmann::json::object();
+  for (const std::string& name : names) {
+    std::vector<PlateRecord> subset;
+    for (const PlateRecord& p : plates)
+      if (p.set == name) subset.push_back(p);
+    per_set[name] = summaryJson(summarise(subset));
   }
-  j["statistics"] = stats;
+  j["per_set"] = per_set;
   nlohmann::json list = nlohmann::json::array();
   for (const PlateRecord& p : plates) {
     list.push_back({{"set", p.set},

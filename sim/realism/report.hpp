@@ -23,7 +23,7 @@ struct PlateRecord {
   int index = 0;      // plate in its frame
   std::string color;
   int sticker = 0;
-  PlatePose real_pose;  // with the real calibration
+  PlatePose real_pose;               // with the real calibration
   double render_tip_error_px = 0.0;  // rendered tips vs labelled corners, max over four
   PlateStats real, sim;
   cv::Mat real_crop, sim_crop;  // the statistics' window

@@ -22,8 +22,8 @@ std::string writeFile(const std::string& name, const std::string& text) {
 }
 
 TEST(RealismCalibration, ReadsTheRmossFile) {
-  const Calibration c =
-      readCalibration(std::string(AIMLOOP_SHARED_DIR) + "/realdata/rmoss/image_cam_calibration.yaml");
+  const Calibration c = readCalibration(std::string(AIMLOOP_SHARED_DIR) +
+                                        "/realdata/rmoss/image_cam_calibration.yaml");
   EXPECT_EQ(c.image_size, cv::Size(1280, 720));
   EXPECT_DOUBLE_EQ(c.K(0, 0), 1552.7);
   EXPECT_DOUBLE_EQ(c.K(1, 1), 1537.9);
@@ -61,9 +61,10 @@ TEST(RealismCalibration, BadFilesNameTheKey) {
   expectError("camera_matrix: {rows: 3, cols: 3, data: [1, 0, 0, 0, 1, 0, 0, 0]}\n",
               "camera_matrix.data: expected 9 numbers, got 8");
   expectError("camera_matrix: {data: [-1, 0, 0, 0, 1, 0, 0, 0, 1]}\n", "fx, fy > 0");
-  expectError("camera_matrix: {data: [1, 0, 0, 0, 1, 0, 0, 0, 1]}\n"
-              "distortion_coefficients: {data: [0, 0, x]}\n",
-              "distortion_coefficients.data");
+  expectError(
+      "camera_matrix: {data: [1, 0, 0, 0, 1, 0, 0, 0, 1]}\n"
+      "distortion_coefficients: {data: [0, 0, x]}\n",
+      "distortion_coefficients.data");
   expectError("image_width: -3\ncamera_matrix: {data: [1, 0, 0, 0, 1, 0, 0, 0, 1]}\n",
               "image_width");
   EXPECT_THROW(readCalibration("/nonexistent/calib.yaml"), tracker::ConfigError);
@@ -81,7 +82,8 @@ TEST(RealismCalibration, NominalAndScaled) {
 }
 
 TEST(RealismCalibration, NominalFileMakesOnePerImage) {
-  const std::string path = writeFile("nominal.yaml", "nominal: {focal_mm: 8, sensor_width_mm: 7.2}\n");
+  const std::string path =
+      writeFile("nominal.yaml", "nominal: {focal_mm: 8, sensor_width_mm: 7.2}\n");
   const Calibration c = scaledTo(readCalibration(path), {640, 480});
   EXPECT_NEAR(c.K(0, 0), 711.11, 0.01);
   EXPECT_NEAR(c.K(1, 1), 711.11, 0.01);

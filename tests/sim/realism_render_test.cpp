@@ -6,9 +6,9 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
-#include <unistd.h>
 
 #include "../support/run_command.hpp"
 #include "sim/realism/plate_render.hpp"
@@ -149,8 +149,7 @@ TEST_F(RealismCli, BadLabelsExit2NamingTheFile) {
 TEST_F(RealismCli, BadOptionsExit2) {
   const std::string base = "--real " + rmossImages() + " --labels " + rmossLabels();
   for (const std::string& args :
-       {base + " --format voc --calib " + rmossCalib(),
-        base + " --calib /nonexistent/c.yaml",
+       {base + " --format voc --calib " + rmossCalib(), base + " --calib /nonexistent/c.yaml",
         "--real /nonexistent --labels " + rmossLabels() + " --calib " + rmossCalib(),
         base + " --calib " + rmossCalib() + " --exposure-ms -1",
         base + " --calib " + rmossCalib() + " --set camera.exposure_ms=fast"}) {
