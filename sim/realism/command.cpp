@@ -208,6 +208,14 @@ int realismCommand(const RealismCommandArgs& args) {
       (out / "realism.json").string(),
       realism::realismJson(plates, summary, settingsJson(args, sets, base, threshold)));
   cv::imwrite((out / "contact_sheet.png").string(), realism::contactSheet(plates));
+  // Every plate's crops, for a closer look than the contact sheet gives.
+  std::filesystem::create_directories(out / "crops");
+  for (const realism::PlateRecord& p : plates) {
+    const std::string stem =
+        fmt::format("{}_{}_{}", p.set, std::filesystem::path(p.image).stem().string(), p.index);
+    cv::imwrite((out / "crops" / (stem + "_real.png")).string(), p.real_crop);
+    cv::imwrite((out / "crops" / (stem + "_sim.png")).string(), p.sim_crop);
+  }
   if (!args.quiet) {
     std::printf("%zu plates (%d labels skipped: no corners, colour or number)\n", plates.size(),
                 skipped);

@@ -1,6 +1,7 @@
 #include "sim/realism/plate_render.hpp"
 
 #include <cmath>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -41,9 +42,10 @@ Scenario plateScenario(const Scenario& base, const Calibration& calibration,
   return s;
 }
 
-// Moves the gimbal camera (kinematics already computed) so that plate 0 is at `pose` in it.
-// Only the render reads cam_xpos / cam_xmat; nothing steps the physics afterwards.
-void placeCamera(World& world, const PlatePose& pose) {
+// Moves the gimbal camera (kinematics already computed) so that plate 0 is at `pose` in it;
+// returns the camera's height above the floor. Only the render reads cam_xpos / cam_xmat;
+// nothing steps the physics afterwards.
+double placeCamera(World& world, const PlatePose& pose) {
   const ArmorPlateState p = world.armorPlates().at(0);
   // The label's plate frame in the world: x left tip -> right tip, y down the bar, z = x * y.
   const Eigen::Vector3d ex = (p.keypoints[3] - p.keypoints[0]).normalized();
@@ -66,7 +68,12 @@ void placeCamera(World& world, const PlatePose& pose) {
     d->cam_xpos[3 * cam + r] = position(r);
     for (int c = 0; c < 3; ++c) d->cam_xmat[9 * cam + 3 * r + c] = xmat(r, c);
   }
+  return position.z();
 }
+
+// A camera below the floor would see the plate through the floor plane (a plate seen from
+// below, or one pitched down like the outpost's): raise the robot until it is above.
+constexpr double kMinCameraHeight = 0.10;  // m
 
 cv::Mat exposeStill(const CameraModel& camera, OffscreenRenderer& renderer, World& world,
                     std::mt19937_64& rng) {
@@ -101,11 +108,18 @@ RenderedPlate renderPlate(const Scenario& base, const Calibration& calibration,
   for (int i = 0; i < 5; ++i) dist.at<double>(0, i) = scenario.camera.distortion[i];
   out.pose = solvePlatePose(plate.corners, type, out.K, dist);
   out.tips = projectTips(out.pose, type, out.K);
-  World world(scenario);
-  placeCamera(world, out.pose);
-  OffscreenRenderer renderer(world, context);
+  auto world = std::make_unique<World>(scenario);
+  const double height = placeCamera(*world, out.pose);
+  if (height < kMinCameraHeight) {
+    Scenario raised = scenario;
+    raised.enemy.armor_height += kMinCameraHeight - height;
+    world = std::make_unique<World>(raised);
+    placeCamera(*world, out.pose);
+  }
+  World& w = *world;
+  OffscreenRenderer renderer(w, context);
   std::mt19937_64 rng(seed);
-  out.image = exposeStill(camera, renderer, world, rng);
+  out.image = exposeStill(camera, renderer, w, rng);
   return out;
 }
 
