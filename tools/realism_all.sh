@@ -17,7 +17,7 @@ exec build/bin/aimloop realism \
   --name rm_auto_aim_docs --real $R/rm_auto_aim_docs --labels $L/rm_auto_aim_docs \
   --format sjtu4pt --calib $N --lighting dim_hall \
   --name neurons_rgb --real $R/neurons_rgb/JPEGImages --labels $L/neurons_rgb --format sjtu4pt \
-  --calib $N --lighting bright_hall \
+  --calib $N --lighting dim_hall \
   --name koala --real $R/koala_ai_challenge/src/images/training/200each --labels $L/koala \
   --format sjtu4pt --calib $N --lighting dim_hall \
   --out "$out" "$@"

@@ -207,7 +207,8 @@ int realismCommand(const RealismCommandArgs& args) {
   writeJsonAtomically(
       (out / "realism.json").string(),
       realism::realismJson(plates, summary, settingsJson(args, sets, base, threshold)));
-  cv::imwrite((out / "contact_sheet.png").string(), realism::contactSheet(plates));
+  cv::imwrite((out / "contact_sheet.png").string(), realism::contactSheet(plates),
+              {cv::IMWRITE_PNG_COMPRESSION, 9});
   // Every plate's crops, for a closer look than the contact sheet gives.
   std::filesystem::create_directories(out / "crops");
   for (const realism::PlateRecord& p : plates) {

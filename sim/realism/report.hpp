@@ -44,6 +44,6 @@ nlohmann::json realismJson(const std::vector<PlateRecord>& plates,
                            const std::vector<StatSummary>& summary, const nlohmann::json& settings);
 // Up to `max_plates` pairs, evenly picked over the list: real crop | sim crop, each scaled
 // to `cell` px (nearest neighbour, so pixels stay visible), three pairs a row.
-cv::Mat contactSheet(const std::vector<PlateRecord>& plates, int max_plates = 12, int cell = 160);
+cv::Mat contactSheet(const std::vector<PlateRecord>& plates, int max_plates = 12, int cell = 120);
 
 }  // namespace sim::realism
