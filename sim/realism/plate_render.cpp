@@ -77,10 +77,16 @@ constexpr double kMinCameraHeight = 0.10;  // m
 
 cv::Mat exposeStill(const CameraModel& camera, OffscreenRenderer& renderer, World& world,
                     std::mt19937_64& rng) {
-  // A still scene: every sub-frame is the same render.
+  // A still scene: every sub-frame is the same render, lit and emitter pass alike.
   const cv::Mat lit = renderer.render(world);
   const std::vector<cv::Mat> subframes(static_cast<size_t>(camera.spec().blur_subframes), lit);
-  return camera.expose(subframes, rng);
+  std::vector<cv::Mat> emitters;
+  if (camera.realistic() && renderer.hasEmitters()) {
+    cv::Mat emit;
+    renderer.renderEmitters(world.mutableData(), emit);
+    emitters.assign(camera.emitterSubframeTimes(0.0).size(), emit);
+  }
+  return camera.expose(subframes, emitters, rng);
 }
 
 }  // namespace

@@ -81,12 +81,13 @@ Eigen::Vector3d lightRgb(LightColor c, const Scenario& s) {
   const bool enemy_red = s.enemy.color == tracker::Color::Red;
   if (c == LightColor::Enemy) c = enemy_red ? LightColor::Red : LightColor::Blue;
   if (c == LightColor::Own) c = enemy_red ? LightColor::Blue : LightColor::Red;
-  // Red and blue: the LED bar colours (whitish, so the core saturates like a real LED's).
+  // Red and blue: the LEDs' own colours; the camera's crosstalk and clipping turn an
+  // overexposed core whitish (docs/camera-model.md).
   switch (c) {
     case LightColor::Red:
-      return {1.0, 0.45, 0.4};
+      return {1.0, 0.12, 0.06};
     case LightColor::Blue:
-      return {0.35, 0.55, 1.0};
+      return {0.02, 0.18, 1.0};
     default:
       return {0.85, 0.9, 1.0};  // cool white
   }

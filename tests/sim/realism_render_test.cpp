@@ -51,7 +51,7 @@ BarExtent extent(const std::vector<cv::Point>& region, cv::Point2d top, cv::Poin
 TEST(RealismRender, RenderedTipsLandOnTheLabelledCorners) {
   const EglContext context;
   const Scenario base = loadScenario(std::string(AIMLOOP_SOURCE_DIR) + "/scenarios/base.yaml",
-                                     {"camera.read_noise=0"});
+                                     {"camera.model=simple", "camera.read_noise=0"});
   const Calibration calibration = oddCalibration();
   PlatePose truth;
   const double yaw = 0.35;
