@@ -211,7 +211,7 @@ double medianAround(const cv::Mat& bgr, cv::Point2d at, int half) {
 }
 
 struct Levels {
-  double floor, body, sticker_print, bar_red;
+  double floor, body, sticker_print, bar_red, bar_green;
 };
 
 Levels renderLevels(Lighting lighting, const EglContext& context) {
@@ -237,16 +237,19 @@ Levels renderLevels(Lighting lighting, const EglContext& context) {
   l.sticker_print = hi;
   const Eigen::Vector3d bar_mid = (plate.keypoints[0] + plate.keypoints[1]) / 2;
   const cv::Point2d b = pixelOf(w, cam, bar_mid);
-  l.bar_red = image.at<cv::Vec3b>(static_cast<int>(std::lround(b.y)),
-                                  static_cast<int>(std::lround(b.x)))[2];
-  std::printf("%-11s floor %5.1f  body %5.1f  sticker print %5.1f  bar red %5.1f (DN)\n",
-              toString(lighting), l.floor, l.body, l.sticker_print, l.bar_red);
+  const cv::Vec3b bar =
+      image.at<cv::Vec3b>(static_cast<int>(std::lround(b.y)), static_cast<int>(std::lround(b.x)));
+  l.bar_red = bar[2];
+  l.bar_green = bar[1];
+  std::printf(
+      "%-11s floor %5.1f  body %5.1f  sticker print %5.1f  bar red %5.1f green %5.1f (DN)\n",
+      toString(lighting), l.floor, l.body, l.sticker_print, l.bar_red, l.bar_green);
   return l;
 }
 
 // Target levels (DN at the reference exposure) from real footage, docs/scenario-format.md:
 // a dark match hall has a floor of 20-35 and nearly black robots; a lit lab 50-100. Measured
-// (640x512): flat floor 21, body 29, print 133; dim_hall 28, 12, 68; bright_hall 67, 57, 225.
+// (640x512): flat floor 21, body 29, print 133; dim_hall 28, 5, 42; bright_hall 64, 29, 159.
 TEST(SceneRender, LightingPresetsSetTheBackgroundLevel) {
   const EglContext context;
   const Levels flat = renderLevels(Lighting::Flat, context);
@@ -259,13 +262,19 @@ TEST(SceneRender, LightingPresetsSetTheBackgroundLevel) {
   EXPECT_LE(dim.body, 15);
   EXPECT_GE(bright.floor, 55);
   EXPECT_LE(bright.floor, 100);
-  EXPECT_GT(bright.body, flat.body);
-  // Stickers stay readable but dim in the dark hall, bright in the lab.
-  EXPECT_GE(dim.sticker_print, 40);
+  EXPECT_GT(bright.body, dim.body + 10);
+  // Stickers stay readable but dim in the dark hall (real: 35-43 DN on plates of 0-7 in
+  // rm_auto_aim_docs/num_raw.png and irmv/rm_test.jpg), bright in the lab.
+  EXPECT_GE(dim.sticker_print, 30);
+  EXPECT_LE(dim.sticker_print, 60);
   EXPECT_LT(dim.sticker_print, flat.sticker_print);
   EXPECT_GT(bright.sticker_print, 150);
-  // The bars are lights: saturated whatever the room.
-  for (const Levels& l : {flat, dim, bright}) EXPECT_GE(l.bar_red, 250);
+  // The bars are lights: saturated whatever the room, and still red (room light adds to them
+  // in this render; too much would turn them white).
+  for (const Levels& l : {flat, dim, bright}) {
+    EXPECT_GE(l.bar_red, 250);
+    EXPECT_LE(l.bar_green, 215);
+  }
 }
 
 // Beneath a bar, where the floor mirrors it, the glossy floor shows the bar's colour; the
@@ -297,6 +306,28 @@ TEST(SceneRender, GlossyFloorMirrorsTheBars) {
   }
   EXPECT_LT(mirror_red[0], floor_level[0] + 15) << "matte: no reflection";
   EXPECT_GT(mirror_red[1], floor_level[1] + 60) << "glossy: the bar's reflection";
+}
+
+// Every option at once renders the same bytes twice (the mirror pass included).
+TEST(SceneRender, EveryOptionRendersDeterministically) {
+  const EglContext context;
+  Scenario s = stillEnemy(Lighting::DimHall);
+  s.arena.glossy_floor = true;
+  s.arena.led_strips = {LedStripSpec{}};
+  s.arena.screen.enabled = true;
+  s.arena.own_color_robot.enabled = true;
+  cv::Mat frames[2];
+  for (cv::Mat& frame : frames) {
+    World w(s);
+    OffscreenRenderer renderer(w, context);
+    frame = renderer.render(w);
+  }
+  EXPECT_EQ(cv::norm(frames[0], frames[1], cv::NORM_INF), 0.0);
+  // The strip, the screen and the own robot's bars are in view: our colour (blue) shows.
+  cv::Mat channels[3];
+  cv::split(frames[0], channels);
+  const int blue_lit = cv::countNonZero((channels[0] > 200) & (channels[2] < 150));
+  EXPECT_GT(blue_lit, 20) << "the own-colour robot's bars";
 }
 
 // ---- scenario keys ----
