@@ -1,9 +1,6 @@
 // Detection + PnP on a 1280x1024 synthetic low-exposure frame (the tracker's per-frame
-// vision cost), on one thread, with 1, 2 and 4 plates in view. Frames are rendered once,
-// outside the timed loop.
+// vision cost). Frames are rendered once, outside the timed loop.
 #include <benchmark/benchmark.h>
-
-#include <opencv2/core.hpp>
 
 #include "../tracker/synthetic_armor.hpp"
 #include "tracker/perception/armor_detector.hpp"
@@ -17,17 +14,15 @@ cv::Mat frameWithArmors(int count) {
   for (int i = 0; i < count; ++i) {
     synthetic::ArmorSpec a;
     a.color = tracker::Color::Red;
-    // Side by side across the image, 4 to 5.5 m away, yawed either way.
-    a.position_c = Eigen::Vector3d(-0.9 + 0.6 * i, -0.05 + 0.1 * (i % 2), 4.0 + 0.5 * i);
-    a.R_c_armor = synthetic::armorRotation((i % 2 ? -25 : 20) * synthetic::kDegToRad,
-                                           15 * synthetic::kDegToRad);
+    a.position_c = Eigen::Vector3d(-0.4 + 0.8 * i, -0.05, 4.0 + i);
+    a.R_c_armor =
+        synthetic::armorRotation((i ? -25 : 20) * synthetic::kDegToRad, 15 * synthetic::kDegToRad);
     armors.push_back(a);
   }
   return synthetic::renderArmors(cam, armors, 0.8, 2.0, 11).bgr;
 }
 
 void detectAndSolve(benchmark::State& state) {
-  cv::setNumThreads(1);
   const int count = static_cast<int>(state.range(0));
   const cv::Mat frame = frameWithArmors(count);
   tracker::ArmorDetector detector;
@@ -43,7 +38,6 @@ void detectAndSolve(benchmark::State& state) {
 }
 
 void detectOnly(benchmark::State& state) {
-  cv::setNumThreads(1);
   const cv::Mat frame = frameWithArmors(static_cast<int>(state.range(0)));
   tracker::ArmorDetector detector;
   for (auto _ : state) benchmark::DoNotOptimize(detector.detect(frame));
@@ -51,8 +45,8 @@ void detectOnly(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(detectAndSolve)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
-BENCHMARK(detectOnly)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(detectAndSolve)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(detectOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
 
 // Number classifier (engineer cls): the shipped net on every plate of a frame, one batch,

@@ -23,22 +23,15 @@ extrinsics:
   translation: [0.08, 0.0, 0.05]   # m
 
 detector:
-  # Lit pixels: brightness (2 max(B,R) + G) / 3 above a level taken from the frame itself,
-  # so one setting serves low- and normal-exposure cameras (docs/detector.md).
-  brightness_threshold: 0          # 0: adaptive; N > 0: fixed N DN on max(B,G,R) instead
-  background_percentile: 99.0      # %: background level = this percentile of the frame
-  lit_margin_dn: 30.0              # DN: lit level = background level + this ...
-  min_lit_level_dn: 30.0           # DN: ... but at least this (dark frames) ...
-  max_lit_peak_fraction: 0.85      # ... and at most this fraction of the frame's peak
-  core_level: 0.5                  # a blob's core: above background + this x (peak - background)
-  min_area_px: 6.0                 # core area below this is noise
-  min_length_px: 4.0               # core length below this is noise
-  min_aspect_ratio: 1.6            # core length / width: rejects round lamps
-  max_aspect_ratio: 25.0           # rejects long thin reflections and cables
+  brightness_threshold: 80         # DN, max(B,G,R) above it is "lit" (low-exposure camera)
+  min_area_px: 6.0
+  min_length_px: 4.0
+  min_aspect_ratio: 1.6            # bar length / width
+  max_aspect_ratio: 25.0
   max_tilt_deg: 40.0               # bar axis from the image vertical
-  min_color_contrast: 0.15         # |B - R| / (B + R) over colored core, rim and halo pixels
-  color_pixel_fraction: 0.5        # pixels counted for color: max(B,G,R) above this x lit level
-  saturated_core_ratio: 0.6        # measure tips on the middle channel when this saturated
+  min_color_contrast: 0.15
+  color_pixel_fraction: 0.5
+  saturated_core_ratio: 0.6
   refine_subpixel: true
   min_length_ratio: 0.6            # shorter / longer bar of a pair
   max_angle_diff_deg: 12.0

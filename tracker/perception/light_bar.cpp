@@ -47,22 +47,15 @@ double tiltDegOf(cv::Point2f axis_down) {
   return std::atan2(-axis_down.x, axis_down.y) * kRadToDeg;
 }
 
-// A pixel whose channels are this close (relative to the brightest) is white: it says
-// nothing about the bar's color, so a saturated core does not dilute its colored rim.
-constexpr int kWhiteChromaPercent = 15;
-
-// (sum B - sum R) / (sum B + sum R) over the colored lit pixels of the core's neighbourhood
-// (the core grown by `pad`, so its rim and halo count).
-float colorContrastOf(const cv::Mat& bgr, const cv::Rect& core_box, int pad, int lit_level) {
-  const cv::Rect roi = (core_box + cv::Size(2 * pad, 2 * pad) - cv::Point(pad, pad)) &
-                       cv::Rect(0, 0, bgr.cols, bgr.rows);
+// Sums R and B over the lit pixels (halo included) of the blob's neighbourhood.
+float colorContrastOf(const cv::Mat& bgr, const cv::Rect& blob_box, int lit_level) {
+  const cv::Rect roi =
+      (blob_box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, bgr.cols, bgr.rows);
   double sum_b = 0.0, sum_r = 0.0;
   for (int y = roi.y; y < roi.y + roi.height; ++y) {
     const uchar* p = bgr.ptr<uchar>(y) + 3 * roi.x;
     for (int x = 0; x < roi.width; ++x, p += 3) {
-      const int hi = std::max({p[0], p[1], p[2]});
-      const int lo = std::min({p[0], p[1], p[2]});
-      if (hi < lit_level || 100 * (hi - lo) <= kWhiteChromaPercent * hi) continue;
+      if (std::max({p[0], p[1], p[2]}) < lit_level) continue;
       sum_b += p[0];
       sum_r += p[2];
     }
@@ -283,68 +276,16 @@ LightBarFinder::LightBarFinder(LightBarParams params) : params_(params) {
     throw std::invalid_argument("LightBarParams.brightness_threshold must be in [0, 254]");
   if (params_.min_aspect_ratio <= 0 || params_.max_aspect_ratio < params_.min_aspect_ratio)
     throw std::invalid_argument("LightBarParams: need 0 < min_aspect_ratio <= max_aspect_ratio");
-  if (params_.background_percentile < 0 || params_.background_percentile > 100)
-    throw std::invalid_argument("LightBarParams.background_percentile must be in [0, 100]");
-  if (params_.min_lit_level_dn < 1 || params_.min_lit_level_dn > 254)
-    throw std::invalid_argument("LightBarParams.min_lit_level_dn must be in [1, 254]");
-  if (params_.core_level < 0 || params_.core_level >= 1)
-    throw std::invalid_argument("LightBarParams.core_level must be in [0, 1)");
 }
 
-namespace {
-
-// A pixel's brightness, times 3. Adaptive: twice the larger of B and R plus G, so a
-// saturated red or blue bar with dim other channels still reads bright, a white core
-// reads brightest, and green-tinted walls and floors read darker than their max(B, G, R).
-// Fixed: three times max(B, G, R).
-inline int level3(const uchar* p, bool grey) {
-  return grey ? 2 * std::max(p[0], p[2]) + p[1] : 3 * std::max({p[0], p[1], p[2]});
-}
-
-}  // namespace
-
-// Background level and lit threshold from a sparse grid (every 8th row, 4th column: about
-// 40 k samples of a 1280x1024 frame), so the statistic costs little next to the frame pass.
-void LightBarFinder::chooseLitLevel(const cv::Mat& bgr) {
-  if (params_.brightness_threshold > 0) {
-    lit_level_ = params_.brightness_threshold;
-    background_level_ = 0;
-    return;
-  }
-  constexpr int kRowStep = 8, kColStep = 4;
-  int histogram[766] = {};
-  int samples = 0, peak = 0;
-  for (int y = kRowStep / 2; y < bgr.rows; y += kRowStep) {
-    const uchar* p = bgr.ptr<uchar>(y);
-    for (int x = 0; x < bgr.cols; x += kColStep) {
-      const int v = level3(p + 3 * x, true);
-      ++histogram[v];
-      peak = std::max(peak, v);
-    }
-    samples += (bgr.cols + kColStep - 1) / kColStep;
-  }
-  const int wanted = static_cast<int>(std::ceil(params_.background_percentile / 100.0 * samples));
-  int below = 0, level = 0;
-  while (level < 765 && below + histogram[level] < wanted) below += histogram[level++];
-  const double lit =
-      std::min(level / 3.0 + params_.lit_margin_dn, params_.max_lit_peak_fraction * peak / 3.0);
-  lit_level_ = std::clamp(static_cast<int>(std::lround(lit)),
-                          static_cast<int>(params_.min_lit_level_dn), 254);
-  // Where lamps or walls fill the top percentile, the lit level is the background to cut
-  // cores from.
-  background_level_ = std::min(level / 3, lit_level_);
-}
-
-// Lit where the pixel's level exceeds the lit level. A low-exposure frame is almost all
-// dark, so each row is scanned in blocks: a block's bytes are max-reduced first (vectorises
-// well; no pixel's level exceeds its largest byte) and only lit blocks are done per pixel.
+// Lit where max(B, G, R) > threshold; color-agnostic, so saturated red and blue both pass.
+// A low-exposure frame is almost all dark, so each row is scanned in blocks: a block's
+// bytes are max-reduced first (vectorises well) and only lit blocks are done per pixel.
 // Returns the bounding box of the lit blocks (empty if none) so contours are traced there.
 cv::Rect LightBarFinder::binarise(const cv::Mat& bgr) {
   constexpr int kBlockPx = 32;
   binary_.create(bgr.rows, bgr.cols, CV_8UC1);
-  const bool grey = params_.brightness_threshold == 0;
-  const uchar thr = static_cast<uchar>(lit_level_);
-  const int thr3 = 3 * lit_level_;
+  const uchar thr = static_cast<uchar>(params_.brightness_threshold);
   int x_lo = bgr.cols, x_hi = -1, y_lo = bgr.rows, y_hi = -1;
   for (int y = 0; y < bgr.rows; ++y) {
     const uchar* src = bgr.ptr<uchar>(y);
@@ -358,13 +299,10 @@ cv::Rect LightBarFinder::binarise(const cv::Mat& bgr) {
         std::memset(dst + bx, 0, n);
         continue;
       }
-      bool any = false;
       for (int x = bx; x < bx + n; ++x) {
-        const bool lit = level3(src + 3 * x, grey) > thr3;
-        dst[x] = lit ? 255 : 0;
-        any = any || lit;
+        const uchar m = std::max(std::max(src[3 * x], src[3 * x + 1]), src[3 * x + 2]);
+        dst[x] = m > thr ? 255 : 0;
       }
-      if (!any) continue;
       x_lo = std::min(x_lo, bx);
       x_hi = std::max(x_hi, bx + n);
       y_lo = std::min(y_lo, y);
@@ -377,91 +315,40 @@ cv::Rect LightBarFinder::binarise(const cv::Mat& bgr) {
   return lit & cv::Rect(0, 0, bgr.cols, bgr.rows);
 }
 
-// The cores of one lit blob: its pixels above half height between the background and the
-// blob's peak. Glow, and the glow that joins two bars or a bar and a lamp, stays below.
-void LightBarFinder::coresOf(const cv::Mat& bgr, const std::vector<cv::Point>& blob) {
-  const bool grey = params_.brightness_threshold == 0;
-  const cv::Rect box = cv::boundingRect(blob);
-  int peak3 = 0;
-  for (int y = box.y; y < box.y + box.height; ++y) {
-    const uchar* p = bgr.ptr<uchar>(y) + 3 * box.x;
-    for (int x = 0; x < box.width; ++x, p += 3) peak3 = std::max(peak3, level3(p, grey));
-  }
-  const double background3 = 3.0 * background_level_;
-  const int core3 = static_cast<int>(background3 + params_.core_level * (peak3 - background3));
-  if (core3 <= 3 * lit_level_ + 3) {
-    cores_.push_back(blob);
-    return;
-  }
-  // One pixel of dark border, so no core touches the patch edge.
-  const cv::Rect roi = box + cv::Size(2, 2) - cv::Point(1, 1);
-  core_binary_.create(roi.size(), CV_8UC1);
-  core_binary_.setTo(0);
-  const cv::Rect inside = box & cv::Rect(0, 0, bgr.cols, bgr.rows);
-  for (int y = inside.y; y < inside.y + inside.height; ++y) {
-    const uchar* p = bgr.ptr<uchar>(y) + 3 * inside.x;
-    uchar* dst = core_binary_.ptr<uchar>(y - roi.y) + (inside.x - roi.x);
-    for (int x = 0; x < inside.width; ++x, p += 3) dst[x] = level3(p, grey) > core3 ? 255 : 0;
-  }
-  core_contours_.clear();
-  cv::findContours(core_binary_, core_contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE,
-                   roi.tl());
-  for (auto& core : core_contours_) {
-    // The box may hold cores of a neighbouring blob: those are that blob's.
-    const cv::Point2f probe(static_cast<float>(core[0].x), static_cast<float>(core[0].y));
-    if (cv::pointPolygonTest(blob, probe, false) < 0) continue;
-    cores_.push_back(std::move(core));
-  }
-}
-
-void LightBarFinder::addBar(const cv::Mat& bgr, const std::vector<cv::Point>& core,
-                            std::vector<LightBar>& bars) const {
-  if (core.size() < 3 || blobAreaPx(core) < params_.min_area_px) return;
-  const CoarseBar coarse = coarseBarOf(core);
-  const double aspect = coarse.length_px / coarse.width_px;
-  if (coarse.length_px < params_.min_length_px || aspect < params_.min_aspect_ratio ||
-      aspect > params_.max_aspect_ratio || std::abs(tiltDegOf(coarse.axis)) > params_.max_tilt_deg)
-    return;
-  // The rim and halo carry the color of a white core: look a core width around it.
-  const int pad = std::max(2, static_cast<int>(std::ceil(coarse.width_px)));
-  const int color_level = static_cast<int>(params_.color_pixel_fraction * lit_level_);
-  const float contrast = colorContrastOf(bgr, cv::boundingRect(core), pad, color_level);
-  if (std::abs(contrast) < params_.min_color_contrast) return;
-
-  LightBar bar;
-  bar.width_px = coarse.width_px;
-  bar.color = contrast > 0.f ? Color::Blue : Color::Red;
-  bar.color_contrast = contrast;
-  bar.top = coarse.center - 0.5f * coarse.length_px * coarse.axis;
-  bar.bottom = coarse.center + 0.5f * coarse.length_px * coarse.axis;
-  if (params_.refine_subpixel) refineBar(bgr, coarse, params_, bar);
-  bar.center = 0.5f * (bar.top + bar.bottom);
-  bar.length_px = std::hypot(bar.bottom.x - bar.top.x, bar.bottom.y - bar.top.y);
-  bar.tilt_deg = static_cast<float>(tiltDegOf(barAxis(bar)));
-  bars.push_back(bar);
-}
-
 std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
   if (bgr.empty() || bgr.type() != CV_8UC3)
     throw std::invalid_argument("LightBarFinder::find needs a non-empty CV_8UC3 BGR image");
-  chooseLitLevel(bgr);
   const cv::Rect lit = binarise(bgr);
   contours_.clear();
   if (!lit.empty())
     cv::findContours(binary_(lit), contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, lit.tl());
 
-  cores_.clear();
-  // A blob whose box is larger than 200 x 200 px is a lamp, a window or a lit wall, not a bar
-  // in its glow (a bar 1 m away from a 1280x1024 camera is about 60 x 12 px): not worth
-  // cutting. Small close-up crops, where a bar may fill the frame, keep every blob.
-  constexpr double kMaxBlobBoxPx = 200.0 * 200.0;
-  for (const auto& blob : contours_) {
-    if (blob.size() < 3 || blobAreaPx(blob) < params_.min_area_px) continue;
-    if (cv::boundingRect(blob).area() > kMaxBlobBoxPx) continue;
-    coresOf(bgr, blob);
-  }
   std::vector<LightBar> bars;
-  for (const auto& core : cores_) addBar(bgr, core, bars);
+  const int lit_level =
+      static_cast<int>(params_.color_pixel_fraction * params_.brightness_threshold);
+  for (const auto& contour : contours_) {
+    if (contour.size() < 3 || blobAreaPx(contour) < params_.min_area_px) continue;
+    CoarseBar coarse = coarseBarOf(contour);
+    const double aspect = coarse.length_px / coarse.width_px;
+    if (coarse.length_px < params_.min_length_px || aspect < params_.min_aspect_ratio ||
+        aspect > params_.max_aspect_ratio ||
+        std::abs(tiltDegOf(coarse.axis)) > params_.max_tilt_deg)
+      continue;
+    const float contrast = colorContrastOf(bgr, cv::boundingRect(contour), lit_level);
+    if (std::abs(contrast) < params_.min_color_contrast) continue;
+
+    LightBar bar;
+    bar.width_px = coarse.width_px;
+    bar.color = contrast > 0.f ? Color::Blue : Color::Red;
+    bar.color_contrast = contrast;
+    bar.top = coarse.center - 0.5f * coarse.length_px * coarse.axis;
+    bar.bottom = coarse.center + 0.5f * coarse.length_px * coarse.axis;
+    if (params_.refine_subpixel) refineBar(bgr, coarse, params_, bar);
+    bar.center = 0.5f * (bar.top + bar.bottom);
+    bar.length_px = std::hypot(bar.bottom.x - bar.top.x, bar.bottom.y - bar.top.y);
+    bar.tilt_deg = static_cast<float>(tiltDegOf(barAxis(bar)));
+    bars.push_back(bar);
+  }
   dropDuplicateBars(bars);
   return bars;
 }

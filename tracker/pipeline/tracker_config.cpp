@@ -41,12 +41,7 @@ void readExtrinsics(StrictReader& r, CameraExtrinsicsParams& e) {
 
 void readDetector(StrictReader& r, DetectorParams& d) {
   LightBarParams& b = d.light_bar;
-  r.read("brightness_threshold", b.brightness_threshold, 0, 254);
-  r.read("background_percentile", b.background_percentile, Range::closed(50.0, 100.0), "%");
-  r.read("lit_margin_dn", b.lit_margin_dn, Range::closed(0.0, 254.0), "DN");
-  r.read("min_lit_level_dn", b.min_lit_level_dn, Range::closed(1.0, 254.0), "DN");
-  r.read("max_lit_peak_fraction", b.max_lit_peak_fraction, Range::openMin(0.0, 1.0));
-  r.read("core_level", b.core_level, Range::closed(0.0, 0.95));
+  r.read("brightness_threshold", b.brightness_threshold, 1, 254);
   r.read("min_area_px", b.min_area_px, kNonNegative, "px");
   r.read("min_length_px", b.min_length_px, kNonNegative, "px");
   r.read("min_aspect_ratio", b.min_aspect_ratio, Range::closed(1.0, 100.0));
