@@ -23,7 +23,7 @@ gimbal:
   pivot_height: 0.40   # m
 
 camera:
-  model: realistic     # HDR light bars, bloom, Bayer sensor (docs/camera-model.md); simple: the old model
+  model: simple        # realistic: HDR light bars, bloom, Bayer sensor (docs/camera-model.md); the suite's bounds are still measured with simple
   width: 1280
   height: 1024
   fovy_deg: 40.0

@@ -1,6 +1,7 @@
 #!/bin/sh
 # `aimloop realism` over every corner-labelled real set in ../shared/realdata (docs/realism.md).
 # Usage: tools/realism_all.sh OUT_DIR [extra aimloop realism options, e.g. --set key=value]
+# The realistic camera model is set here: base.yaml (the regression suite's) still uses simple.
 set -e
 out=${1:?usage: tools/realism_all.sh OUT_DIR [options]}
 shift
@@ -20,4 +21,4 @@ exec build/bin/aimloop realism \
   --calib $N --lighting dim_hall \
   --name koala --real $R/koala_ai_challenge/src/images/training/200each --labels $L/koala \
   --format sjtu4pt --calib $N --lighting dim_hall \
-  --out "$out" "$@"
+  --set camera.model=realistic --out "$out" "$@"

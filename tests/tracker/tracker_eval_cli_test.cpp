@@ -40,9 +40,13 @@ class TrackerEvalCli : public testing::Test {
     output_ = s.str();
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
+  // The synthetic plates carry no sticker, so the number classifier (rightly) drops them: the
+  // detector alone is scored, through a config that turns the classifier off.
   std::string common() const {
+    const fs::path config = dir_ / "no_classifier.yaml";
+    std::ofstream(config) << "classifier:\n  enabled: false\n";
     return "--images " + (dir_ / "images").string() + " --labels " + (dir_ / "labels").string() +
-           " --format sjtu4pt --out " + (dir_ / "out").string();
+           " --format sjtu4pt --config " + config.string() + " --out " + (dir_ / "out").string();
   }
   // Two plates, blue and red, in a dark frame; their exact corners as sjtu4pt labels.
   void writeSyntheticFrame(const std::string& stem) {
