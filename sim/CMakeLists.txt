@@ -40,8 +40,8 @@ aimloop_sim_stage(run
   DEPS aimloop_links aimloop_render nlohmann_json::nlohmann_json)
 # Classifier training data and labelled frames (`aimloop dataset`, docs/classifier.md).
 aimloop_sim_stage(dataset
-  SOURCES sjtu4pt.cpp dataset_recorder.cpp dataset_command.cpp
-  DEPS aimloop_run CLI11::CLI11)
+  SOURCES dataset_recorder.cpp dataset_command.cpp
+  DEPS aimloop_run tracker_eval CLI11::CLI11)
 aimloop_sim_stage(sweep
   SOURCES command.cpp merge.cpp progress.cpp report.cpp result_check.cpp runner.cpp spec.cpp
   DEPS aimloop_run aimloop_process)

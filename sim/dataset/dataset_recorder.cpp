@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "sim/dataset/sjtu4pt.hpp"
 #include "sim/links/tracker_setup.hpp"
 #include "sim/plant/gimbal_script_controller.hpp"
 #include "sim/render/egl_context.hpp"
@@ -18,6 +17,7 @@
 #include "sim/run/run_timing.hpp"
 #include "sim/world/splitmix64.hpp"
 #include "sim/world/world.hpp"
+#include "tracker/eval/plate_labels.hpp"
 
 namespace sim {
 
@@ -139,7 +139,10 @@ void DatasetRecorder::writeFrame(const Scenario& sc, int frame_index, const cv::
   for (const ArmorGroundTruth& a : truth.armors) {
     if (a.visible()) {
       visible.push_back(&a);
-      labels << sjtu4ptLine(sjtu4ptClass(labelColorOf(a.color), a.number), a.keypoints, size)
+      const auto color = a.color == tracker::Color::Blue ? tracker::eval::PlateColor::Blue
+                                                         : tracker::eval::PlateColor::Red;
+      labels << tracker::eval::formatSjtu4ptLine(
+                    tracker::eval::plateFromCorners(color, a.number, a.keypoints), size)
              << '\n';
     }
     if (!a.in_view || !a.facing) continue;

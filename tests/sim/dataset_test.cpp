@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "../support/run_command.hpp"
-#include "sim/dataset/sjtu4pt.hpp"
 
 namespace {
 
@@ -23,21 +22,6 @@ std::string readFile(const fs::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-TEST(Sjtu4pt, ClassIsColourTimesNinePlusSticker) {
-  EXPECT_EQ(sim::sjtu4ptClass(sim::LabelColor::Blue, 0), 0);
-  EXPECT_EQ(sim::sjtu4ptClass(sim::LabelColor::Red, 3), 12);
-  EXPECT_EQ(sim::sjtu4ptClass(sim::LabelColor::Purple, 8), 35);
-  EXPECT_THROW(sim::sjtu4ptClass(sim::LabelColor::Red, 9), std::invalid_argument);
-  EXPECT_EQ(sim::labelColorOf(tracker::Color::Blue), sim::LabelColor::Blue);
-}
-
-TEST(Sjtu4pt, LineIsNormalisedCornersInTrackerOrder) {
-  const std::array<cv::Point2f, 4> k = {cv::Point2f(100, 200), cv::Point2f(100, 300),
-                                        cv::Point2f(300, 300), cv::Point2f(300, 200)};
-  EXPECT_EQ(sim::sjtu4ptLine(12, k, cv::Size(1000, 500)),
-            "12 0.100000 0.400000 0.100000 0.600000 0.300000 0.600000 0.300000 0.400000");
 }
 
 // A red infantry "3" standing at 3 m, facing us: one plate, right in front.
