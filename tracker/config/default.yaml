@@ -23,7 +23,9 @@ extrinsics:
   translation: [0.08, 0.0, 0.05]   # m
 
 detector:
-  brightness_threshold: 80         # DN, max(B,G,R) above it is "lit" (low-exposure camera)
+  brightness_threshold: 80         # DN: a lit pixel's max(B,G,R) is above it ...
+  lit_margin_dn: 60                # ... and this far above the local background
+  core_level: 0.5                  # a blob's core: above background + this * (peak - background)
   min_area_px: 6.0
   min_length_px: 4.0
   min_aspect_ratio: 1.6            # bar length / width

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "tracker/core/angles.hpp"
+#include "tracker/perception/lit_pixels.hpp"
 
 namespace tracker {
 namespace {
@@ -19,17 +21,13 @@ struct CoarseBar {
   float width_px;
 };
 
+constexpr int kBlockPx = 32;       // background map and binarisation block
+
 float dot(cv::Point2f a, cv::Point2f b) { return a.x * b.x + a.y * b.y; }
 cv::Point2f normalOf(cv::Point2f axis) { return {-axis.y, axis.x}; }
 
-// Pixel-count estimate of a blob from its pixel-centre outline (Pick's theorem):
-// contourArea misses the half pixel outside the outline.
-double blobAreaPx(const std::vector<cv::Point>& contour) {
-  return cv::contourArea(contour) + 0.5 * cv::arcLength(contour, true) + 1.0;
-}
-
-CoarseBar coarseBarOf(const std::vector<cv::Point>& contour) {
-  const cv::RotatedRect rr = cv::minAreaRect(contour);
+CoarseBar coarseBarOf(const std::vector<cv::Point>& pixels) {
+  const cv::RotatedRect rr = cv::minAreaRect(pixels);
   cv::Point2f corners[4];
   rr.points(corners);
   const cv::Point2f e01 = corners[1] - corners[0];
@@ -39,7 +37,7 @@ CoarseBar coarseBarOf(const std::vector<cv::Point>& contour) {
   const float norm = std::max(n01, n12);
   axis = norm > 0.f ? axis / norm : cv::Point2f(0.f, 1.f);
   if (axis.y < 0.f) axis = -axis;
-  // The outline runs through pixel centres: the blob is one pixel larger each way.
+  // The rectangle runs through pixel centres: the blob is one pixel larger each way.
   return {rr.center, axis, std::max(n01, n12) + 1.f, std::min(n01, n12) + 1.f};
 }
 
@@ -48,14 +46,14 @@ double tiltDegOf(cv::Point2f axis_down) {
 }
 
 // Sums R and B over the lit pixels (halo included) of the blob's neighbourhood.
-float colorContrastOf(const cv::Mat& bgr, const cv::Rect& blob_box, int lit_level) {
-  const cv::Rect roi =
-      (blob_box + cv::Size(4, 4) - cv::Point(2, 2)) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+float colorContrastOf(const cv::Mat& bgr, const cv::Rect& box, int lit_level) {
+  const cv::Rect roi = box & cv::Rect(0, 0, bgr.cols, bgr.rows);
   double sum_b = 0.0, sum_r = 0.0;
   for (int y = roi.y; y < roi.y + roi.height; ++y) {
     const uchar* p = bgr.ptr<uchar>(y) + 3 * roi.x;
     for (int x = 0; x < roi.width; ++x, p += 3) {
       if (std::max({p[0], p[1], p[2]}) < lit_level) continue;
+      if (std::min(p[0], p[2]) >= kClippedDn) continue;  // white core: no color to read
       sum_b += p[0];
       sum_r += p[2];
     }
@@ -241,6 +239,36 @@ void refineBar(const cv::Mat& bgr, const CoarseBar& coarse, const LightBarParams
   bar.bottom = bottom;
 }
 
+// A bar unevenly bright along its length breaks into pieces end to end when its core is
+// cut: two bars of one color and about one width (within 2x), parallel, on one line and
+// with a gap shorter than the shorter of them are joined into one, from the upper one's top to the lower one's bottom.
+void joinBarsEndToEnd(std::vector<LightBar>& bars) {
+  constexpr double kMaxAngleDeg = 10.0;
+  for (bool joined = true; joined;) {
+    joined = false;
+    for (size_t i = 0; i < bars.size() && !joined; ++i)
+      for (size_t j = i + 1; j < bars.size() && !joined; ++j) {
+        LightBar& a = bars[i].center.y <= bars[j].center.y ? bars[i] : bars[j];
+        const LightBar& b = bars[i].center.y <= bars[j].center.y ? bars[j] : bars[i];
+        if (a.color != b.color || std::abs(a.tilt_deg - b.tilt_deg) > kMaxAngleDeg) continue;
+        const cv::Point2f axis = barAxis(a);
+        const float gap = dot(b.top - a.bottom, axis);
+        const float off_line = std::abs(dot(b.center - a.center, normalOf(axis)));
+        if (gap < 0.f || gap > std::min(a.length_px, b.length_px) ||
+            off_line > std::max(a.width_px, b.width_px) ||
+            std::max(a.width_px, b.width_px) > 2.f * std::min(a.width_px, b.width_px))
+          continue;
+        a.bottom = b.bottom;
+        a.center = 0.5f * (a.top + a.bottom);
+        a.length_px = std::hypot(a.bottom.x - a.top.x, a.bottom.y - a.top.y);
+        a.width_px = std::max(a.width_px, b.width_px);
+        a.tilt_deg = static_cast<float>(tiltDegOf(barAxis(a)));
+        bars.erase(bars.begin() + static_cast<long>(&b == &bars[i] ? i : j));
+        joined = true;
+      }
+  }
+}
+
 // One physical bar can break into several blobs (JPEG ringing, uneven saturation): keep
 // the longest of bars whose centres lie next to each other.
 void dropDuplicateBars(std::vector<LightBar>& bars) {
@@ -263,6 +291,199 @@ void dropDuplicateBars(std::vector<LightBar>& bars) {
   bars.swap(kept);
 }
 
+// The middle of B, G, R of a BGR patch: bright where at least two channels are (the white
+// core of a saturated bar, not the glow around it that saturates the bar's own channel only).
+cv::Mat middleChannelOf(const cv::Mat& bgr_patch) {
+  cv::Mat mid(bgr_patch.size(), CV_8UC1);
+  for (int y = 0; y < bgr_patch.rows; ++y) {
+    const uchar* p = bgr_patch.ptr<uchar>(y);
+    uchar* m = mid.ptr<uchar>(y);
+    for (int x = 0; x < bgr_patch.cols; ++x, p += 3) {
+      const uchar hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
+      m[x] = static_cast<uchar>(p[0] + p[1] + p[2] - hi - lo);
+    }
+  }
+  return mid;
+}
+
+// A blob: its bounding box (image pixels), a box-sized mask (255 inside, holes filled) and
+// its pixel count.
+struct Region {
+  cv::Rect box;
+  cv::Mat mask;
+  double area = 0.0;
+};
+
+// Pixel-count estimate of a blob from its pixel-centre outline (Pick's theorem):
+// contourArea misses the half pixel outside the outline.
+double blobAreaPx(const std::vector<cv::Point>& contour) {
+  return cv::contourArea(contour) + 0.5 * cv::arcLength(contour, true) + 1.0;
+}
+
+// The regions of outer contours (image coordinates) of at least min_area pixels whose
+// bounding box passes `keep`.
+std::vector<Region> regionsOf(const std::vector<std::vector<cv::Point>>& contours,
+                              double min_area,
+                              const std::function<bool(const cv::Rect&)>& keep = {}) {
+  std::vector<Region> regions;
+  for (size_t i = 0; i < contours.size(); ++i) {
+    if (contours[i].size() < 3) continue;
+    Region r;
+    r.area = blobAreaPx(contours[i]);
+    if (r.area < min_area) continue;
+    r.box = cv::boundingRect(contours[i]);
+    if (keep && !keep(r.box)) continue;
+    r.mask = cv::Mat::zeros(r.box.size(), CV_8UC1);
+    cv::drawContours(r.mask, contours, static_cast<int>(i), cv::Scalar(255), cv::FILLED,
+                     cv::LINE_8, cv::noArray(), 0, -r.box.tl());
+    regions.push_back(std::move(r));
+  }
+  return regions;
+}
+
+// The highest value of a region; `values` covers the region's box.
+int peakOf(const cv::Mat& values, const Region& region) {
+  double peak = 0.0;
+  cv::minMaxLoc(values, nullptr, &peak, nullptr, nullptr, region.mask);
+  return static_cast<int>(peak);
+}
+
+// The cores of a region: its pixels whose value is above background + level * (peak -
+// background), the peak being the region's own; `values` covers the region's box. Cut at
+// its own height, a blob loses its glow and the dimmer wall, floor or sticker it touches.
+std::vector<Region> coresOf(const cv::Mat& values, const Region& region, int peak, int background,
+                            double level, double min_area) {
+  const int cut = background + static_cast<int>(level * std::max(0, peak - background));
+  // A one-pixel frame of zeros, so that no core touches the border of what is traced.
+  cv::Mat framed(region.box.height + 2, region.box.width + 2, CV_8UC1, cv::Scalar(0));
+  cv::Mat above = framed(cv::Rect(1, 1, region.box.width, region.box.height));
+  cv::threshold(values, above, cut, 255, cv::THRESH_BINARY);
+  above &= region.mask;
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(framed, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE,
+                   region.box.tl() - cv::Point(1, 1));
+  return regionsOf(contours, min_area);
+}
+
+bool hasBarShape(const Region& core, const LightBarParams& params, CoarseBar& coarse) {
+  if (core.area < params.min_area_px) return false;
+  std::vector<cv::Point> pixels;
+  cv::findNonZero(core.mask, pixels);
+  for (cv::Point& p : pixels) p += core.box.tl();
+  coarse = coarseBarOf(pixels);
+  const double aspect = coarse.length_px / coarse.width_px;
+  return coarse.length_px >= params.min_length_px && aspect >= params.min_aspect_ratio &&
+         aspect <= params.max_aspect_ratio &&
+         std::abs(tiltDegOf(coarse.axis)) <= params.max_tilt_deg;
+}
+
+// Color test of a bar-shaped core; fills `bar` (refined) when it passes. The color is
+// summed over the core and a rim half its width around it, which carries the color when
+// the core is white.
+bool acceptBar(const cv::Mat& bgr, const Region& core, const CoarseBar& coarse, int color_level,
+               const LightBarParams& params, LightBar& bar) {
+  const int rim = std::max(2, static_cast<int>(std::lround(0.5 * coarse.width_px)));
+  const cv::Rect color_box = core.box + cv::Size(2 * rim, 2 * rim) - cv::Point(rim, rim);
+  const float contrast = colorContrastOf(bgr, color_box, color_level);
+  if (std::abs(contrast) < params.min_color_contrast) return false;
+
+  bar.width_px = coarse.width_px;
+  bar.color = contrast > 0.f ? Color::Blue : Color::Red;
+  bar.color_contrast = contrast;
+  bar.top = coarse.center - 0.5f * coarse.length_px * coarse.axis;
+  bar.bottom = coarse.center + 0.5f * coarse.length_px * coarse.axis;
+  if (params.refine_subpixel) refineBar(bgr, coarse, params, bar);
+  bar.center = 0.5f * (bar.top + bar.bottom);
+  bar.length_px = std::hypot(bar.bottom.x - bar.top.x, bar.bottom.y - bar.top.y);
+  bar.tilt_deg = static_cast<float>(tiltDegOf(barAxis(bar)));
+  return true;
+}
+
+// The image pixels of block (bx, by).
+cv::Rect blockRect(int bx, int by, cv::Size image) {
+  return cv::Rect(bx * kBlockPx, by * kBlockPx, kBlockPx, kBlockPx) &
+         cv::Rect(0, 0, image.width, image.height);
+}
+
+// The background map's value at an image point.
+int backgroundAt(const cv::Mat& map, cv::Point p) {
+  const int bx = std::clamp(p.x / kBlockPx, 0, map.cols - 1);
+  const int by = std::clamp(p.y / kBlockPx, 0, map.rows - 1);
+  return map.at<uchar>(by, bx);
+}
+
+// Pixel values over part of the frame: `image` holds the values of the frame's pixels from
+// `origin` on.
+struct Values {
+  cv::Mat image;
+  cv::Point origin;
+  cv::Mat in(const cv::Rect& box) const { return image(box - origin); }
+};
+
+// Cuts a region in two steps, each piece at its own height: at core_level (bars glowing
+// into each other, into a sticker or a lamp fall apart, each keeping its own peak), then
+// each piece at core_tip_level: its core. `try_bar` tests a core and says whether it was
+// bar-shaped. A piece with no bar-shaped core goes to `no_core` when given (to be cut on
+// another measure), else it is tried whole (a dim bar, unevenly lit, keeps too little above
+// core_tip_level).
+template <class TryBar>
+void cutIntoBars(const Values& values, const Region& region, int background,
+                 const LightBarParams& params, const TryBar& try_bar,
+                 std::vector<Region>* no_core) {
+  const double min_area = params.min_area_px;
+  const int peak = peakOf(values.in(region.box), region);
+  for (const Region& piece :
+       coresOf(values.in(region.box), region, peak, background, params.core_level, min_area)) {
+    const int piece_peak = peakOf(values.in(piece.box), piece);
+    bool found = false;
+    for (const Region& core : coresOf(values.in(piece.box), piece, piece_peak, background,
+                                      params.core_tip_level, min_area))
+      found = try_bar(core) || found;
+    if (found) continue;
+    if (no_core)
+      no_core->push_back(piece);
+    else
+      try_bar(piece);
+  }
+}
+
+// A lit blob whose peak stands less than twice the lit margin above the background is
+// the edge of something merely bright, never a light. Otherwise it is cut into bars on the
+// core measure. A piece without a bar-shaped core whose brightest channel is clipped is a
+// white core inside a saturated glow: it is cut again on the middle channel, and tried
+// whole only when that finds no bar either.
+void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& blob,
+                const LightBarParams& params, const cv::Mat& max_background,
+                const cv::Mat& mid_background_map, std::vector<LightBar>& bars) {
+  const cv::Point middle = 0.5 * (blob.box.tl() + blob.box.br());
+  const int background = backgroundAt(max_background, middle);
+  if (peakOf(core_measure(blob.box), blob) < background + 2 * params.lit_margin_dn) return;
+  const int mid_background = backgroundAt(mid_background_map, middle);
+  const int lit = std::max(params.brightness_threshold, background + params.lit_margin_dn);
+  const int color_level =
+      background + static_cast<int>(params.color_pixel_fraction * (lit - background));
+  const auto try_bar = [&](const Region& core) {
+    CoarseBar coarse;
+    LightBar bar;
+    if (!hasBarShape(core, params, coarse)) return false;
+    if (acceptBar(bgr, core, coarse, color_level, params, bar)) bars.push_back(bar);
+    return true;
+  };
+  std::vector<Region> no_core;
+  const Values core_values{core_measure, {0, 0}};
+  cutIntoBars(core_values, blob, background, params, try_bar, &no_core);
+  for (const Region& piece : no_core) {
+    const size_t before = bars.size();
+    bool shaped = false;
+    if (peakOf(core_values.in(piece.box), piece) >= kClippedDn) {
+      const auto try_mid = [&](const Region& core) { return shaped = try_bar(core) || shaped; };
+      const Values mid{middleChannelOf(bgr(piece.box)), piece.box.tl()};
+      cutIntoBars(mid, piece, mid_background, params, try_mid, nullptr);
+    }
+    if (!shaped && bars.size() == before) try_bar(piece);
+  }
+}
+
 }  // namespace
 
 cv::Point2f barAxis(const LightBar& bar) {
@@ -274,81 +495,124 @@ cv::Point2f barAxis(const LightBar& bar) {
 LightBarFinder::LightBarFinder(LightBarParams params) : params_(params) {
   if (params_.brightness_threshold < 0 || params_.brightness_threshold > 254)
     throw std::invalid_argument("LightBarParams.brightness_threshold must be in [0, 254]");
+  if (params_.lit_margin_dn < 0 || params_.lit_margin_dn > 254)
+    throw std::invalid_argument("LightBarParams.lit_margin_dn must be in [0, 254]");
+  if (!(params_.core_level >= 0.0 && params_.core_level < 1.0))
+    throw std::invalid_argument("LightBarParams.core_level must be in [0, 1)");
   if (params_.min_aspect_ratio <= 0 || params_.max_aspect_ratio < params_.min_aspect_ratio)
     throw std::invalid_argument("LightBarParams: need 0 < min_aspect_ratio <= max_aspect_ratio");
 }
 
-// Lit where max(B, G, R) > threshold; color-agnostic, so saturated red and blue both pass.
-// A low-exposure frame is almost all dark, so each row is scanned in blocks: a block's
-// bytes are max-reduced first (vectorises well) and only lit blocks are done per pixel.
-// Returns the bounding box of the lit blocks (empty if none) so contours are traced there.
+// The local background: the mean of max(B, G, R) per block, sampled on every 8th pixel of
+// every 8th row (a bar cannot hide from a mean, but it raises it), then the darkest block
+// of each 3 x 3 neighbourhood, so a block a bar fills still sees the background beside it.
+void LightBarFinder::mapBackground(const cv::Mat& bgr) {
+  constexpr int kStride = 8;
+  const int bw = (bgr.cols + kBlockPx - 1) / kBlockPx, bh = (bgr.rows + kBlockPx - 1) / kBlockPx;
+  cv::Mat max_sums(bh, bw, CV_32S, cv::Scalar(0)), mid_sums(bh, bw, CV_32S, cv::Scalar(0));
+  cv::Mat counts(bh, bw, CV_32S, cv::Scalar(0));
+  for (int y = kStride / 2; y < bgr.rows; y += kStride) {
+    const uchar* p = bgr.ptr<uchar>(y);
+    int* max_sum = max_sums.ptr<int>(y / kBlockPx);
+    int* mid_sum = mid_sums.ptr<int>(y / kBlockPx);
+    int* count = counts.ptr<int>(y / kBlockPx);
+    for (int x = kStride / 2; x < bgr.cols; x += kStride) {
+      const uchar* px = p + 3 * x;
+      const uchar hi = std::max({px[0], px[1], px[2]}), lo = std::min({px[0], px[1], px[2]});
+      max_sum[x / kBlockPx] += litMeasure(px);
+      mid_sum[x / kBlockPx] += px[0] + px[1] + px[2] - hi - lo;
+      ++count[x / kBlockPx];
+    }
+  }
+  cv::Mat max_means(bh, bw, CV_8U), mid_means(bh, bw, CV_8U);
+  for (int by = 0; by < bh; ++by)
+    for (int bx = 0; bx < bw; ++bx) {
+      const int n = std::max(1, counts.at<int>(by, bx));
+      max_means.at<uchar>(by, bx) = static_cast<uchar>(max_sums.at<int>(by, bx) / n);
+      mid_means.at<uchar>(by, bx) = static_cast<uchar>(mid_sums.at<int>(by, bx) / n);
+    }
+  cv::erode(max_means, background_, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  cv::erode(mid_means, mid_background_, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+}
+
+
+// Lit where the lit measure exceeds the block's threshold (the local background plus the
+// margin, at least brightness_threshold), and only in blocks next to a seed (a pixel only a
+// light can be: twice the margin above the background, vivid), so that the edges and
+// glints of bright things around the frame are not traced at all. Each row is scanned in
+// blocks: a block's bytes are max-reduced first (vectorises well) and only blocks that reach
+// their threshold are done per pixel, so a dark frame costs one pass. Returns the bounding
+// box of the lit blocks (empty if none).
 cv::Rect LightBarFinder::binarise(const cv::Mat& bgr) {
-  constexpr int kBlockPx = 32;
   binary_.create(bgr.rows, bgr.cols, CV_8UC1);
-  const uchar thr = static_cast<uchar>(params_.brightness_threshold);
-  int x_lo = bgr.cols, x_hi = -1, y_lo = bgr.rows, y_hi = -1;
+  core_measure_.create(bgr.rows, bgr.cols, CV_8UC1);
+  const int bw = background_.cols, bh = background_.rows;
+  cv::Mat has_lit(bh, bw, CV_8UC1, cv::Scalar(0)), has_seed(bh, bw, CV_8UC1, cv::Scalar(0));
   for (int y = 0; y < bgr.rows; ++y) {
     const uchar* src = bgr.ptr<uchar>(y);
     uchar* dst = binary_.ptr<uchar>(y);
+    uchar* core = core_measure_.ptr<uchar>(y);
+    const uchar* background = background_.ptr<uchar>(y / kBlockPx);
+    uchar* lit_row = has_lit.ptr<uchar>(y / kBlockPx);
+    uchar* seed_row = has_seed.ptr<uchar>(y / kBlockPx);
     for (int bx = 0; bx < bgr.cols; bx += kBlockPx) {
       const int n = std::min(kBlockPx, bgr.cols - bx);
+      const int b = bx / kBlockPx;
+      const int thr = std::min(254, std::max(params_.brightness_threshold,
+                                             background[b] + params_.lit_margin_dn));
       const uchar* block = src + 3 * bx;
       uchar brightest = 0;
       for (int i = 0; i < 3 * n; ++i) brightest = std::max(brightest, block[i]);
       if (brightest <= thr) {
         std::memset(dst + bx, 0, n);
+        std::memset(core + bx, 0, n);
         continue;
       }
-      for (int x = bx; x < bx + n; ++x) {
-        const uchar m = std::max(std::max(src[3 * x], src[3 * x + 1]), src[3 * x + 2]);
-        dst[x] = m > thr ? 255 : 0;
-      }
-      x_lo = std::min(x_lo, bx);
-      x_hi = std::max(x_hi, bx + n);
-      y_lo = std::min(y_lo, y);
-      y_hi = std::max(y_hi, y + 1);
+      const int seed_level = std::min(255, std::max(thr, background[b] + 2 * params_.lit_margin_dn));
+      lit_row[b] = 1;
+      if (markLitPixels(block, n, static_cast<uchar>(thr), static_cast<uchar>(seed_level),
+                        dst + bx, core + bx))
+        seed_row[b] = 1;
     }
   }
-  if (x_hi < 0) return {};
+  cv::Mat near_seed;
+  cv::dilate(has_seed, near_seed, cv::Mat());
+  int bx_lo = bw, bx_hi = -1, by_lo = bh, by_hi = -1;
+  for (int by = 0; by < bh; ++by)
+    for (int b = 0; b < bw; ++b) {
+      if (!has_lit.at<uchar>(by, b)) continue;
+      if (!near_seed.at<uchar>(by, b)) {
+        binary_(blockRect(b, by, bgr.size())).setTo(0);
+        continue;
+      }
+      bx_lo = std::min(bx_lo, b), bx_hi = std::max(bx_hi, b);
+      by_lo = std::min(by_lo, by), by_hi = std::max(by_hi, by);
+    }
+  if (bx_hi < 0) return {};
   // One pixel of dark margin where the frame allows, so no blob touches the ROI border.
-  const cv::Rect lit(x_lo - 1, y_lo - 1, x_hi - x_lo + 2, y_hi - y_lo + 2);
-  return lit & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  const cv::Rect lit = blockRect(bx_lo, by_lo, bgr.size()) | blockRect(bx_hi, by_hi, bgr.size());
+  return (lit + cv::Size(2, 2) - cv::Point(1, 1)) & cv::Rect(0, 0, bgr.cols, bgr.rows);
 }
 
 std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
   if (bgr.empty() || bgr.type() != CV_8UC3)
     throw std::invalid_argument("LightBarFinder::find needs a non-empty CV_8UC3 BGR image");
+  mapBackground(bgr);
   const cv::Rect lit = binarise(bgr);
-  contours_.clear();
-  if (!lit.empty())
-    cv::findContours(binary_(lit), contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, lit.tl());
-
   std::vector<LightBar> bars;
-  const int lit_level =
-      static_cast<int>(params_.color_pixel_fraction * params_.brightness_threshold);
-  for (const auto& contour : contours_) {
-    if (contour.size() < 3 || blobAreaPx(contour) < params_.min_area_px) continue;
-    CoarseBar coarse = coarseBarOf(contour);
-    const double aspect = coarse.length_px / coarse.width_px;
-    if (coarse.length_px < params_.min_length_px || aspect < params_.min_aspect_ratio ||
-        aspect > params_.max_aspect_ratio ||
-        std::abs(tiltDegOf(coarse.axis)) > params_.max_tilt_deg)
-      continue;
-    const float contrast = colorContrastOf(bgr, cv::boundingRect(contour), lit_level);
-    if (std::abs(contrast) < params_.min_color_contrast) continue;
-
-    LightBar bar;
-    bar.width_px = coarse.width_px;
-    bar.color = contrast > 0.f ? Color::Blue : Color::Red;
-    bar.color_contrast = contrast;
-    bar.top = coarse.center - 0.5f * coarse.length_px * coarse.axis;
-    bar.bottom = coarse.center + 0.5f * coarse.length_px * coarse.axis;
-    if (params_.refine_subpixel) refineBar(bgr, coarse, params_, bar);
-    bar.center = 0.5f * (bar.top + bar.bottom);
-    bar.length_px = std::hypot(bar.bottom.x - bar.top.x, bar.bottom.y - bar.top.y);
-    bar.tilt_deg = static_cast<float>(tiltDegOf(barAxis(bar)));
-    bars.push_back(bar);
-  }
+  if (lit.empty()) return bars;
+  contours_.clear();
+  cv::findContours(binary_(lit), contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, lit.tl());
+  // A blob whose box does not even reach the peak a light needs is not traced further.
+  const auto bright_enough = [&](const cv::Rect& box) {
+    const int background = backgroundAt(background_, 0.5 * (box.tl() + box.br()));
+    double peak = 0.0;
+    cv::minMaxLoc(core_measure_(box), nullptr, &peak);
+    return peak >= background + 2 * params_.lit_margin_dn;
+  };
+  for (const Region& blob : regionsOf(contours_, params_.min_area_px, bright_enough))
+    barsOfBlob(bgr, core_measure_, blob, params_, background_, mid_background_, bars);
+  joinBarsEndToEnd(bars);
   dropDuplicateBars(bars);
   return bars;
 }

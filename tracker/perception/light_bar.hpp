@@ -1,7 +1,11 @@
 // Light-bar extraction: the first stage of the feature-point armor detector.
-// A light bar is found as a bright blob of the binarised brightness image (max of B, G, R),
-// accepted by its coarse geometry and color, and then refined to sub-pixel end points
-// from the intensity profile along it, computed on a small ROI only.
+// A light bar is an emitter far brighter than what lies around it, whatever the exposure.
+// So a pixel is lit when max(B, G, R) stands lit_margin_dn above the local background
+// (a coarse map of the frame's own brightness) and above brightness_threshold. Each lit
+// blob is then cut at its own half height between that background and its peak: the bar's
+// core stays, its glow and a bright wall or floor it touches drop away, and bars merged by
+// glow fall apart. A core is accepted by its geometry and by the color of the rim and halo
+// around it, and refined to sub-pixel end points on a small ROI only.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -11,10 +15,16 @@
 
 namespace tracker {
 
-// Every threshold of the light-bar stage. Defaults suit low-exposure frames (dark
-// background, only lights stand out); normal-exposure cameras raise brightness_threshold.
+// Every threshold of the light-bar stage. One set serves low- and normal-exposure cameras.
 struct LightBarParams {
-  int brightness_threshold = 80;   // DN: a pixel is "lit" when max(B, G, R) exceeds this
+  int brightness_threshold = 80;  // DN: a lit pixel's max(B, G, R) exceeds this at least
+  // DN: ... and exceeds the local background (the darkest block mean of max(B, G, R) in the
+  // 3 x 3 blocks of 32 px around it) by this much, so a bright wall or a lit floor is not lit.
+  int lit_margin_dn = 60;
+  // A blob's core: max(B, G, R) above background + core_level * (blob peak - background).
+  double core_level = 0.5;
+  // ... and each piece of it again at this fraction of its own peak: the bar's core.
+  double core_tip_level = 0.8;
   double min_area_px = 6.0;        // blob pixel area below this is noise
   double min_length_px = 4.0;      // bar length (rotated-rect long side) below this is noise
   double min_aspect_ratio = 1.6;   // length / width: rejects round lamps
@@ -58,10 +68,16 @@ class LightBarFinder {
   const LightBarParams& params() const { return params_; }
 
  private:
+  void mapBackground(const cv::Mat& bgr);
   cv::Rect binarise(const cv::Mat& bgr);
 
   LightBarParams params_;
+  // CV_8U, one pixel per block: the local background of max(B, G, R) and of the middle
+  // of B, G, R.
+  cv::Mat background_;
+  cv::Mat mid_background_;
   cv::Mat binary_;
+  cv::Mat core_measure_;  // coreMeasure (lit_pixels.hpp) where a block was lit, else 0
   std::vector<std::vector<cv::Point>> contours_;
 };
 

@@ -42,6 +42,9 @@ void readExtrinsics(StrictReader& r, CameraExtrinsicsParams& e) {
 void readDetector(StrictReader& r, DetectorParams& d) {
   LightBarParams& b = d.light_bar;
   r.read("brightness_threshold", b.brightness_threshold, 1, 254);
+  r.read("lit_margin_dn", b.lit_margin_dn, 0, 254);
+  r.read("core_level", b.core_level, Range::openMax(0.0, 1.0));
+  r.read("core_tip_level", b.core_tip_level, Range::openMax(0.0, 1.0));
   r.read("min_area_px", b.min_area_px, kNonNegative, "px");
   r.read("min_length_px", b.min_length_px, kNonNegative, "px");
   r.read("min_aspect_ratio", b.min_aspect_ratio, Range::closed(1.0, 100.0));

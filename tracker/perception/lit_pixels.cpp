@@ -1,0 +1,62 @@
+#include "tracker/perception/lit_pixels.hpp"
+
+#include <algorithm>
+#include <opencv2/core/hal/intrin.hpp>
+
+namespace tracker {
+
+namespace {
+
+uchar coreOf(uchar hi, uchar lo) {
+  if (hi >= kClippedDn) return hi;
+  return static_cast<uchar>(std::min(static_cast<int>(hi), 3 * (hi - lo)));
+}
+
+}  // namespace
+
+uchar litMeasure(const uchar* p) {
+  const uchar lo = std::min({p[0], p[1], p[2]});
+  return lo >= kClippedDn ? 0 : coreOf(std::max(p[0], p[2]), lo);
+}
+
+uchar coreMeasure(const uchar* p) {
+  return coreOf(std::max(p[0], p[2]), std::min({p[0], p[1], p[2]}));
+}
+
+bool isSeed(const uchar* p, uchar seed_level) {
+  const uchar hi = std::max(p[0], p[2]);
+  const uchar lo = std::min({p[0], p[1], p[2]});
+  return litMeasure(p) >= seed_level && 3 * (hi - lo) >= hi;
+}
+
+bool markLitPixels(const uchar* bgr, int n, uchar threshold, uchar seed_level, uchar* lit,
+                   uchar* core) {
+  int i = 0;
+  bool seed = false;
+#if CV_SIMD128
+  const cv::v_uint8x16 clipped = cv::v_setall_u8(kClippedDn), zero = cv::v_setzero_u8();
+  const cv::v_uint8x16 thr = cv::v_setall_u8(threshold), seed_thr = cv::v_setall_u8(seed_level);
+  cv::v_uint8x16 any_seed = zero;
+  for (; i + 16 <= n; i += 16) {
+    cv::v_uint8x16 b, g, r;
+    cv::v_load_deinterleave(bgr + 3 * i, b, g, r);
+    const cv::v_uint8x16 hi = cv::v_max(b, r);
+    const cv::v_uint8x16 lo = cv::v_min(cv::v_min(b, g), r);
+    const cv::v_uint8x16 chroma3 = (hi - lo) + (hi - lo) + (hi - lo);  // saturating
+    const cv::v_uint8x16 c = cv::v_select(hi >= clipped, hi, cv::v_min(hi, chroma3));
+    const cv::v_uint8x16 m = cv::v_select(lo >= clipped, zero, c);
+    cv::v_store(lit + i, m > thr);
+    cv::v_store(core + i, c);
+    any_seed = any_seed | ((m >= seed_thr) & (chroma3 >= hi));
+  }
+  seed = cv::v_check_any(any_seed);
+#endif
+  for (; i < n; ++i) {
+    lit[i] = litMeasure(bgr + 3 * i) > threshold ? 255 : 0;
+    core[i] = coreMeasure(bgr + 3 * i);
+    seed = seed || isSeed(bgr + 3 * i, seed_level);
+  }
+  return seed;
+}
+
+}  // namespace tracker

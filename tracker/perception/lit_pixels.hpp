@@ -1,0 +1,32 @@
+// Which pixels of a frame are lit: the per-pixel test of the light-bar stage, vectorised.
+// Armor lights are red or blue, and colored or clipped: the measure is max(B, R), but at
+// most 3 (max(B, R) - min(B, G, R)) unless clipped, so that grey things bright enough to pass
+// on brightness alone (stickers, walls, shelves) and green ones are not lit; and 0 where all
+// three channels clip (a lamp, a window, or a bar's white core, which its colored rim
+// encloses).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace tracker {
+
+constexpr uchar kClippedDn = 240;  // at or above: the channel clipped (some pipelines clip at 244)
+
+// The lit measure of one BGR pixel.
+uchar litMeasure(const uchar* bgr);
+
+// The measure a lit blob is cut on: the lit measure, but a pixel clipped in all channels
+// (inside a blob: a bar's white core) is as bright as can be.
+uchar coreMeasure(const uchar* bgr);
+
+// A seed is a lit pixel that can only be a light's: lit measure at least seed_level and a
+// vivid color (max(B, R) - min(B, G, R) at least max(B, R) / 3).
+bool isSeed(const uchar* bgr, uchar seed_level);
+
+// Marks each of n BGR pixels 255 in `lit` when its lit measure exceeds `threshold`, else 0,
+// and writes its core measure to `core`. Returns whether one of them is a seed.
+// Bit-identical to litMeasure, coreMeasure and isSeed.
+bool markLitPixels(const uchar* bgr, int n, uchar threshold, uchar seed_level, uchar* lit,
+                   uchar* core);
+
+}  // namespace tracker
