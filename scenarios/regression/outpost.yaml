@@ -4,6 +4,7 @@ name: outpost
 duration: 4.0
 enemy:
   type: outpost
+  number: 6                              # the outpost icon (base.yaml's "3" made the classifier pick 4 armors)
   position: [5.0, 0.0]
   spin: {kind: constant, rate: 2.5133}   # 0.8*pi rad/s
 # The bounds below were measured in the flat light; in the dim hall (base.yaml's default)
@@ -11,18 +12,19 @@ enemy:
 arena:
   lighting: flat
 
-# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.71 0.40 0.60 0.50 0.29 of 7/5/5/4/7 shots
-#   aim_error_rms 37.4 94.9 53.6 88.7 50.8 mrad; track_pos_rms 636.3 317.3 425.1 585.1 699.5 mm
-#   detect_recall min 0.798; attitude_rms max 0.210 deg; clock_map_error max 86.6 us
-# Bounds: the worst seed with margins (hit_rate -0.10, aim and track error x1.25, detect_recall
-# -0.05, attitude and clock error x1.5, shots x0.5): a change to the loop that
-# only perturbs it (as a seed does) passes; one that degrades it fails.
+# Expectations (default variant: inproc, spinning_robot; classifier.select_model on, which
+# keeps the 3-armor model throughout). Measured 2026-12-16, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.17 0.20 0.00 0.56 0.43 of 6/5/4/9/7 shots
+#   aim_error_rms 78.1 101.3 64.5 92.7 63.7 mrad; track_pos_rms 219 268 614 207 255 mm
+#   detect_recall min 0.773; attitude_rms max 0.208 deg; clock_map_error max 86.6 us
+# Seeds 1-5 with the classifier off give the very same metrics: the hit rate
+# of these few shots moved with the sticker's look, not with the classifier.
+# Bounds: the worst seed with margins (docs/regression.md); no hit_rate bound while the worst
+# seed hits nothing (worst - 0.10 is below 0); shots, aim and track error bite instead.
 expect:
-  hit_rate: ">= 0.18"
   shots: ">= 2"
-  aim_error_rms_mrad: "<= 118.6"
-  track_pos_rms_mm: "<= 874.4"
-  detect_recall: ">= 0.74"
+  aim_error_rms_mrad: "<= 126.6"
+  track_pos_rms_mm: "<= 767.5"
+  detect_recall: ">= 0.72"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

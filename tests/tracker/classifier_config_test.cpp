@@ -41,6 +41,8 @@ TEST(ClassifierConfig, DefaultIsOnWithTheShippedModel) {
   EXPECT_EQ(tracker::numberModelPath(c), tracker::defaultNumberModelPath());
   EXPECT_EQ(c.classifier.priority, (std::vector<int>{1, 3, 4, 5, 0, 2, 6, 7}));
   EXPECT_DOUBLE_EQ(c.classifier.min_score, 0.5);
+  EXPECT_TRUE(c.classifier.select_model);
+  EXPECT_TRUE(TrackerConfig{}.classifier.select_model);  // the struct agrees with the file
 }
 
 TEST(ClassifierConfig, PriorityByClassName) {

@@ -149,8 +149,9 @@ TEST(ShippedNumberModel, IsSmall) {
   EXPECT_LT(std::filesystem::file_size(path), 1u << 20);
 }
 
-// 12 crops per class (9 classes); accuracy bound: the training report's held-out accuracy
-// (docs/classifier.md) less a margin for this small sample.
+// 12 crops per class (9 classes), sampled by tools/sample_classifier_crops.py from the held-out
+// split. Bounds: the full split scores 0.9995 (1 error in 2060, docs/classifier.md), so even
+// 2 errors here would be far outside it; each class (the outpost icon included) must keep 11.
 TEST(ShippedNumberModel, ClassifiesHeldOutSimulatorCrops) {
   const std::string dir = std::string(AIMLOOP_SOURCE_DIR) + "/tests/data/classifier/";
   std::ifstream index(dir + "heldout.csv");
@@ -172,17 +173,21 @@ TEST(ShippedNumberModel, ClassifiesHeldOutSimulatorCrops) {
   tracker::OnnxNumberClassifier classifier(tracker::defaultNumberModelPath());
   const auto results = classifier.classifyPatches(patches);
   int correct = 0, plates_rejected = 0, negatives_kept = 0;
+  std::vector<int> correct_per_class(tracker::kNegativeClass + 1, 0);
   for (std::size_t i = 0; i < results.size(); ++i) {
     correct += results[i].number == truth[i];
+    correct_per_class.at(truth[i]) += results[i].number == truth[i];
     const bool negative = results[i].number == tracker::kNegativeClass;
     plates_rejected += truth[i] != tracker::kNegativeClass && negative;
     negatives_kept += truth[i] == tracker::kNegativeClass && !negative;
   }
   std::printf("  %d of %zu right; plates called negative %d, negatives kept %d\n", correct,
               results.size(), plates_rejected, negatives_kept);
-  EXPECT_GE(correct, 104);  // >= 96 %
-  EXPECT_LE(plates_rejected, 2);
+  EXPECT_GE(correct, 106);  // >= 98 %
+  EXPECT_LE(plates_rejected, 1);
   EXPECT_LE(negatives_kept, 1);
+  for (int c = 0; c <= tracker::kNegativeClass; ++c)
+    EXPECT_GE(correct_per_class[c], 11) << tracker::numberClassName(c);
 }
 
 // The batch path (all plates of a frame in one forward pass) gives what one-by-one gives.

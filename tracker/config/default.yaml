@@ -73,7 +73,7 @@ classifier:
                                    # models/number_classifier.onnx (installed: share/armor_tracker)
   min_score: 0.5                   # best class probability below it: unsure, dropped
   priority: [1, 3, 4, 5, sentry, 2, outpost, base]   # most wanted first; unlisted: never aimed at
-  select_model: false             # true: outpost -> 3 armors, large 3/4/5 (balance) -> 2, others 4 (off until the model reads the new outpost icon)
+  select_model: true               # outpost -> 3 armors, large 3/4/5 (balance) -> 2, others 4
   model_switch_frames: 5           # frames a class must lead before the model changes
 
 estimator: spinning_robot          # spinning_robot | armor_cv

@@ -37,7 +37,7 @@ struct ClassifierConfig {
   std::vector<int> priority = {1, 3, 4, 5, 0, 2, 6, 7};
   // The target's class picks the spinning-robot model: outpost 3 armors, a large 3/4/5
   // (balance) 2, any other robot 4; base keeps spinning_robot.armor_count.
-  bool select_model = false;    // off by default: the shipped model misreads the outpost icon
+  bool select_model = true;
   int model_switch_frames = 5;  // frames in a row a class must lead before the model changes
 };
 
