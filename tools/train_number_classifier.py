@@ -55,9 +55,9 @@ def load_crops(folder):
 
 
 def font_digits(per_class, rng, height, width):
-    """Digits 1-5 drawn in OpenCV's Hershey fonts, bold and filling most of the patch: real
-    stickers' digits are heavier and larger than the simulator's of 2026-12 (docs/classifier.md).
-    Drawn at 4x and shrunk, so the strokes are anti-aliased like a camera's."""
+    """Digits 1-5 drawn in OpenCV's Hershey fonts, bold and filling most of the patch: more
+    kinds of real-looking digit than the simulator's one font (docs/classifier.md). Drawn at 4x
+    and shrunk, so the strokes are anti-aliased like a camera's."""
     images, labels = [], []
     fonts = [cv2.FONT_HERSHEY_SIMPLEX, cv2.FONT_HERSHEY_DUPLEX, cv2.FONT_HERSHEY_TRIPLEX]
     s = 4

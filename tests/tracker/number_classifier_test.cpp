@@ -150,7 +150,7 @@ TEST(ShippedNumberModel, IsSmall) {
 }
 
 // 12 crops per class (9 classes), sampled by tools/sample_classifier_crops.py from the held-out
-// split. Bounds: the full split scores 0.9995 (1 error in 2060, docs/classifier.md), so even
+// split. Bounds: the full split scores 0.9995 (1 error in 2056, docs/classifier.md), so even
 // 2 errors here would be far outside it; each class (the outpost icon included) must keep 11.
 TEST(ShippedNumberModel, ClassifiesHeldOutSimulatorCrops) {
   const std::string dir = std::string(AIMLOOP_SOURCE_DIR) + "/tests/data/classifier/";
