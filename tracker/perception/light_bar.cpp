@@ -45,7 +45,9 @@ double tiltDegOf(cv::Point2f axis_down) {
   return std::atan2(-axis_down.x, axis_down.y) * kRadToDeg;
 }
 
-// Sums R and B over the lit pixels (halo included) of the blob's neighbourhood.
+// Sums R and B over the lit pixels of a box around a bar (its rim and halo included), but
+// not over clipped whitish ones (B and R within 20 % of each other): a white core carries
+// no color.
 float colorContrastOf(const cv::Mat& bgr, const cv::Rect& box, int lit_level) {
   const cv::Rect roi = box & cv::Rect(0, 0, bgr.cols, bgr.rows);
   double sum_b = 0.0, sum_r = 0.0;
@@ -53,7 +55,8 @@ float colorContrastOf(const cv::Mat& bgr, const cv::Rect& box, int lit_level) {
     const uchar* p = bgr.ptr<uchar>(y) + 3 * roi.x;
     for (int x = 0; x < roi.width; ++x, p += 3) {
       if (std::max({p[0], p[1], p[2]}) < lit_level) continue;
-      if (std::min(p[0], p[2]) >= kClippedDn) continue;  // white core: no color to read
+      const uchar hi = std::max(p[0], p[2]), lo = std::min(p[0], p[2]);
+      if (hi >= kClippedDn && 5 * lo >= 4 * hi) continue;  // a white core: no color
       sum_b += p[0];
       sum_r += p[2];
     }
