@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -9,6 +10,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sim/render/emitter_footprint.hpp"
 #include "sim/world/robot_mjcf.hpp"
 #include "sim/world/world.hpp"
 
@@ -30,6 +32,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const EglContext& con
   mjv_defaultCamera(&camera_);
   camera_.type = mjCAMERA_FIXED;
   camera_.fixedcamid = camera_id;
+  camera_id_ = camera_id;
   mjv_defaultScene(&scene_);
   mjv_makeScene(model, &scene_, kMaxGeoms);
   // Cheap, deterministic scene: no shadows, skybox, fog or haze. Reflections stay on: MuJoCo
@@ -59,6 +62,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const EglContext& con
       emitter_materials_.push_back(m);
     }
   }
+  for (int g = 0; g < model->ngeom; ++g)
+    if (model->geom_matid[g] >= 0 && model->mat_reflectance[model->geom_matid[g]] > 0.f)
+      has_mirror_ = true;
 }
 
 OffscreenRenderer::OffscreenRenderer(const World& world, const EglContext& context)
@@ -97,12 +103,36 @@ void OffscreenRenderer::draw(mjData* data, mjvCamera& camera, cv::Size size, con
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
   const mjrRect viewport{0, 0, size.width, size.height};
   mjr_render(viewport, &scene_, &gl_);
+  out.create(size.height, size.width, CV_8UC3);
+  readBack(size, out);
+}
+
+// The bottom-left `size` of the framebuffer into `out` (that size, possibly a sub-matrix).
+void OffscreenRenderer::readBack(cv::Size size, cv::Mat out) {
+  const mjrRect viewport{0, 0, size.width, size.height};
   mjr_readPixels(rgb_.data(), nullptr, viewport, &gl_);
   // OpenGL rows run bottom-up in RGB; OpenCV wants top-down BGR.
   const cv::Mat gl_rows(size.height, size.width, CV_8UC3, rgb_.data());
-  out.create(size.height, size.width, CV_8UC3);
   cv::flip(gl_rows, out, 0);
   cv::cvtColor(out, out, cv::COLOR_RGB2BGR);
+}
+
+// Draws the current scene through the part of `full`'s frustum that images `region` (top row
+// first) of the camera frame, into a viewport of the region's size: the same pixels as the
+// whole-frame render there. mjr_render sets the frustum's width from the viewport's aspect
+// ratio around frustum_center, so only the centre, bottom and top change.
+void OffscreenRenderer::renderRegion(const mjvGLCamera& full, const cv::Rect& region,
+                                     cv::Mat& out) {
+  const float span = full.frustum_top - full.frustum_bottom;  // frame height at near
+  const float per_px = span / static_cast<float>(height_);
+  const float left = full.frustum_center - 0.5f * per_px * static_cast<float>(width_);
+  for (mjvGLCamera& cam : scene_.camera) {  // both eyes: mono renders their average
+    cam.frustum_center = left + per_px * (static_cast<float>(region.x) + 0.5f * region.width);
+    cam.frustum_top = full.frustum_top - per_px * static_cast<float>(region.y);
+    cam.frustum_bottom = full.frustum_top - per_px * static_cast<float>(region.y + region.height);
+  }
+  mjr_render({0, 0, region.width, region.height}, &scene_, &gl_);
+  readBack(region.size(), out(region));
 }
 
 // Without lights MuJoCo's fixed-function fragment is rgba * (emission + A), A a constant
@@ -153,10 +183,25 @@ void OffscreenRenderer::measureUnlitAmbient(mjData* data) {
   ambient_measured_ = true;
 }
 
-void OffscreenRenderer::renderEmitters(mjData* data, cv::Mat& out) {
+void OffscreenRenderer::renderEmitters(mjData* data, cv::Mat& out, bool whole_frame) {
   if (!ambient_measured_) measureUnlitAmbient(data);
-  const SceneHook hook = [this](mjvScene& scene) { recolourForEmitters(scene); };
-  draw(data, camera_, {width_, height_}, &hook, out);
+  std::optional<std::vector<cv::Rect>> regions;
+  if (!has_mirror_ && !whole_frame)
+    regions = emitterFootprint(model_, data, camera_id_, {width_, height_}, is_emitter_);
+  if (!regions) {
+    const SceneHook hook = [this](mjvScene& scene) { recolourForEmitters(scene); };
+    draw(data, camera_, {width_, height_}, &hook, out);
+    return;
+  }
+  out.create(height_, width_, CV_8UC3);
+  out.setTo(cv::Scalar::all(0));
+  if (regions->empty()) return;
+  context_.makeCurrent();
+  mjv_updateScene(model_, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  recolourForEmitters(scene_);
+  mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
+  const mjvGLCamera full = mjv_averageCamera(&scene_.camera[0], &scene_.camera[1]);
+  for (const cv::Rect& r : *regions) renderRegion(full, r, out);
 }
 
 cv::Mat OffscreenRenderer::render(mjData* data) {

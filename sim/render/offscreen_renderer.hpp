@@ -37,9 +37,12 @@ class OffscreenRenderer {
   // other geoms black so that they still occlude. An emitter pixel is its material's rgba
   // times emission / kEmitterScale (so emission up to kEmitterScale stays below 255), with
   // MSAA edge coverage; everything else is 0 (or the floor's reflection of emitters when the
-  // scene renders reflections). CV_8UC3 BGR like render().
+  // scene renders reflections). CV_8UC3 BGR like render(). Drawn only in the rectangles
+  // where emitters can project (sim/render/emitter_footprint.hpp), unless the scene has a
+  // mirror (its reflections of the emitters fall elsewhere): then the whole frame.
   static constexpr double kEmitterScale = 2.0;
-  void renderEmitters(mjData* data, cv::Mat& out);
+  // `whole_frame`: draw every pixel regardless (the reference the regions are tested against).
+  void renderEmitters(mjData* data, cv::Mat& out, bool whole_frame = false);
   bool hasEmitters() const { return !emitter_materials_.empty(); }
 
   // Called after mjv_updateScene and before mjr_render: may append geoms (scene.ngeom <
@@ -64,6 +67,8 @@ class OffscreenRenderer {
   mjvOption option_;
   mjvCamera camera_;
   void draw(mjData* data, mjvCamera& camera, cv::Size size, const SceneHook* hook, cv::Mat& out);
+  void renderRegion(const mjvGLCamera& full, const cv::Rect& region, cv::Mat& out);
+  void readBack(cv::Size size, cv::Mat out);
   void recolourForEmitters(mjvScene& scene) const;
   void measureUnlitAmbient(mjData* data);
 
@@ -72,6 +77,8 @@ class OffscreenRenderer {
 
   std::vector<int> emitter_materials_;  // material ids named "emit_*"
   std::vector<char> is_emitter_;        // per material id
+  bool has_mirror_ = false;             // a geom's material has reflectance > 0
+  int camera_id_ = -1;
 
   int width_ = 0, height_ = 0;
   std::vector<unsigned char> rgb_;  // bottom row first, as OpenGL reads it

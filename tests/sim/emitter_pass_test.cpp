@@ -93,6 +93,37 @@ TEST(EmitterPass, ShowsOnlyTheLightBarsInTheirColour) {
   dump("lit_red_4m", p.lit(box));
 }
 
+// The emitter pass drawn only around the emitters' projections is the whole-frame pass: the
+// same pixels inside its rectangles, black outside. At 4 m facing us, and at 1.5 m turned so
+// two plates (four bars) are in view at once.
+TEST(EmitterPass, RegionRenderMatchesTheWholeFrame) {
+  static const EglContext context;
+  Scenario near = plateAt4m(tracker::Color::Blue);
+  near.enemy.position = {1.5 + near.enemy.r1, 0.2};
+  near.enemy.yaw = M_PI + 0.8;
+  for (const Scenario& s : {plateAt4m(tracker::Color::Red), near}) {
+    World world(s);
+    OffscreenRenderer renderer(world, context);
+    cv::Mat regions, whole;
+    renderer.renderEmitters(world.mutableData(), regions);
+    renderer.renderEmitters(world.mutableData(), whole, true);
+    ASSERT_GT(cv::countNonZero(whole.reshape(1)), 100);
+    cv::Mat diff;
+    cv::absdiff(regions, whole, diff);
+    double worst = 0.0;
+    cv::minMaxLoc(diff.reshape(1), nullptr, &worst);
+    const int differing = cv::countNonZero(diff.reshape(1));
+    const double sum_regions = cv::sum(regions)[2] + cv::sum(regions)[0];
+    const double sum_whole = cv::sum(whole)[2] + cv::sum(whole)[0];
+    std::printf(
+        "regions vs whole frame: %d channel values differ, worst %.0f DN, light %.0f vs "
+        "%.0f\n",
+        differing, worst, sum_regions, sum_whole);
+    EXPECT_LE(worst, 2.0);
+    EXPECT_NEAR(sum_regions, sum_whole, 1e-3 * sum_whole);
+  }
+}
+
 TEST(EmitterPass, RealisticCameraSaturatesTheCoreInsideAColouredHalo) {
   for (tracker::Color color : {tracker::Color::Red, tracker::Color::Blue}) {
     const Passes p = render(plateAt4m(color));

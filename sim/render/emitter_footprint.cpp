@@ -1,0 +1,78 @@
+#include "sim/render/emitter_footprint.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sim {
+namespace {
+
+// MSAA edge samples and the float rounding of the projection stay inside this margin.
+constexpr int kPadPx = 3;
+// Two rectangles are drawn as one when their union wastes less than this (px^2): each
+// extra draw has a fixed cost on the software renderer of about this many pixels.
+constexpr int kMergeSlackPx2 = 128 * 128;
+
+// The sphere (centre c in camera coordinates, looking along -z, y up; radius r) lies in the
+// box [x +- r] x [y +- r] x [depth +- r]; the extremes of x/depth over that box bound its
+// image (depth - r > 0).
+cv::Rect sphereBounds(const double c[3], double r, double f, cv::Size frame) {
+  const double d = -c[2];
+  auto lo = [&](double a) { return std::min((a - r) / (d - r), (a - r) / (d + r)); };
+  auto hi = [&](double a) { return std::max((a + r) / (d - r), (a + r) / (d + r)); };
+  const double cx = frame.width / 2.0, cy = frame.height / 2.0;
+  const int x0 = static_cast<int>(std::floor(cx + f * lo(c[0]))) - kPadPx;
+  const int x1 = static_cast<int>(std::ceil(cx + f * hi(c[0]))) + kPadPx;
+  const int y0 = static_cast<int>(std::floor(cy - f * hi(c[1]))) - kPadPx;
+  const int y1 = static_cast<int>(std::ceil(cy - f * lo(c[1]))) + kPadPx;
+  // Clamp before building the rectangle: far off-screen bounds must not overflow int.
+  auto clampX = [&](int v) { return std::clamp(v, 0, frame.width); };
+  auto clampY = [&](int v) { return std::clamp(v, 0, frame.height); };
+  return cv::Rect(cv::Point(clampX(x0), clampY(y0)), cv::Point(clampX(x1), clampY(y1)));
+}
+
+// Merge overlapping rectangles, and neighbours whose union costs little more than the two.
+void mergeRegions(std::vector<cv::Rect>& regions) {
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (size_t i = 0; i < regions.size() && !merged; ++i)
+      for (size_t j = i + 1; j < regions.size() && !merged; ++j) {
+        const cv::Rect u = regions[i] | regions[j];
+        if ((regions[i] & regions[j]).area() > 0 ||
+            u.area() <= regions[i].area() + regions[j].area() + kMergeSlackPx2) {
+          regions[i] = u;
+          regions.erase(regions.begin() + static_cast<std::ptrdiff_t>(j));
+          merged = true;
+        }
+      }
+  }
+}
+
+}  // namespace
+
+std::optional<std::vector<cv::Rect>> emitterFootprint(const mjModel* model, const mjData* data,
+                                                      int camera_id, cv::Size frame,
+                                                      const std::vector<char>& is_emitter) {
+  const mjtNum* p = data->cam_xpos + 3 * camera_id;
+  const mjtNum* R = data->cam_xmat + 9 * camera_id;  // columns: camera x, y, z in the world
+  const double f = (frame.height / 2.0) / std::tan(model->cam_fovy[camera_id] * M_PI / 360.0);
+  const double znear = model->vis.map.znear * model->stat.extent;
+  std::vector<cv::Rect> regions;
+  for (int g = 0; g < model->ngeom; ++g) {
+    const int mat = model->geom_matid[g];
+    if (mat < 0 || !is_emitter[static_cast<size_t>(mat)]) continue;
+    if (model->geom_type[g] == mjGEOM_PLANE) return std::nullopt;  // unbounded
+    const double r = model->geom_rbound[g];
+    const mjtNum* q = data->geom_xpos + 3 * g;
+    double c[3];
+    for (int k = 0; k < 3; ++k)
+      c[k] = R[0 + k] * (q[0] - p[0]) + R[3 + k] * (q[1] - p[1]) + R[6 + k] * (q[2] - p[2]);
+    if (-c[2] + r < znear) continue;               // wholly behind the near plane
+    if (-c[2] - r < znear) return std::nullopt;    // crosses it: the projection is unbounded
+    const cv::Rect b = sphereBounds(c, r, f, frame);
+    if (b.area() > 0) regions.push_back(b);
+  }
+  mergeRegions(regions);
+  return regions;
+}
+
+}  // namespace sim

@@ -1,0 +1,22 @@
+// Where a fixed MuJoCo camera can see the emitter geoms (material name "emit_*"): pixel
+// rectangles that hold every emitter's bounding sphere as projected, so that the emitter
+// pass can be rendered in those rectangles only (the rest of its frame is black).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+#include <opencv2/core.hpp>
+
+namespace sim {
+
+// Disjoint rectangles (top row first, inside `frame`) covering every emitter geom of
+// `data` seen by camera `camera_id` rendering `frame` pixels; empty: none in view.
+// nullopt: only the whole frame is safe (an emitter crosses the near plane or is a plane).
+// `is_emitter` is indexed by material id.
+std::optional<std::vector<cv::Rect>> emitterFootprint(const mjModel* model, const mjData* data,
+                                                      int camera_id, cv::Size frame,
+                                                      const std::vector<char>& is_emitter);
+
+}  // namespace sim
