@@ -66,8 +66,8 @@ std::optional<std::vector<cv::Rect>> emitterFootprint(const mjModel* model, cons
     double c[3];
     for (int k = 0; k < 3; ++k)
       c[k] = R[0 + k] * (q[0] - p[0]) + R[3 + k] * (q[1] - p[1]) + R[6 + k] * (q[2] - p[2]);
-    if (-c[2] + r < znear) continue;               // wholly behind the near plane
-    if (-c[2] - r < znear) return std::nullopt;    // crosses it: the projection is unbounded
+    if (-c[2] + r < znear) continue;             // wholly behind the near plane
+    if (-c[2] - r < znear) return std::nullopt;  // crosses it: the projection is unbounded
     const cv::Rect b = sphereBounds(c, r, f, frame);
     if (b.area() > 0) regions.push_back(b);
   }

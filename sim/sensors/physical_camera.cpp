@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace sim {
@@ -83,6 +84,18 @@ std::vector<std::pair<double, double>> timeBins(const std::vector<TimedRender>& 
     bins[k] = {t - (before >= 0 ? before : after), t + (after >= 0 ? after : before)};
   }
   return bins;
+}
+
+// dst = (or +=) w x the colour filter's sample of each pixel of the BGR row `src`.
+template <bool kAdd>
+void mosaicRow(const uchar* src, int w, int y, float wk, float* dst) {
+  const int off0 = cfaChannel(0, y), off1 = cfaChannel(1, y);
+  for (int x = 0; x + 1 < w; x += 2) {
+    const float a = wk * src[3 * x + off0], b = wk * src[3 * x + 3 + off1];
+    dst[x] = kAdd ? dst[x] + a : a;
+    dst[x + 1] = kAdd ? dst[x + 1] + b : b;
+  }
+  if (w & 1) dst[w - 1] = (kAdd ? dst[w - 1] : 0.f) + wk * src[3 * (w - 1) + off0];
 }
 
 }  // namespace
@@ -236,22 +249,8 @@ cv::Mat PhysicalCamera::emitterIrradiance(const std::vector<TimedRender>& emitte
   return out;
 }
 
-// raw(region) += bgr sampled through the colour filter (or all of bgr without one).
-void PhysicalCamera::addMosaic(const cv::Mat& bgr, const cv::Rect& region, cv::Mat& raw) const {
-  if (!s_.bayer) {
-    raw(region) += bgr;
-    return;
-  }
-  for (int r = 0; r < region.height; ++r) {
-    const int y = region.y + r;
-    const float* src = bgr.ptr<float>(r);
-    float* dst = raw.ptr<float>(y) + region.x;
-    for (int c = 0; c < region.width; ++c) dst[c] += src[3 * c + cfaChannel(region.x + c, y)];
-  }
-}
-
-cv::Mat PhysicalCamera::sensorIrradiance(const std::vector<TimedRender>& lit,
-                                         const std::vector<TimedRender>& emitters) const {
+PhysicalCamera::Light PhysicalCamera::gather(const std::vector<TimedRender>& lit,
+                                             const std::vector<TimedRender>& emitters) const {
   if (lit.empty()) throw std::invalid_argument("camera: no lit render to expose");
   for (const auto* set : {&lit, &emitters})
     for (const TimedRender& r : *set)
@@ -259,67 +258,111 @@ cv::Mat PhysicalCamera::sensorIrradiance(const std::vector<TimedRender>& lit,
         throw std::invalid_argument(
             fmt::format("camera: renders must be CV_8UC3 {}x{}, got type {} {}x{}", spec_.width,
                         spec_.height, r.image.type(), r.image.cols, r.image.rows));
-  const cv::Mat lit_w = rowWeights(lit);
-  const int w = spec_.width, h = spec_.height;
-  cv::Mat raw(h, w, s_.bayer ? CV_32F : CV_32FC3, cv::Scalar::all(0));
-  for (size_t k = 0; k < lit.size(); ++k) {
-    cv::Mat img = lit[k].image;
+  Light light;
+  light.lit_w = rowWeights(lit);
+  for (const TimedRender& r : lit) {
+    cv::Mat img = r.image;
     if (s_.defocus_px > 0.0) {
       cv::Mat blurred;  // never write into the caller's render
       cv::GaussianBlur(img, blurred, cv::Size(0, 0), s_.defocus_px);
       img = blurred;
     }
-    for (int y = 0; y < h; ++y) {
-      const float wk = lit_w.at<float>(y, static_cast<int>(k));
-      const uchar* src = img.ptr<uchar>(y);
-      float* dst = raw.ptr<float>(y);
-      if (s_.bayer) {
-        const int off0 = cfaChannel(0, y), off1 = cfaChannel(1, y);
-        for (int x = 0; x + 1 < w; x += 2) {
-          dst[x] += wk * src[3 * x + off0];
-          dst[x + 1] += wk * src[3 * x + 3 + off1];
-        }
-        if (w & 1) dst[w - 1] += wk * src[3 * (w - 1) + off0];
-      } else {
-        for (int i = 0; i < 3 * w; ++i) dst[i] += wk * src[i];
-      }
-    }
+    light.lit.push_back(img);
   }
   if (!emitters.empty()) {
     const cv::Mat emit_w = rowWeights(emitters);
     for (const cv::Rect& region : emitterRegions(emitters))
-      addMosaic(emitterIrradiance(emitters, emit_w, region), region, raw);
+      light.emitters.emplace_back(region, emitterIrradiance(emitters, emit_w, region));
   }
+  return light;
+}
+
+void PhysicalCamera::irradianceRows(const Light& light, int y0, cv::Mat& band) const {
+  const int w = spec_.width;
+  // The first lit render sets the band (0 + x is x: the same sum as from zero).
+  for (size_t k = 0; k < light.lit.size(); ++k) {
+    for (int r = 0; r < band.rows; ++r) {
+      const int y = y0 + r;
+      const float wk = light.lit_w.at<float>(y, static_cast<int>(k));
+      const uchar* src = light.lit[k].ptr<uchar>(y);
+      float* dst = band.ptr<float>(r);
+      if (s_.bayer) {
+        if (k == 0)
+          mosaicRow<false>(src, w, y, wk, dst);
+        else
+          mosaicRow<true>(src, w, y, wk, dst);
+      } else {
+        for (int i = 0; i < 3 * w; ++i) dst[i] = (k == 0 ? 0.f : dst[i]) + wk * src[i];
+      }
+    }
+  }
+  // The emitter light, sampled through the colour filter (or all of it without one).
+  for (const auto& [region, bgr] : light.emitters) {
+    const int r0 = std::max(y0, region.y), r1 = std::min(y0 + band.rows, region.y + region.height);
+    for (int y = r0; y < r1; ++y) {
+      const float* src = bgr.ptr<float>(y - region.y);
+      float* dst = band.ptr<float>(y - y0) + region.x * (s_.bayer ? 1 : 3);
+      if (s_.bayer) {
+        for (int c = 0; c < region.width; ++c) dst[c] += src[3 * c + cfaChannel(region.x + c, y)];
+      } else {
+        for (int c = 0; c < 3 * region.width; ++c) dst[c] += src[c];
+      }
+    }
+  }
+}
+
+cv::Mat PhysicalCamera::sensorIrradiance(const std::vector<TimedRender>& lit,
+                                         const std::vector<TimedRender>& emitters) const {
+  cv::Mat raw(spec_.height, spec_.width, s_.bayer ? CV_32F : CV_32FC3);
+  irradianceRows(gather(lit, emitters), 0, raw);
   return raw;
+}
+
+// Per sample: electrons e = irradiance x (vignetting x exposure); noise e + sqrt(e + read^2) z;
+// the full well clips; DN = e x dn_per_e + dark offset, rounded and saturated to 8 bits. One
+// pass with SIMD (4 vectors a step), the same formula in scalar code for the tail.
+void PhysicalCamera::digitiseRows(const cv::Mat& band, int y0, const float* z, cv::Mat out) const {
+  const int n = band.cols * band.channels();
+  const float read_var = static_cast<float>(s_.read_noise_e * s_.read_noise_e);
+  const float full_well = static_cast<float>(s_.full_well_e);
+  const float k_dn = static_cast<float>(dn_per_e_), offset = static_cast<float>(s_.dark_offset_dn);
+  for (int r = 0; r < band.rows; ++r) {
+    const int y = y0 + r;
+    const float* irr = band.ptr<float>(r);
+    const float* gain = electrons_per_dn_.ptr<float>(y);
+    const float* zr = z + static_cast<size_t>(y) * n;
+    uchar* dst = out.ptr<uchar>(r);
+    int i = 0;
+#if CV_SIMD
+    const int L = cv::v_float32::nlanes;
+    const cv::v_float32 v_read = cv::vx_setall_f32(read_var), v_well = cv::vx_setall_f32(full_well),
+                        v_k = cv::vx_setall_f32(k_dn), v_off = cv::vx_setall_f32(offset);
+    auto dn = [&](int j) {
+      const cv::v_float32 e = cv::vx_load(irr + j) * cv::vx_load(gain + j);
+      const cv::v_float32 noisy = cv::v_fma(cv::v_sqrt(e + v_read), cv::vx_load(zr + j), e);
+      return cv::v_round(cv::v_fma(cv::v_min(noisy, v_well), v_k, v_off));
+    };
+    for (; i + 4 * L <= n; i += 4 * L) {
+      const cv::v_uint16 lo = cv::v_pack_u(dn(i), dn(i + L));
+      const cv::v_uint16 hi = cv::v_pack_u(dn(i + 2 * L), dn(i + 3 * L));
+      cv::v_store(dst + i, cv::v_pack(lo, hi));
+    }
+#endif
+    for (; i < n; ++i) {
+      const float e = irr[i] * gain[i];
+      const float noisy = std::fma(std::sqrt(e + read_var), zr[i], e);
+      dst[i] =
+          cv::saturate_cast<uchar>(cvRound(std::fma(std::min(noisy, full_well), k_dn, offset)));
+    }
+  }
 }
 
 cv::Mat PhysicalCamera::digitise(const cv::Mat& irradiance, std::mt19937_64& rng) const {
   if (irradiance.size() != electrons_per_dn_.size() ||
       irradiance.type() != electrons_per_dn_.type())
     throw std::invalid_argument("camera: irradiance does not match the sensor");
-  const float* z = noise_->window(rng());
   cv::Mat out(irradiance.size(), s_.bayer ? CV_8U : CV_8UC3);
-  const int n_row = irradiance.cols * irradiance.channels();
-  const float read_var = static_cast<float>(s_.read_noise_e * s_.read_noise_e);
-  const float full_well = static_cast<float>(s_.full_well_e);
-  constexpr int kRows = 8;  // a chunk of rows stays in L1/L2
-  cv::Mat e, sd;
-  for (int y0 = 0; y0 < irradiance.rows; y0 += kRows) {
-    const int y1 = std::min(irradiance.rows, y0 + kRows);
-    const cv::Mat src = irradiance.rowRange(y0, y1).reshape(1, 1);
-    const cv::Mat gain = electrons_per_dn_.rowRange(y0, y1).reshape(1, 1);
-    const cv::Mat noise(1, (y1 - y0) * n_row, CV_32F,
-                        const_cast<float*>(z + static_cast<size_t>(y0) * n_row));
-    cv::multiply(src, gain, e);  // electrons collected
-    cv::add(e, read_var, sd);    // variance: shot (= mean) + read
-    cv::sqrt(sd, sd);
-    cv::Mat tmp;
-    cv::multiply(sd, noise, tmp);
-    e += tmp;
-    cv::min(e, full_well, e);  // the well overflows (blooming is not modelled)
-    cv::Mat dst = out.rowRange(y0, y1).reshape(1, 1);
-    e.convertTo(dst, CV_8U, dn_per_e_, s_.dark_offset_dn);  // rounds and saturates
-  }
+  digitiseRows(irradiance, 0, noise_->window(rng()), out);
   return out;
 }
 
@@ -330,10 +373,21 @@ cv::Mat PhysicalCamera::demosaic(const cv::Mat& raw) {
   return bgr;
 }
 
+// sensorIrradiance then digitise, a band of rows at a time: the frame's float irradiance
+// never exists whole (its band stays in cache), the same numbers as the two stages.
 cv::Mat PhysicalCamera::expose(const std::vector<TimedRender>& lit,
                                const std::vector<TimedRender>& emitters,
                                std::mt19937_64& rng) const {
-  const cv::Mat raw = digitise(sensorIrradiance(lit, emitters), rng);
+  const Light light = gather(lit, emitters);
+  const float* z = noise_->window(rng());
+  cv::Mat raw(spec_.height, spec_.width, s_.bayer ? CV_8U : CV_8UC3);
+  constexpr int kRows = 8;
+  cv::Mat band(kRows, spec_.width, s_.bayer ? CV_32F : CV_32FC3);
+  for (int y0 = 0; y0 < spec_.height; y0 += kRows) {
+    cv::Mat rows = band.rowRange(0, std::min(kRows, spec_.height - y0));
+    irradianceRows(light, y0, rows);
+    digitiseRows(rows, y0, z, raw.rowRange(y0, y0 + rows.rows));
+  }
   return demosaic(raw);
 }
 

@@ -75,7 +75,19 @@ class PhysicalCamera {
   double electronsPerReferenceDn() const { return e_per_ref_dn_; }
 
  private:
-  void addMosaic(const cv::Mat& bgr, const cv::Rect& region, cv::Mat& raw) const;
+  // One exposure's light before it is summed: the lit renders (defocused) with their row
+  // weights, and each emitter region's irradiance.
+  struct Light {
+    std::vector<cv::Mat> lit;
+    cv::Mat lit_w;
+    std::vector<std::pair<cv::Rect, cv::Mat>> emitters;
+  };
+  Light gather(const std::vector<TimedRender>& lit, const std::vector<TimedRender>& emitters) const;
+  // Rows [y0, y0 + band.rows) of the sensor irradiance into `band` (w wide, overwritten).
+  void irradianceRows(const Light& light, int y0, cv::Mat& band) const;
+  // Rows [y0, y0 + band.rows) of the ADC output from their irradiance `band`; `z`: the
+  // frame's noise window.
+  void digitiseRows(const cv::Mat& band, int y0, const float* z, cv::Mat out) const;
 
   CameraSpec spec_;
   SensorSpec s_;

@@ -223,8 +223,11 @@ TEST(PhysicalCamera, EveryStageIsDeterministic) {
   EXPECT_FALSE(same(raw1, raw3));  // another seed, other noise
   EXPECT_TRUE(same(PhysicalCamera::demosaic(raw1), PhysicalCamera::demosaic(raw2)));
   std::mt19937_64 r4(77), r5(77);
-  EXPECT_TRUE(same(a.expose(lit, emitters, r4), b.expose(lit, emitters, r5)));
+  const cv::Mat exposed = a.expose(lit, emitters, r4);
+  EXPECT_TRUE(same(exposed, b.expose(lit, emitters, r5)));
   EXPECT_EQ(r4(), r5());  // one draw per frame from the caller's stream
+  // expose() works a band of rows at a time: the same image as the stages one after another.
+  EXPECT_TRUE(same(exposed, PhysicalCamera::demosaic(raw1)));
 }
 
 TEST(PhysicalCamera, GlowKeepsTheEmittersEnergy) {
