@@ -36,8 +36,7 @@ void CameraPipeline::startFrame() {
   for (double t : camera_.emitterSubframeTimes(frame_.exposure_mid)) plan_.push_back({t, true});
   std::stable_sort(plan_.begin(), plan_.end(),
                    [](const PlannedRender& a, const PlannedRender& b) { return a.t < b.t; });
-  subframes_.clear();
-  emitter_subframes_.clear();
+  lit_taken_ = emitters_taken_ = 0;
   next_subframe_ = 0;
 }
 
@@ -53,13 +52,17 @@ void CameraPipeline::capture(World& world, double t) {
   while (next_subframe_ < plan_.size() && plan_[next_subframe_].t <= t + half_step) {
     if (renderer_) {
       const auto start = RunTiming::Clock::now();
-      if (plan_[next_subframe_].emitters) {
-        cv::Mat emit;
-        renderer_->renderEmitters(world.mutableData(), emit);
-        emitter_subframes_.push_back(std::move(emit));
-      } else {
-        subframes_.push_back(renderer_->render(world));
-      }
+      // Into the previous frame's buffers (the camera model keeps none of them): no fresh
+      // frame-sized allocation, whose first touch costs page faults, per render.
+      const bool emit = plan_[next_subframe_].emitters;
+      std::vector<cv::Mat>& buffers = emit ? emitter_subframes_ : subframes_;
+      std::size_t& taken = emit ? emitters_taken_ : lit_taken_;
+      if (taken == buffers.size()) buffers.emplace_back();
+      cv::Mat& out = buffers[taken++];
+      if (emit)
+        renderer_->renderEmitters(world.mutableData(), out);
+      else
+        renderer_->render(world.mutableData(), out);
       timing_.since(RunStage::Render, start);
     }
     ++next_subframe_;
@@ -68,6 +71,8 @@ void CameraPipeline::capture(World& world, double t) {
   CapturedFrame frame{frame_, cv::Mat(), truth_, own_};
   if (renderer_) {
     const auto start = RunTiming::Clock::now();
+    subframes_.resize(lit_taken_);  // no-op: every frame plans the same renders
+    emitter_subframes_.resize(emitters_taken_);
     frame.image = camera_.expose(subframes_, emitter_subframes_, noise_rng_);
     timing_.since(RunStage::CameraModel, start);
   }

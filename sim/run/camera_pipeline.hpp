@@ -60,9 +60,10 @@ class CameraPipeline {
     bool emitters;
   };
 
-  FrameTiming frame_;                // being exposed
-  std::vector<PlannedRender> plan_;  // in time order
-  std::vector<cv::Mat> subframes_, emitter_subframes_;
+  FrameTiming frame_;                                   // being exposed
+  std::vector<PlannedRender> plan_;                     // in time order
+  std::vector<cv::Mat> subframes_, emitter_subframes_;  // reused frame to frame
+  std::size_t lit_taken_ = 0, emitters_taken_ = 0;      // rendered for this frame
   std::size_t next_subframe_ = 0;
   bool truth_taken_ = false;
   FrameGroundTruth truth_;
