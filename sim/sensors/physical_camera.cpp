@@ -90,7 +90,29 @@ std::vector<std::pair<double, double>> timeBins(const std::vector<TimedRender>& 
 template <bool kAdd>
 void mosaicRow(const uchar* src, int w, int y, float wk, float* dst) {
   const int off0 = cfaChannel(0, y), off1 = cfaChannel(1, y);
-  for (int x = 0; x + 1 < w; x += 2) {
+  int x = 0;
+#if CV_SIMD128
+  // 16 pixels a step: split B, G, R; even pixels take channel off0, odd ones off1. The same
+  // products and sums as the scalar loop.
+  const cv::v_uint8x16 even(255, 0, 255, 0, 255, 0, 255, 0, 255, 0, 255, 0, 255, 0, 255, 0);
+  const cv::v_float32x4 vw = cv::v_setall_f32(wk);
+  for (; x + 16 <= w; x += 16) {
+    cv::v_uint8x16 c[3];
+    cv::v_load_deinterleave(src + 3 * x, c[0], c[1], c[2]);
+    cv::v_uint16x8 half[2];
+    cv::v_expand(cv::v_select(even, c[off0], c[off1]), half[0], half[1]);
+    for (int h = 0; h < 2; ++h) {
+      cv::v_uint32x4 q[2];
+      cv::v_expand(half[h], q[0], q[1]);
+      for (int k = 0; k < 2; ++k) {
+        float* d = dst + x + 8 * h + 4 * k;
+        const cv::v_float32x4 f = cv::v_cvt_f32(cv::v_reinterpret_as_s32(q[k])) * vw;
+        cv::v_store(d, kAdd ? cv::v_load(d) + f : f);
+      }
+    }
+  }
+#endif
+  for (; x + 1 < w; x += 2) {
     const float a = wk * src[3 * x + off0], b = wk * src[3 * x + 3 + off1];
     dst[x] = kAdd ? dst[x] + a : a;
     dst[x + 1] = kAdd ? dst[x + 1] + b : b;

@@ -151,7 +151,8 @@ const RealisticInputs& realisticInputs() {
   return in;
 }
 
-// The emitter pass: render with recoloured geoms + readback.
+// The emitter pass: render with recoloured geoms + readback, in the rectangles around the
+// emitters (whole_frame:0, what the camera pipeline does) or over the whole frame (1).
 void BM_EmitterPassRender(benchmark::State& state) {
   const sim::Scenario s = sceneAt(1280, 1024);
   sim::World world(s);
@@ -159,12 +160,17 @@ void BM_EmitterPassRender(benchmark::State& state) {
   cv::Mat frame;
   for (auto _ : state) {
     world.step();
-    renderer.renderEmitters(world.mutableData(), frame);
+    renderer.renderEmitters(world.mutableData(), frame, state.range(0) != 0);
     benchmark::DoNotOptimize(frame.data);
   }
   state.SetLabel(context().glRenderer());
 }
-BENCHMARK(BM_EmitterPassRender)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EmitterPassRender)
+    ->ArgName("whole_frame")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // One stage of the realistic chain at 1280x1024: 0 lit mosaic (sensorIrradiance without
 // emitters), 1 emitter regions, 2 emitter irradiance (crosstalk + PSF, all regions),
