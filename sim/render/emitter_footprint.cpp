@@ -47,6 +47,32 @@ void mergeRegions(std::vector<cv::Rect>& regions) {
   }
 }
 
+// A mirror: a point p on it and its unit normal n (world).
+struct Mirror {
+  double p[3], n[3];
+};
+
+// MuJoCo mirrors the scene in planes and in the top (+z) face of boxes.
+std::vector<Mirror> mirrors(const mjModel* model, const mjData* data) {
+  std::vector<Mirror> out;
+  for (int g = 0; g < model->ngeom; ++g) {
+    const int mat = model->geom_matid[g];
+    const int type = model->geom_type[g];
+    if (mat < 0 || !(model->mat_reflectance[mat] > 0.f)) continue;
+    if (type != mjGEOM_PLANE && type != mjGEOM_BOX) continue;
+    Mirror m;
+    const mjtNum* x = data->geom_xpos + 3 * g;
+    const mjtNum* R = data->geom_xmat + 9 * g;
+    const double up = type == mjGEOM_BOX ? model->geom_size[3 * g + 2] : 0.0;
+    for (int k = 0; k < 3; ++k) {
+      m.n[k] = R[3 * k + 2];  // the geom's z axis
+      m.p[k] = x[k] + up * m.n[k];
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::optional<std::vector<cv::Rect>> emitterFootprint(const mjModel* model, const mjData* data,
@@ -56,20 +82,32 @@ std::optional<std::vector<cv::Rect>> emitterFootprint(const mjModel* model, cons
   const mjtNum* R = data->cam_xmat + 9 * camera_id;  // columns: camera x, y, z in the world
   const double f = (frame.height / 2.0) / std::tan(model->cam_fovy[camera_id] * M_PI / 360.0);
   const double znear = model->vis.map.znear * model->stat.extent;
+  // The sphere at world point q, radius r, into `regions`; false if it crosses the near plane.
   std::vector<cv::Rect> regions;
+  auto add = [&](const double q[3], double r) {
+    double c[3];
+    for (int k = 0; k < 3; ++k)
+      c[k] = R[0 + k] * (q[0] - p[0]) + R[3 + k] * (q[1] - p[1]) + R[6 + k] * (q[2] - p[2]);
+    if (-c[2] + r < znear) return true;   // wholly behind the near plane
+    if (-c[2] - r < znear) return false;  // crosses it: the projection is unbounded
+    const cv::Rect b = sphereBounds(c, r, f, frame);
+    if (b.area() > 0) regions.push_back(b);
+    return true;
+  };
+  const std::vector<Mirror> mirror_list = mirrors(model, data);
   for (int g = 0; g < model->ngeom; ++g) {
     const int mat = model->geom_matid[g];
     if (mat < 0 || !is_emitter[static_cast<size_t>(mat)]) continue;
     if (model->geom_type[g] == mjGEOM_PLANE) return std::nullopt;  // unbounded
     const double r = model->geom_rbound[g];
-    const mjtNum* q = data->geom_xpos + 3 * g;
-    double c[3];
-    for (int k = 0; k < 3; ++k)
-      c[k] = R[0 + k] * (q[0] - p[0]) + R[3 + k] * (q[1] - p[1]) + R[6 + k] * (q[2] - p[2]);
-    if (-c[2] + r < znear) continue;             // wholly behind the near plane
-    if (-c[2] - r < znear) return std::nullopt;  // crosses it: the projection is unbounded
-    const cv::Rect b = sphereBounds(c, r, f, frame);
-    if (b.area() > 0) regions.push_back(b);
+    const double* q = data->geom_xpos + 3 * g;
+    if (!add(q, r)) return std::nullopt;
+    for (const Mirror& m : mirror_list) {  // its image: q reflected through the mirror
+      const double h =
+          (q[0] - m.p[0]) * m.n[0] + (q[1] - m.p[1]) * m.n[1] + (q[2] - m.p[2]) * m.n[2];
+      const double image[3] = {q[0] - 2 * h * m.n[0], q[1] - 2 * h * m.n[1], q[2] - 2 * h * m.n[2]};
+      if (!add(image, r)) return std::nullopt;
+    }
   }
   mergeRegions(regions);
   return regions;

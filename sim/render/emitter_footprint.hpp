@@ -12,9 +12,10 @@
 namespace sim {
 
 // Disjoint rectangles (top row first, inside `frame`) covering every emitter geom of
-// `data` seen by camera `camera_id` rendering `frame` pixels; empty: none in view.
-// nullopt: only the whole frame is safe (an emitter crosses the near plane or is a plane).
-// `is_emitter` is indexed by material id.
+// `data` seen by camera `camera_id` rendering `frame` pixels, and its mirror image in every
+// reflective plane or box top (material reflectance > 0, as MuJoCo renders reflections);
+// empty: none in view. nullopt: only the whole frame is safe (an emitter or its image
+// crosses the near plane, or an emitter is a plane). `is_emitter` is indexed by material id.
 std::optional<std::vector<cv::Rect>> emitterFootprint(const mjModel* model, const mjData* data,
                                                       int camera_id, cv::Size frame,
                                                       const std::vector<char>& is_emitter);

@@ -62,9 +62,6 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const EglContext& con
       emitter_materials_.push_back(m);
     }
   }
-  for (int g = 0; g < model->ngeom; ++g)
-    if (model->geom_matid[g] >= 0 && model->mat_reflectance[model->geom_matid[g]] > 0.f)
-      has_mirror_ = true;
 }
 
 OffscreenRenderer::OffscreenRenderer(const World& world, const EglContext& context)
@@ -186,7 +183,7 @@ void OffscreenRenderer::measureUnlitAmbient(mjData* data) {
 void OffscreenRenderer::renderEmitters(mjData* data, cv::Mat& out, bool whole_frame) {
   if (!ambient_measured_) measureUnlitAmbient(data);
   std::optional<std::vector<cv::Rect>> regions;
-  if (!has_mirror_ && !whole_frame)
+  if (!whole_frame)
     regions = emitterFootprint(model_, data, camera_id_, {width_, height_}, is_emitter_);
   if (!regions) {
     const SceneHook hook = [this](mjvScene& scene) { recolourForEmitters(scene); };

@@ -38,8 +38,7 @@ class OffscreenRenderer {
   // times emission / kEmitterScale (so emission up to kEmitterScale stays below 255), with
   // MSAA edge coverage; everything else is 0 (or the floor's reflection of emitters when the
   // scene renders reflections). CV_8UC3 BGR like render(). Drawn only in the rectangles
-  // where emitters can project (sim/render/emitter_footprint.hpp), unless the scene has a
-  // mirror (its reflections of the emitters fall elsewhere): then the whole frame.
+  // where emitters and their reflections can project (sim/render/emitter_footprint.hpp).
   static constexpr double kEmitterScale = 2.0;
   // `whole_frame`: draw every pixel regardless (the reference the regions are tested against).
   void renderEmitters(mjData* data, cv::Mat& out, bool whole_frame = false);
@@ -77,7 +76,6 @@ class OffscreenRenderer {
 
   std::vector<int> emitter_materials_;  // material ids named "emit_*"
   std::vector<char> is_emitter_;        // per material id
-  bool has_mirror_ = false;             // a geom's material has reflectance > 0
   int camera_id_ = -1;
 
   int width_ = 0, height_ = 0;

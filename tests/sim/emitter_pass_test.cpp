@@ -94,14 +94,18 @@ TEST(EmitterPass, ShowsOnlyTheLightBarsInTheirColour) {
 }
 
 // The emitter pass drawn only around the emitters' projections is the whole-frame pass: the
-// same pixels inside its rectangles, black outside. At 4 m facing us, and at 1.5 m turned so
-// two plates (four bars) are in view at once.
+// same pixels inside its rectangles, black outside. At 4 m facing us, at 1.5 m turned so
+// two plates (four bars) are in view at once, and at 4 m on a glossy floor (the bars'
+// reflections are drawn too).
 TEST(EmitterPass, RegionRenderMatchesTheWholeFrame) {
   static const EglContext context;
   Scenario near = plateAt4m(tracker::Color::Blue);
   near.enemy.position = {1.5 + near.enemy.r1, 0.2};
   near.enemy.yaw = M_PI + 0.8;
-  for (const Scenario& s : {plateAt4m(tracker::Color::Red), near}) {
+  Scenario glossy = plateAt4m(tracker::Color::Red);
+  glossy.arena.glossy_floor = true;
+  glossy.arena.floor_reflectance = 0.25;
+  for (const Scenario& s : {plateAt4m(tracker::Color::Red), near, glossy}) {
     World world(s);
     OffscreenRenderer renderer(world, context);
     cv::Mat regions, whole;
