@@ -25,9 +25,9 @@ cv::Rect sphereBounds(const double c[3], double r, double f, cv::Size frame) {
   const int y0 = static_cast<int>(std::floor(cy - f * hi(c[1]))) - kPadPx;
   const int y1 = static_cast<int>(std::ceil(cy - f * lo(c[1]))) + kPadPx;
   // Clamp before building the rectangle: far off-screen bounds must not overflow int.
-  auto clampX = [&](int v) { return std::clamp(v, 0, frame.width); };
-  auto clampY = [&](int v) { return std::clamp(v, 0, frame.height); };
-  return cv::Rect(cv::Point(clampX(x0), clampY(y0)), cv::Point(clampX(x1), clampY(y1)));
+  auto clamp_x = [&](int v) { return std::clamp(v, 0, frame.width); };
+  auto clamp_y = [&](int v) { return std::clamp(v, 0, frame.height); };
+  return cv::Rect(cv::Point(clamp_x(x0), clamp_y(y0)), cv::Point(clamp_x(x1), clamp_y(y1)));
 }
 
 // Merge overlapping rectangles, and neighbours whose union costs little more than the two.
