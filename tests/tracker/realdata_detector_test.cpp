@@ -1,9 +1,9 @@
 // The detector on real camera frames (AIMLOOP_SHARED_DIR/realdata, see its README.md), scored
 // by tracker_eval's library with the one default config for every camera: each labelled
 // real set must reach the target, recall >= 0.9 and precision >= 0.95, with
-// label-level keypoints. Where today's detector does not (docs/detector.md), the set's
-// bound is the recall it reaches now, so that it cannot get worse unnoticed; those sets
-// must still show no false plate.
+// label-level keypoints. Where the detector does not (koala, docs/detector.md), the set's
+// bound is the recall it reaches now, so that it cannot get worse unnoticed; it must still
+// show no false plate.
 // Labels: the sets' own (pylabel_outpost) or this project's hand labels
 // (tests/data/realdata_labels/README.md says how they were made).
 #include <gtest/gtest.h>
@@ -37,23 +37,22 @@ struct RealSet {
   // large bloomed bars of rm_auto_aim_docs (20 px wide) leave more room between the
   // labelled glow tips and the bar's lit core.
   double keypoint_median_max_px;
-  // The target; lower only where today's detector falls short (the figure it reaches).
+  // The target; lower only where the detector falls short (the figure it reaches).
   double min_recall = kTargetRecall;
 };
 
 const RealSet kSets[] = {
     {"pylabel_outpost", kRealData + "pylabel_outpost/resources/test_dataset/images",
-     kRealData + "pylabel_outpost/resources/test_dataset/labels", LabelFormat::Pylabel, 2.5,
-     0.4},  // short of the target: 2 of 5 (bright shelves pass the fixed 80 DN threshold)
-    {"rmoss", kRealData + "rmoss", kLabels + "rmoss", LabelFormat::Sjtu4pt, 2.5,
-     0.0},  // short of the target: the plate is not found (a bright wall merges with its bars)
+     kRealData + "pylabel_outpost/resources/test_dataset/labels", LabelFormat::Pylabel, 2.5},
+    {"rmoss", kRealData + "rmoss", kLabels + "rmoss", LabelFormat::Sjtu4pt, 2.5},
     {"irmv", kRealData + "irmv", kLabels + "irmv", LabelFormat::Sjtu4pt, 3.0},
     {"rm_auto_aim_docs", kRealData + "rm_auto_aim_docs", kLabels + "rm_auto_aim_docs",
      LabelFormat::Sjtu4pt, 4.5},
     {"neurons_rgb", kRealData + "neurons_rgb/JPEGImages", kLabels + "neurons_rgb",
-     LabelFormat::Sjtu4pt, 3.0, 0.83},  // short of the target: 10 of 12
+     LabelFormat::Sjtu4pt, 3.0},
     {"koala", kRealData + "koala_ai_challenge/src/images/training/200each", kLabels + "koala",
-     LabelFormat::Sjtu4pt, 2.5, 0.0},  // short of the target: none of the 4 tiny far plates
+     LabelFormat::Sjtu4pt, 2.5, 0.75},  // short of the target: 3 of 4 (the 12 px red "1" is
+                                        // white with a one-pixel red rim: no color is read)
 };
 
 tracker::TrackerConfig defaultConfig() {
@@ -111,15 +110,12 @@ TEST(RealDataGate, NeuronsRgb) {
 }
 TEST(RealDataGate, Koala) { expectDefaultConfigFindsThePlatesAndNothingElse(setNamed("koala")); }
 
-// A blue infantry "4" at roughly 3 m, 1280x720, with its calibration, at a plausible PnP
-// distance. The default config does not find it yet (see kSets): a fixed 170 DN threshold
-// (the wall behind reaches ~130 DN) checks the keypoints and PnP meanwhile.
+// A blue infantry "4" at roughly 3 m, 1280x720 in front of a bright wall (~130 DN), found
+// with the default config at a plausible PnP distance, with its calibration.
 TEST(RealDataDetector, RmossInfantryFourIsFoundAtAPlausibleDistance) {
   const cv::Mat img = cv::imread(kRealData + "rmoss/test.jpg", cv::IMREAD_COLOR);
   ASSERT_FALSE(img.empty());
-  tracker::DetectorParams params = defaultConfig().detector;
-  params.light_bar.brightness_threshold = 170;
-  tracker::ArmorDetector detector(params);
+  tracker::ArmorDetector detector(defaultConfig().detector);
   const auto found = detector.detect(img);
   const tracker::ArmorDetection* plate = nullptr;
   for (const auto& f : found) {

@@ -243,37 +243,40 @@ void refineBar(const cv::Mat& bgr, const CoarseBar& coarse, const LightBarParams
 }
 
 // A bar unevenly bright along its length breaks into pieces end to end when its core is
-// cut: two bars of one color and about one width (within 2x), parallel, on one line and
-// with a gap shorter than the shorter of them are joined into one, from the upper one's top to the lower one's bottom.
+// cut: two bars of one color and about one width (within 2x), parallel, on one line, that
+// overlap by less than half the shorter or leave a gap shorter than it, are joined into one
+// from the upper one's top to the lower one's bottom.
 void joinBarsEndToEnd(std::vector<LightBar>& bars) {
   constexpr double kMaxAngleDeg = 10.0;
   for (bool joined = true; joined;) {
     joined = false;
     for (size_t i = 0; i < bars.size() && !joined; ++i)
       for (size_t j = i + 1; j < bars.size() && !joined; ++j) {
-        LightBar& a = bars[i].center.y <= bars[j].center.y ? bars[i] : bars[j];
-        const LightBar& b = bars[i].center.y <= bars[j].center.y ? bars[j] : bars[i];
+        const bool i_upper = bars[i].center.y <= bars[j].center.y;
+        LightBar& a = i_upper ? bars[i] : bars[j];
+        const LightBar& b = i_upper ? bars[j] : bars[i];
         if (a.color != b.color || std::abs(a.tilt_deg - b.tilt_deg) > kMaxAngleDeg) continue;
         const cv::Point2f axis = barAxis(a);
+        const float shorter = std::min(a.length_px, b.length_px);
         const float gap = dot(b.top - a.bottom, axis);
         const float off_line = std::abs(dot(b.center - a.center, normalOf(axis)));
-        if (gap < 0.f || gap > std::min(a.length_px, b.length_px) ||
-            off_line > std::max(a.width_px, b.width_px) ||
-            std::max(a.width_px, b.width_px) > 2.f * std::min(a.width_px, b.width_px))
+        const float wider = std::max(a.width_px, b.width_px);
+        if (gap < -0.5f * shorter || gap > shorter || off_line > wider ||
+            wider > 2.f * std::min(a.width_px, b.width_px) || dot(b.bottom - a.bottom, axis) <= 0.f)
           continue;
         a.bottom = b.bottom;
         a.center = 0.5f * (a.top + a.bottom);
         a.length_px = std::hypot(a.bottom.x - a.top.x, a.bottom.y - a.top.y);
-        a.width_px = std::max(a.width_px, b.width_px);
+        a.width_px = wider;
         a.tilt_deg = static_cast<float>(tiltDegOf(barAxis(a)));
-        bars.erase(bars.begin() + static_cast<long>(&b == &bars[i] ? i : j));
+        bars.erase(bars.begin() + static_cast<long>(i_upper ? j : i));
         joined = true;
       }
   }
 }
 
 // One physical bar can break into several blobs (JPEG ringing, uneven saturation): keep
-// the longest of bars whose centres lie next to each other.
+// the longest of bars of one color whose centres lie next to each other.
 void dropDuplicateBars(std::vector<LightBar>& bars) {
   std::sort(bars.begin(), bars.end(),
             [](const LightBar& a, const LightBar& b) { return a.length_px > b.length_px; });
@@ -281,6 +284,7 @@ void dropDuplicateBars(std::vector<LightBar>& bars) {
   for (const LightBar& bar : bars) {
     bool duplicate = false;
     for (const LightBar& k : kept) {
+      if (k.color != bar.color) continue;
       const cv::Point2f axis = (k.bottom - k.top) / std::max(k.length_px, 1e-3f);
       const cv::Point2f d = bar.center - k.center;
       // Closer than 0.4 bar lengths across: no armor pairs bars that close (spacing >= 1 length).
@@ -402,6 +406,14 @@ bool acceptBar(const cv::Mat& bgr, const Region& core, const CoarseBar& coarse, 
   return true;
 }
 
+// The level a light's peak reaches at least: 1.5 margins above the local background, where
+// the edges and glints of merely bright things (shelves, poles in a lit lab) stay below;
+// in a dark frame, the lit threshold.
+int seedLevel(const LightBarParams& params, int background) {
+  return std::min(255, std::max(params.brightness_threshold,
+                                background + 3 * params.lit_margin_dn / 2));
+}
+
 // The image pixels of block (bx, by).
 cv::Rect blockRect(int bx, int by, cv::Size image) {
   return cv::Rect(bx * kBlockPx, by * kBlockPx, kBlockPx, kBlockPx) &
@@ -450,9 +462,8 @@ void cutIntoBars(const Values& values, const Region& region, int background,
   }
 }
 
-// A lit blob whose peak stands less than twice the lit margin above the background is
-// the edge of something merely bright, never a light. Otherwise it is cut into bars on the
-// core measure. A piece without a bar-shaped core whose brightest channel is clipped is a
+// A lit blob whose peak does not reach the seed level is the edge of something merely
+// bright, never a light. Otherwise it is cut into bars on the core measure. A piece without a bar-shaped core whose brightest channel is clipped is a
 // white core inside a saturated glow: it is cut again on the middle channel, and tried
 // whole only when that finds no bar either.
 void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& blob,
@@ -460,7 +471,7 @@ void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& b
                 const cv::Mat& mid_background_map, std::vector<LightBar>& bars) {
   const cv::Point middle = 0.5 * (blob.box.tl() + blob.box.br());
   const int background = backgroundAt(max_background, middle);
-  if (peakOf(core_measure(blob.box), blob) < background + 2 * params.lit_margin_dn) return;
+  if (peakOf(core_measure(blob.box), blob) < seedLevel(params, background)) return;
   const int mid_background = backgroundAt(mid_background_map, middle);
   const int lit = std::max(params.brightness_threshold, background + params.lit_margin_dn);
   const int color_level =
@@ -541,7 +552,7 @@ void LightBarFinder::mapBackground(const cv::Mat& bgr) {
 
 // Lit where the lit measure exceeds the block's threshold (the local background plus the
 // margin, at least brightness_threshold), and only in blocks next to a seed (a pixel only a
-// light can be: twice the margin above the background, vivid), so that the edges and
+// light can be: at the seed level, vivid), so that the edges and
 // glints of bright things around the frame are not traced at all. Each row is scanned in
 // blocks: a block's bytes are max-reduced first (vectorises well) and only blocks that reach
 // their threshold are done per pixel, so a dark frame costs one pass. Returns the bounding
@@ -571,7 +582,7 @@ cv::Rect LightBarFinder::binarise(const cv::Mat& bgr) {
         std::memset(core + bx, 0, n);
         continue;
       }
-      const int seed_level = std::min(255, std::max(thr, background[b] + 2 * params_.lit_margin_dn));
+      const int seed_level = seedLevel(params_, background[b]);
       lit_row[b] = 1;
       if (markLitPixels(block, n, static_cast<uchar>(thr), static_cast<uchar>(seed_level),
                         dst + bx, core + bx))
@@ -606,14 +617,19 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
   if (lit.empty()) return bars;
   contours_.clear();
   cv::findContours(binary_(lit), contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, lit.tl());
-  // A blob whose box does not even reach the peak a light needs is not traced further.
-  const auto bright_enough = [&](const cv::Rect& box) {
+  // A blob with no seed in its box (lit_pixels.hpp) is the edge or glint of something
+  // merely bright, never a light: it is not traced further.
+  const auto has_seed = [&](const cv::Rect& box) {
     const int background = backgroundAt(background_, 0.5 * (box.tl() + box.br()));
-    double peak = 0.0;
-    cv::minMaxLoc(core_measure_(box), nullptr, &peak);
-    return peak >= background + 2 * params_.lit_margin_dn;
+    const uchar level = static_cast<uchar>(seedLevel(params_, background));
+    for (int y = box.y; y < box.y + box.height; ++y) {
+      const uchar* p = bgr.ptr<uchar>(y) + 3 * box.x;
+      for (int x = 0; x < box.width; ++x, p += 3)
+        if (isSeed(p, level)) return true;
+    }
+    return false;
   };
-  for (const Region& blob : regionsOf(contours_, params_.min_area_px, bright_enough))
+  for (const Region& blob : regionsOf(contours_, params_.min_area_px, has_seed))
     barsOfBlob(bgr, core_measure_, blob, params_, background_, mid_background_, bars);
   joinBarsEndToEnd(bars);
   dropDuplicateBars(bars);

@@ -24,7 +24,7 @@ struct LightBarParams {
   // A blob's core: max(B, G, R) above background + core_level * (blob peak - background).
   double core_level = 0.5;
   // ... and each piece of it again at this fraction of its own peak: the bar's core.
-  double core_tip_level = 0.8;
+  double core_tip_level = 0.65;
   double min_area_px = 6.0;        // blob pixel area below this is noise
   double min_length_px = 4.0;      // bar length (rotated-rect long side) below this is noise
   double min_aspect_ratio = 1.6;   // length / width: rejects round lamps
