@@ -25,7 +25,8 @@ extrinsics:
 detector:
   brightness_threshold: 80         # DN: a lit pixel's max(B,G,R) is above it ...
   lit_margin_dn: 60                # ... and this far above the local background
-  core_level: 0.5                  # a blob's core: above background + this * (peak - background)
+  core_level: 0.5                  # a lit blob is cut at this height between background and peak
+  core_tip_level: 0.65             # ... and each piece again at this height of its own peak: its core
   min_area_px: 6.0
   min_length_px: 4.0
   min_aspect_ratio: 1.6            # bar length / width
