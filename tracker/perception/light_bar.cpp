@@ -553,42 +553,37 @@ void LightBarFinder::mapBackground(const cv::Mat& bgr) {
 // Lit where the lit measure exceeds the block's threshold (the local background plus the
 // margin, at least brightness_threshold), and only in blocks next to a seed (a pixel only a
 // light can be: at the seed level, vivid), so that the edges and
-// glints of bright things around the frame are not traced at all. Each row is scanned in
-// blocks: a block's bytes are max-reduced first (vectorises well) and only blocks that reach
-// their threshold are done per pixel, so a dark frame costs one pass. Returns the bounding
+// glints of bright things around the frame are not traced at all. A block's bytes are
+// max-reduced first (every other row) and only blocks that reach their threshold are done
+// per pixel, so a dark frame costs half a vectorised pass. Returns the bounding
 // box of the lit blocks (empty if none).
 cv::Rect LightBarFinder::binarise(const cv::Mat& bgr) {
   binary_.create(bgr.rows, bgr.cols, CV_8UC1);
-  core_measure_.create(bgr.rows, bgr.cols, CV_8UC1);
+  binary_.setTo(0);
+  core_measure_.create(bgr.rows, bgr.cols, CV_8UC1);  // read only inside lit blobs
   const int bw = background_.cols, bh = background_.rows;
   cv::Mat has_lit(bh, bw, CV_8UC1, cv::Scalar(0)), has_seed(bh, bw, CV_8UC1, cv::Scalar(0));
-  for (int y = 0; y < bgr.rows; ++y) {
-    const uchar* src = bgr.ptr<uchar>(y);
-    uchar* dst = binary_.ptr<uchar>(y);
-    uchar* core = core_measure_.ptr<uchar>(y);
-    const uchar* background = background_.ptr<uchar>(y / kBlockPx);
-    uchar* lit_row = has_lit.ptr<uchar>(y / kBlockPx);
-    uchar* seed_row = has_seed.ptr<uchar>(y / kBlockPx);
-    for (int bx = 0; bx < bgr.cols; bx += kBlockPx) {
-      const int n = std::min(kBlockPx, bgr.cols - bx);
-      const int b = bx / kBlockPx;
-      const int thr = std::min(254, std::max(params_.brightness_threshold,
-                                             background[b] + params_.lit_margin_dn));
-      const uchar* block = src + 3 * bx;
-      uchar brightest = 0;
-      for (int i = 0; i < 3 * n; ++i) brightest = std::max(brightest, block[i]);
-      if (brightest <= thr) {
-        std::memset(dst + bx, 0, n);
-        std::memset(core + bx, 0, n);
-        continue;
-      }
-      const int seed_level = seedLevel(params_, background[b]);
-      lit_row[b] = 1;
-      if (markLitPixels(block, n, static_cast<uchar>(thr), static_cast<uchar>(seed_level),
-                        dst + bx, core + bx))
-        seed_row[b] = 1;
+  for (int by = 0; by < bh; ++by)
+    for (int b = 0; b < bw; ++b) {
+      const cv::Rect block = blockRect(b, by, bgr.size());
+      const int background = background_.at<uchar>(by, b);
+      const int thr =
+          std::min(254, std::max(params_.brightness_threshold, background + params_.lit_margin_dn));
+      // Every other row: a light spans at least min_length_px rows, tilted 40 degrees at most.
+      bool lit = false;
+      for (int y = block.y; y < block.y + block.height && !lit; y += 2)
+        lit = maxByte(bgr.ptr<uchar>(y) + 3 * block.x, 3 * block.width) > thr;
+      if (!lit) continue;
+      has_lit.at<uchar>(by, b) = 1;
+      const uchar seed_level = static_cast<uchar>(seedLevel(params_, background));
+      bool seed = false;
+      for (int y = block.y; y < block.y + block.height; ++y)
+        seed = markLitPixels(bgr.ptr<uchar>(y) + 3 * block.x, block.width, static_cast<uchar>(thr),
+                             seed_level, binary_.ptr<uchar>(y) + block.x,
+                             core_measure_.ptr<uchar>(y) + block.x) ||
+               seed;
+      has_seed.at<uchar>(by, b) = seed;
     }
-  }
   cv::Mat near_seed;
   cv::dilate(has_seed, near_seed, cv::Mat());
   int bx_lo = bw, bx_hi = -1, by_lo = bh, by_hi = -1;

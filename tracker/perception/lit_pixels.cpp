@@ -29,6 +29,18 @@ bool isSeed(const uchar* p, uchar seed_level) {
   return litMeasure(p) >= seed_level && 3 * (hi - lo) >= hi;
 }
 
+uchar maxByte(const uchar* bytes, int n) {
+  int i = 0;
+  uchar m = 0;
+#if CV_SIMD128
+  cv::v_uint8x16 acc = cv::v_setzero_u8();
+  for (; i + 16 <= n; i += 16) acc = cv::v_max(acc, cv::v_load(bytes + i));
+  m = static_cast<uchar>(cv::v_reduce_max(acc));
+#endif
+  for (; i < n; ++i) m = std::max(m, bytes[i]);
+  return m;
+}
+
 bool markLitPixels(const uchar* bgr, int n, uchar threshold, uchar seed_level, uchar* lit,
                    uchar* core) {
   int i = 0;

@@ -23,6 +23,9 @@ uchar coreMeasure(const uchar* bgr);
 // vivid color (max(B, R) - min(B, G, R) at least max(B, R) / 3).
 bool isSeed(const uchar* bgr, uchar seed_level);
 
+// The largest byte of n bytes (n >= 1): an upper bound of every measure of the pixels.
+uchar maxByte(const uchar* bytes, int n);
+
 // Marks each of n BGR pixels 255 in `lit` when its lit measure exceeds `threshold`, else 0,
 // and writes its core measure to `core`. Returns whether one of them is a seed.
 // Bit-identical to litMeasure, coreMeasure and isSeed.
