@@ -23,7 +23,7 @@ extrinsics:
   translation: [0.08, 0.0, 0.05]   # m
 
 detector:
-  brightness_threshold: 80         # DN: a lit pixel's max(B,G,R) is above it ...
+  brightness_threshold: 80         # DN: a lit pixel's measure (max(B,R), grey and green suppressed) is above it ...
   lit_margin_dn: 60                # ... and this far above the local background
   core_level: 0.5                  # a lit blob is cut at this height between background and peak
   core_tip_level: 0.65             # ... and each piece again at this height of its own peak: its core

@@ -26,8 +26,8 @@ constexpr int kBlockPx = 32;       // background map and binarisation block
 float dot(cv::Point2f a, cv::Point2f b) { return a.x * b.x + a.y * b.y; }
 cv::Point2f normalOf(cv::Point2f axis) { return {-axis.y, axis.x}; }
 
-CoarseBar coarseBarOf(const std::vector<cv::Point>& pixels) {
-  const cv::RotatedRect rr = cv::minAreaRect(pixels);
+CoarseBar coarseBarOf(const std::vector<cv::Point>& outline) {
+  const cv::RotatedRect rr = cv::minAreaRect(outline);
   cv::Point2f corners[4];
   rr.points(corners);
   const cv::Point2f e01 = corners[1] - corners[0];
@@ -45,6 +45,12 @@ double tiltDegOf(cv::Point2f axis_down) {
   return std::atan2(-axis_down.x, axis_down.y) * kRadToDeg;
 }
 
+// B and R within 20 % of each other and clipped: a white core, which carries no color.
+bool isWhiteCore(const uchar* p) {
+  const uchar hi = std::max(p[0], p[2]), lo = std::min(p[0], p[2]);
+  return hi >= kClippedDn && 5 * lo >= 4 * hi;
+}
+
 // Sums R and B over the lit pixels of a box around a bar (its rim and halo included), but
 // not over clipped whitish ones (B and R within 20 % of each other): a white core carries
 // no color.
@@ -55,8 +61,7 @@ float colorContrastOf(const cv::Mat& bgr, const cv::Rect& box, int lit_level) {
     const uchar* p = bgr.ptr<uchar>(y) + 3 * roi.x;
     for (int x = 0; x < roi.width; ++x, p += 3) {
       if (std::max({p[0], p[1], p[2]}) < lit_level) continue;
-      const uchar hi = std::max(p[0], p[2]), lo = std::min(p[0], p[2]);
-      if (hi >= kClippedDn && 5 * lo >= 4 * hi) continue;  // a white core: no color
+      if (isWhiteCore(p)) continue;
       sum_b += p[0];
       sum_r += p[2];
     }
@@ -313,9 +318,10 @@ cv::Mat middleChannelOf(const cv::Mat& bgr_patch) {
   return mid;
 }
 
-// A blob: its bounding box (image pixels), a box-sized mask (255 inside, holes filled) and
-// its pixel count.
+// A blob: its outer outline and bounding box (image pixels), a box-sized mask (255 inside,
+// holes filled) and its pixel count.
 struct Region {
+  std::vector<cv::Point> outline;
   cv::Rect box;
   cv::Mat mask;
   double area = 0.0;
@@ -343,6 +349,7 @@ std::vector<Region> regionsOf(const std::vector<std::vector<cv::Point>>& contour
     r.mask = cv::Mat::zeros(r.box.size(), CV_8UC1);
     cv::drawContours(r.mask, contours, static_cast<int>(i), cv::Scalar(255), cv::FILLED,
                      cv::LINE_8, cv::noArray(), 0, -r.box.tl());
+    r.outline = contours[i];
     regions.push_back(std::move(r));
   }
   return regions;
@@ -367,17 +374,14 @@ std::vector<Region> coresOf(const cv::Mat& values, const Region& region, int pea
   cv::threshold(values, above, cut, 255, cv::THRESH_BINARY);
   above &= region.mask;
   std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(framed, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE,
+  cv::findContours(framed, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE,
                    region.box.tl() - cv::Point(1, 1));
   return regionsOf(contours, min_area);
 }
 
 bool hasBarShape(const Region& core, const LightBarParams& params, CoarseBar& coarse) {
   if (core.area < params.min_area_px) return false;
-  std::vector<cv::Point> pixels;
-  cv::findNonZero(core.mask, pixels);
-  for (cv::Point& p : pixels) p += core.box.tl();
-  coarse = coarseBarOf(pixels);
+  coarse = coarseBarOf(core.outline);
   const double aspect = coarse.length_px / coarse.width_px;
   return coarse.length_px >= params.min_length_px && aspect >= params.min_aspect_ratio &&
          aspect <= params.max_aspect_ratio &&
@@ -611,20 +615,31 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
   std::vector<LightBar> bars;
   if (lit.empty()) return bars;
   contours_.clear();
-  cv::findContours(binary_(lit), contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, lit.tl());
+  // Outlines as runs' end points (CHAIN_APPROX_SIMPLE): the same polygons, far fewer points
+  // to fill.
+  cv::findContours(binary_(lit), contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE, lit.tl());
   // A blob with no seed in its box (lit_pixels.hpp) is the edge or glint of something
   // merely bright, never a light: it is not traced further.
-  const auto has_seed = [&](const cv::Rect& box) {
+  // Nor is a blob whose lit pixels are not, on the whole, red or blue (the colored fringes
+  // of white things are both).
+  const auto may_be_light = [&](const cv::Rect& box) {
     const int background = backgroundAt(background_, 0.5 * (box.tl() + box.br()));
     const uchar level = static_cast<uchar>(seedLevel(params_, background));
+    bool seed = false;
+    double sum_b = 0.0, sum_r = 0.0;
     for (int y = box.y; y < box.y + box.height; ++y) {
       const uchar* p = bgr.ptr<uchar>(y) + 3 * box.x;
-      for (int x = 0; x < box.width; ++x, p += 3)
-        if (isSeed(p, level)) return true;
+      const uchar* is_lit = binary_.ptr<uchar>(y) + box.x;
+      for (int x = 0; x < box.width; ++x, p += 3) {
+        if (!is_lit[x] || isWhiteCore(p)) continue;
+        seed = seed || isSeed(p, level);
+        sum_b += p[0];
+        sum_r += p[2];
+      }
     }
-    return false;
+    return seed && std::abs(sum_b - sum_r) >= params_.min_color_contrast * (sum_b + sum_r);
   };
-  for (const Region& blob : regionsOf(contours_, params_.min_area_px, has_seed))
+  for (const Region& blob : regionsOf(contours_, params_.min_area_px, may_be_light))
     barsOfBlob(bgr, core_measure_, blob, params_, background_, mid_background_, bars);
   joinBarsEndToEnd(bars);
   dropDuplicateBars(bars);

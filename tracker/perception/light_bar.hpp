@@ -1,11 +1,12 @@
 // Light-bar extraction: the first stage of the feature-point armor detector.
-// A light bar is an emitter far brighter than what lies around it, whatever the exposure.
-// So a pixel is lit when max(B, G, R) stands lit_margin_dn above the local background
-// (a coarse map of the frame's own brightness) and above brightness_threshold. Each lit
-// blob is then cut at its own half height between that background and its peak: the bar's
-// core stays, its glow and a bright wall or floor it touches drop away, and bars merged by
-// glow fall apart. A core is accepted by its geometry and by the color of the rim and halo
-// around it, and refined to sub-pixel end points on a small ROI only.
+// A light bar is a red or blue emitter far brighter than what lies around it, whatever the
+// exposure. So a pixel is lit when its lit measure (lit_pixels.hpp) stands lit_margin_dn
+// above the local background (a coarse map of the frame's own brightness) and above
+// brightness_threshold. Each lit blob is then cut at its own height between that background
+// and its peak, and each piece again at its own: the bar's core stays, its glow and a bright
+// sticker, wall or lamp it touches drop away, and bars merged by glow fall apart. A core is
+// accepted by its geometry and by the color of the rim and halo around it, and refined to
+// sub-pixel end points on a small ROI only (docs/detector.md).
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -17,11 +18,12 @@ namespace tracker {
 
 // Every threshold of the light-bar stage. One set serves low- and normal-exposure cameras.
 struct LightBarParams {
-  int brightness_threshold = 80;  // DN: a lit pixel's max(B, G, R) exceeds this at least
-  // DN: ... and exceeds the local background (the darkest block mean of max(B, G, R) in the
-  // 3 x 3 blocks of 32 px around it) by this much, so a bright wall or a lit floor is not lit.
+  int brightness_threshold = 80;  // DN: a lit pixel's lit measure exceeds this at least
+  // DN: ... and exceeds the local background (the darkest block mean of the lit measure in
+  // the 3 x 3 blocks of 32 px around it) by this much, so a bright wall or a lit floor is not
+  // lit. Seeds stand 1.5 margins above the background.
   int lit_margin_dn = 60;
-  // A blob's core: max(B, G, R) above background + core_level * (blob peak - background).
+  // A blob is cut at background + core_level * (its peak - background) ...
   double core_level = 0.5;
   // ... and each piece of it again at this fraction of its own peak: the bar's core.
   double core_tip_level = 0.65;
@@ -30,10 +32,10 @@ struct LightBarParams {
   double min_aspect_ratio = 1.6;   // length / width: rejects round lamps
   double max_aspect_ratio = 25.0;  // rejects long thin reflections and cables
   double max_tilt_deg = 40.0;      // bar axis from the image vertical: rejects wide lights
-  // |sum B - sum R| / (sum B + sum R) over the bar and its halo: white lights stay below.
+  // |sum B - sum R| / (sum B + sum R) over the bar and its rim: white lights stay below.
   double min_color_contrast = 0.15;
-  // Pixels that count for the color sum: max channel above this fraction of the threshold
-  // (so the colored halo around a saturated, white core counts too).
+  // Pixels that count for the color sum: max channel above background + this fraction of
+  // (lit threshold - background), so the colored halo around a white core counts too.
   double color_pixel_fraction = 0.5;
   // A bar is measured on its saturated core (the middle of B, G, R: bright in at least two
   // channels, so the single-color glow around it drops out) when the core's brightest
