@@ -21,7 +21,7 @@ struct CoarseBar {
   float width_px;
 };
 
-constexpr int kBlockPx = 32;       // background map and binarisation block
+constexpr int kBlockPx = 32;  // background map and binarisation block
 
 float dot(cv::Point2f a, cv::Point2f b) { return a.x * b.x + a.y * b.y; }
 cv::Point2f normalOf(cv::Point2f axis) { return {-axis.y, axis.x}; }
@@ -335,8 +335,7 @@ double blobAreaPx(const std::vector<cv::Point>& contour) {
 
 // The regions of outer contours (image coordinates) of at least min_area pixels whose
 // bounding box passes `keep`.
-std::vector<Region> regionsOf(const std::vector<std::vector<cv::Point>>& contours,
-                              double min_area,
+std::vector<Region> regionsOf(const std::vector<std::vector<cv::Point>>& contours, double min_area,
                               const std::function<bool(const cv::Rect&)>& keep = {}) {
   std::vector<Region> regions;
   for (size_t i = 0; i < contours.size(); ++i) {
@@ -347,8 +346,8 @@ std::vector<Region> regionsOf(const std::vector<std::vector<cv::Point>>& contour
     r.box = cv::boundingRect(contours[i]);
     if (keep && !keep(r.box)) continue;
     r.mask = cv::Mat::zeros(r.box.size(), CV_8UC1);
-    cv::drawContours(r.mask, contours, static_cast<int>(i), cv::Scalar(255), cv::FILLED,
-                     cv::LINE_8, cv::noArray(), 0, -r.box.tl());
+    cv::drawContours(r.mask, contours, static_cast<int>(i), cv::Scalar(255), cv::FILLED, cv::LINE_8,
+                     cv::noArray(), 0, -r.box.tl());
     r.outline = contours[i];
     regions.push_back(std::move(r));
   }
@@ -414,8 +413,8 @@ bool acceptBar(const cv::Mat& bgr, const Region& core, const CoarseBar& coarse, 
 // the edges and glints of merely bright things (shelves, poles in a lit lab) stay below;
 // in a dark frame, the lit threshold.
 int seedLevel(const LightBarParams& params, int background) {
-  return std::min(255, std::max(params.brightness_threshold,
-                                background + 3 * params.lit_margin_dn / 2));
+  return std::min(255,
+                  std::max(params.brightness_threshold, background + 3 * params.lit_margin_dn / 2));
 }
 
 // The image pixels of block (bx, by).
@@ -467,9 +466,9 @@ void cutIntoBars(const Values& values, const Region& region, int background,
 }
 
 // A lit blob whose peak does not reach the seed level is the edge of something merely
-// bright, never a light. Otherwise it is cut into bars on the core measure. A piece without a bar-shaped core whose brightest channel is clipped is a
-// white core inside a saturated glow: it is cut again on the middle channel, and tried
-// whole only when that finds no bar either.
+// bright, never a light. Otherwise it is cut into bars on the core measure. A piece without a
+// bar-shaped core whose brightest channel is clipped is a white core inside a saturated glow: it is
+// cut again on the middle channel, and tried whole only when that finds no bar either.
 void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& blob,
                 const LightBarParams& params, const cv::Mat& max_background,
                 const cv::Mat& mid_background_map, std::vector<LightBar>& bars) {
@@ -491,14 +490,17 @@ void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& b
   const Values core_values{core_measure, {0, 0}};
   cutIntoBars(core_values, blob, background, params, try_bar, &no_core);
   for (const Region& piece : no_core) {
-    const size_t before = bars.size();
-    bool shaped = false;
+    bool found = false;
     if (peakOf(core_values.in(piece.box), piece) >= kClippedDn) {
-      const auto try_mid = [&](const Region& core) { return shaped = try_bar(core) || shaped; };
+      const auto try_mid = [&](const Region& core) {
+        const bool shaped = try_bar(core);
+        found = found || shaped;
+        return shaped;
+      };
       const Values mid{middleChannelOf(bgr(piece.box)), piece.box.tl()};
       cutIntoBars(mid, piece, mid_background, params, try_mid, nullptr);
     }
-    if (!shaped && bars.size() == before) try_bar(piece);
+    if (!found) try_bar(piece);
   }
 }
 
@@ -552,7 +554,6 @@ void LightBarFinder::mapBackground(const cv::Mat& bgr) {
   cv::erode(max_means, background_, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
   cv::erode(mid_means, mid_background_, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
 }
-
 
 // Lit where the lit measure exceeds the block's threshold (the local background plus the
 // margin, at least brightness_threshold), and only in blocks next to a seed (a pixel only a
