@@ -23,7 +23,8 @@ gimbal:
   pivot_height: 0.40   # m
 
 camera:
-  model: simple        # realistic: HDR light bars, bloom, Bayer sensor (docs/camera-model.md); the suite's bounds are still measured with simple
+  model: realistic     # HDR light bars, bloom, Bayer sensor (docs/camera-model.md); simple: the
+                       # earlier model, for unit-level tests (--set camera.model=simple)
   width: 1280
   height: 1024
   fovy_deg: 40.0

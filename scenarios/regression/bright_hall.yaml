@@ -10,16 +10,19 @@ enemy:
 arena:
   lighting: bright_hall
 
-# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.63 0.68 0.60 0.67 0.67 of 19/19/15/18/15 shots
-#   aim_error_rms 52.7 57.3 56.4 55.9 56.3 mrad; track_pos_rms 21.9 31.1 18.2 30.4 39.7 mm
-#   detect_recall 0.401 0.413 0.389 0.384 0.385 (about half the dim hall's: the detector loses
-#   plates in bright light); attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+# Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
+# Measured 2026-12-16, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.81 0.77 0.58 0.71 0.68 of 21/22/19/21/22 shots
+#   aim_error_rms 47.9 53.4 53.2 54.1 52.1 mrad; track_pos_rms 90.1 92.5 91.9 101.8 101.7 mm
+#   detect_recall 0.729 0.728 0.729 0.733 0.728; detect_precision 1.000-1.000
+#   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+# Recall 0.73, as in the dim hall (the old detector's was 0.38-0.41: it lost plates to the lit
+# sticker print between the bars); hit rate 0.58-0.81 (was 0.60-0.68).
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.50"
-  aim_error_rms_mrad: "<= 71.6"
-  track_pos_rms_mm: "<= 49.6"
-  detect_recall: ">= 0.33"
+  hit_rate: ">= 0.47"
+  aim_error_rms_mrad: "<= 67.7"
+  track_pos_rms_mm: "<= 127.2"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -14,17 +14,17 @@ host_clock:
 link:
   serial_jitter_ms: 0.5
 
-# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 0.72 1.00 0.97 of 37/36/36/36/36 shots
-#   aim_error_rms 48.7 47.8 36.3 46.9 50.6 mrad; track_pos_rms 16.6 15.7 16.5 15.7 22.3 mm
-#   detect_recall min 0.735; attitude_rms max 0.207 deg; clock_map_error max 422.4 us
-# Bounds: the worst seed with margins (hit_rate -0.10, aim and track error x1.25, detect_recall
-# -0.05, attitude and clock error x1.5): a change to the loop that
-# only perturbs it (as a seed does) passes; one that degrades it fails.
+# Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
+# Measured 2026-12-16, seeds 1-5 (seed 1 is the test):
+#   hit_rate 1.00 0.89 0.72 1.00 1.00 of 37/37/36/36/37 shots
+#   aim_error_rms 47.5 54.4 33.9 47.3 48.1 mrad; track_pos_rms 79.3 106.2 83.1 81.9 86.8 mm
+#   detect_recall 0.724 0.723 0.723 0.726 0.723; detect_precision 1.000-1.000
+#   attitude_rms max 0.207 deg; clock_map_error max 422.4 us
+# Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.62"
-  aim_error_rms_mrad: "<= 63.3"
-  track_pos_rms_mm: "<= 27.9"
-  detect_recall: ">= 0.68"
+  aim_error_rms_mrad: "<= 68.1"
+  track_pos_rms_mm: "<= 132.9"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 634"

@@ -11,17 +11,17 @@ enemy:
 camera:
   clock_offset_ms: -3.0
 
-# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.53 0.41 0.37 0.36 0.41 of 17/17/19/14/17 shots
-#   aim_error_rms 58.0 68.1 59.8 76.6 56.4 mrad; track_pos_rms 39.9 59.3 29.6 123.3 32.6 mm
-#   detect_recall min 0.740; attitude_rms max 0.211 deg; clock_map_error max 86.5 us
-# Bounds: the worst seed with margins (hit_rate -0.10, aim and track error x1.25, detect_recall
-# -0.05, attitude and clock error x1.5): a change to the loop that
-# only perturbs it (as a seed does) passes; one that degrades it fails.
+# Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
+# Measured 2026-12-16, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.47 0.47 0.33 0.36 0.33 of 19/17/15/14/18 shots
+#   aim_error_rms 57.9 60.7 60.2 60.5 53.6 mrad; track_pos_rms 94.2 95.7 98.1 104.8 95.5 mm
+#   detect_recall 0.723 0.725 0.721 0.721 0.725; detect_precision 1.000-1.000
+#   attitude_rms max 0.211 deg; clock_map_error max 86.5 us
+# Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.25"
-  aim_error_rms_mrad: "<= 95.8"
-  track_pos_rms_mm: "<= 154.2"
-  detect_recall: ">= 0.69"
+  hit_rate: ">= 0.23"
+  aim_error_rms_mrad: "<= 75.9"
+  track_pos_rms_mm: "<= 131.1"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

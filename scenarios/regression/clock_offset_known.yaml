@@ -14,17 +14,17 @@ camera:
 tracker:
   pose_history: {camera_clock_offset_ms: 4.0}
 
-# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.53 0.47 0.53 0.59 0.40 of 17/19/17/17/20 shots
-#   aim_error_rms 57.8 60.0 59.8 57.4 61.9 mrad; track_pos_rms 19.3 23.9 18.5 19.4 78.0 mm
-#   detect_recall min 0.735; attitude_rms max 0.208 deg; clock_map_error max 86.7 us
-# Bounds: the worst seed with margins (hit_rate -0.10, aim and track error x1.25, detect_recall
-# -0.05, attitude and clock error x1.5): a change to the loop that
-# only perturbs it (as a seed does) passes; one that degrades it fails.
+# Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
+# Measured 2026-12-16, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.50 0.50 0.53 0.50 0.50 of 18/18/15/18/16 shots
+#   aim_error_rms 56.6 56.3 85.0 57.4 87.9 mrad; track_pos_rms 75.0 76.6 91.5 78.6 117.0 mm
+#   detect_recall 0.725 0.725 0.697 0.721 0.721; detect_precision 0.998-1.000
+#   attitude_rms max 0.209 deg; clock_map_error max 86.7 us
+# Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.30"
-  aim_error_rms_mrad: "<= 77.4"
-  track_pos_rms_mm: "<= 97.6"
-  detect_recall: ">= 0.68"
+  hit_rate: ">= 0.40"
+  aim_error_rms_mrad: "<= 109.9"
+  track_pos_rms_mm: "<= 146.3"
+  detect_recall: ">= 0.64"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

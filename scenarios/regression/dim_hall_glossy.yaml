@@ -10,20 +10,21 @@ arena:
   lighting: dim_hall
   floor: {glossy: true, reflectance: 0.25}
 
-# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 0.76 0.00 1.00 of 17/17/17/18/17 shots
-#   aim_error_rms 48.7 47.4 36.2 97.5 52.4 mrad; track_pos_rms 19.4 50.4 19.5 350 49.7 mm
-#   detect_recall min 0.728; detect_precision 0.499-0.505: the detector takes every plate's
-#   floor reflection for a plate (seed 4 tracks the reflection: no hits; the same run on the
-#   matte floor hits 18 of 18); attitude_rms max 0.209 deg; clock_map_error max 86.6 us
-# Bounds: the worst seed with margins (docs/regression.md); no hit_rate bound while the worst
-# seed hits nothing (worst - 0.10 is below 0), a precision bound (worst - 0.05) instead, so
-# that more false plates fail. Tighten both once the detector rejects reflections.
+# Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
+# Measured 2026-12-16, seeds 1-5 (seed 1 is the test):
+#   hit_rate 1.00 1.00 0.84 0.95 0.88 of 18/18/19/19/16 shots
+#   aim_error_rms 48.2 48.0 34.0 50.9 53.8 mrad; track_pos_rms 88.7 82.9 85.2 83.9 94.5 mm
+#   detect_recall 0.724 0.724 0.726 0.724 0.714; detect_precision 0.674-0.684
+#   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+# Precision 0.67-0.68: the detector still takes some floor reflections for plates (the old one
+# took every one, 0.50), but no seed follows a reflection now (seed 4: 0.95, was 0.00). The
+# precision bound (worst - 0.05) stays so that more false plates fail.
+# Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  shots: ">= 8"
-  aim_error_rms_mrad: "<= 121.9"
-  track_pos_rms_mm: "<= 438"
-  detect_recall: ">= 0.67"
-  detect_precision: ">= 0.44"
+  hit_rate: ">= 0.74"
+  aim_error_rms_mrad: "<= 67.3"
+  track_pos_rms_mm: "<= 118.2"
+  detect_recall: ">= 0.66"
+  detect_precision: ">= 0.62"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

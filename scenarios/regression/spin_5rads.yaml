@@ -6,17 +6,17 @@ enemy:
   position: [4.0, 0.0]
   spin: {kind: constant, rate: 5.0}
 
-# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 0.82 1.00 1.00 of 17/17/17/17/17 shots
-#   aim_error_rms 49.9 51.0 36.7 50.8 50.1 mrad; track_pos_rms 20.0 23.5 19.2 19.0 19.4 mm
-#   detect_recall min 0.738; attitude_rms max 0.209 deg; clock_map_error max 86.6 us
-# Bounds: the worst seed with margins (hit_rate -0.10, aim and track error x1.25, detect_recall
-# -0.05, attitude and clock error x1.5): a change to the loop that
-# only perturbs it (as a seed does) passes; one that degrades it fails.
+# Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
+# Measured 2026-12-16, seeds 1-5 (seed 1 is the test):
+#   hit_rate 1.00 1.00 0.84 0.95 1.00 of 18/18/19/20/16 shots
+#   aim_error_rms 47.7 48.8 34.8 50.1 79.2 mrad; track_pos_rms 87.8 83.5 87.9 89.7 110.7 mm
+#   detect_recall 0.724 0.728 0.726 0.724 0.696; detect_precision 1.000-1.000
+#   attitude_rms max 0.211 deg; clock_map_error max 86.6 us
+# Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.72"
-  aim_error_rms_mrad: "<= 63.8"
-  track_pos_rms_mm: "<= 29.4"
-  detect_recall: ">= 0.68"
+  hit_rate: ">= 0.74"
+  aim_error_rms_mrad: "<= 99.1"
+  track_pos_rms_mm: "<= 138.5"
+  detect_recall: ">= 0.64"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

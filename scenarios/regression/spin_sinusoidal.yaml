@@ -6,17 +6,17 @@ enemy:
   position: [4.0, 0.0]
   spin: {kind: sinusoidal, rate: 6.0, amplitude: 3.0, period: 1.5}
 
-# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.50 0.58 0.61 0.47 0.71 of 18/19/18/17/17 shots
-#   aim_error_rms 55.7 41.8 41.9 58.3 41.0 mrad; track_pos_rms 78.1 50.1 48.4 55.5 49.8 mm
-#   detect_recall min 0.735; attitude_rms max 0.209 deg; clock_map_error max 86.6 us
-# Bounds: the worst seed with margins (hit_rate -0.10, aim and track error x1.25, detect_recall
-# -0.05, attitude and clock error x1.5): a change to the loop that
-# only perturbs it (as a seed does) passes; one that degrades it fails.
+# Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
+# Measured 2026-12-16, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.70 0.63 0.72 0.63 0.75 of 20/19/18/19/16 shots
+#   aim_error_rms 32.4 38.5 38.5 35.7 72.6 mrad; track_pos_rms 94.3 98.8 98.3 99.2 107.9 mm
+#   detect_recall 0.724 0.720 0.726 0.728 0.712; detect_precision 1.000-1.000
+#   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+# Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.37"
-  aim_error_rms_mrad: "<= 72.9"
-  track_pos_rms_mm: "<= 97.7"
-  detect_recall: ">= 0.68"
+  hit_rate: ">= 0.53"
+  aim_error_rms_mrad: "<= 90.8"
+  track_pos_rms_mm: "<= 134.9"
+  detect_recall: ">= 0.66"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -9,17 +9,17 @@ enemy:
     kind: constant_velocity
     velocity: [0.0, 0.8]   # m/s
 
-# Expectations (default variant: inproc, spinning_robot). Measured, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.96 0.96 0.96 0.96 1.00 of 25/27/26/27/26 shots
-#   aim_error_rms 51.3 35.7 37.7 34.6 36.9 mrad; track_pos_rms 27.6 22.3 20.2 16.6 25.0 mm
-#   detect_recall min 0.530; attitude_rms max 0.209 deg; clock_map_error max 86.6 us
-# Bounds: the worst seed with margins (hit_rate -0.10, aim and track error x1.25, detect_recall
-# -0.05, attitude and clock error x1.5): a change to the loop that
-# only perturbs it (as a seed does) passes; one that degrades it fails.
+# Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
+# Measured 2026-12-16, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.96 1.00 0.96 1.00 0.96 of 24/26/25/26/25 shots
+#   aim_error_rms 46.2 31.4 53.6 33.8 41.7 mrad; track_pos_rms 87.7 86.8 99.3 84.0 83.9 mm
+#   detect_recall 0.526 0.530 0.523 0.530 0.527; detect_precision 1.000-1.000
+#   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+# Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.86"
-  aim_error_rms_mrad: "<= 64.2"
-  track_pos_rms_mm: "<= 34.5"
-  detect_recall: ">= 0.48"
+  hit_rate: ">= 0.85"
+  aim_error_rms_mrad: "<= 67.0"
+  track_pos_rms_mm: "<= 124.2"
+  detect_recall: ">= 0.47"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"
