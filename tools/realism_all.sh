@@ -1,7 +1,7 @@
 #!/bin/sh
 # `aimloop realism` over every corner-labelled real set in ../shared/realdata (docs/realism.md).
 # Usage: tools/realism_all.sh OUT_DIR [extra aimloop realism options, e.g. --set key=value]
-# The realistic camera model is set here: base.yaml (the regression suite's) still uses simple.
+# The realistic camera model is base.yaml's default; it is set here too, explicitly.
 set -e
 out=${1:?usage: tools/realism_all.sh OUT_DIR [options]}
 shift
