@@ -15,8 +15,9 @@ chassis:
 #   detect_recall 0.726 0.728 0.728 0.725 0.728; detect_precision 0.995-1.000
 #   attitude_rms max 0.211 deg; clock_map_error max 86.6 us
 # track_pos_rms is about 1 m on seeds 1, 3, 4, 5 (seed 2: 78 mm; 23 mm on seed 1 with
-# camera.model=simple) while hit rate and aim error are as before: reported to the detector's
-# owner, bounded at 1.25x the worst seed by the rule meanwhile.
+# camera.model=simple) while hit rate and aim error are as before; it all falls in the first
+# 0.5 s (seed 1 cut to 0.5 s: 2.58 m, precision 0.973), before the first shot. Reported to
+# the detector's owner; bounded at 1.25x the worst seed by the rule meanwhile.
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.80"
