@@ -1,0 +1,92 @@
+// The light-bar stage's per-pixel test (tracker/perception/lit_pixels.hpp): its values on
+// pixels of known kinds, and the vectorised run marker bit-identical to the per-pixel
+// functions on random runs of every length (vector body and scalar tail).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "tracker/perception/lit_pixels.hpp"
+
+namespace {
+
+using tracker::coreMeasure;
+using tracker::isSeed;
+using tracker::litMeasure;
+using tracker::markLitPixels;
+using tracker::maxByte;
+
+struct Bgr {
+  uchar b, g, r;
+  const uchar* data() const { return &b; }
+};
+
+TEST(LitPixels, LightsAreLitAndGreyOrGreenThingsAreNot) {
+  EXPECT_EQ(litMeasure(Bgr{0, 0, 200}.data()), 200);       // red LED
+  EXPECT_EQ(litMeasure(Bgr{255, 12, 0}.data()), 255);      // blue LED, clipped
+  EXPECT_EQ(litMeasure(Bgr{79, 77, 173}.data()), 173);     // dim red bar: 3 x 96 > 173
+  EXPECT_EQ(litMeasure(Bgr{168, 177, 255}.data()), 255);   // pale clipped red core
+  EXPECT_EQ(litMeasure(Bgr{150, 150, 150}.data()), 0);     // grey sticker print
+  EXPECT_EQ(litMeasure(Bgr{200, 190, 180}.data()), 60);    // whitish shelf: 3 x (200 - 180)
+  EXPECT_EQ(litMeasure(Bgr{50, 170, 87}.data()), 87);      // green: only max(B, R) counts
+  EXPECT_EQ(litMeasure(Bgr{255, 255, 255}.data()), 0);     // a lamp or a white core
+  EXPECT_EQ(coreMeasure(Bgr{255, 255, 255}.data()), 255);  // ... as bright as can be inside
+  EXPECT_EQ(coreMeasure(Bgr{212, 212, 244}.data()), 244);  // clipped at 244 (some pipelines)
+  EXPECT_EQ(coreMeasure(Bgr{150, 150, 150}.data()), 0);
+}
+
+TEST(LitPixels, SeedsAreBrightAndVivid) {
+  EXPECT_TRUE(isSeed(Bgr{0, 0, 200}.data(), 150));
+  EXPECT_FALSE(isSeed(Bgr{0, 0, 140}.data(), 150));      // below the seed level
+  EXPECT_TRUE(isSeed(Bgr{100, 160, 255}.data(), 150));   // 3 x (255 - 100) >= 255
+  EXPECT_FALSE(isSeed(Bgr{200, 240, 255}.data(), 150));  // clipped but nearly white
+  EXPECT_FALSE(isSeed(Bgr{255, 255, 255}.data(), 150));
+}
+
+TEST(LitPixels, MaxByteOfEveryLength) {
+  std::vector<uchar> bytes(100, 7);
+  for (int n = 1; n <= 100; ++n) {
+    bytes[static_cast<size_t>(n - 1)] = static_cast<uchar>(100 + n);
+    EXPECT_EQ(maxByte(bytes.data(), n), 100 + n) << n;
+    bytes[static_cast<size_t>(n - 1)] = 7;
+  }
+}
+
+// Channel values drawn mostly near the thresholds that matter (clip level, threshold).
+uchar drawChannel(std::mt19937& rng) {
+  static const uchar kEdges[] = {0, 1, 79, 80, 81, 120, 239, 240, 241, 244, 249, 250, 254, 255};
+  if (rng() % 3 == 0) return kEdges[rng() % (sizeof kEdges)];
+  return static_cast<uchar>(rng() % 256);
+}
+
+TEST(LitPixels, VectorisedRunsEqualThePerPixelFunctions) {
+  std::mt19937 rng(12345);
+  int pixels = 0, lit_pixels = 0, seeded_runs = 0;
+  for (int run = 0; run < 4000; ++run) {
+    const int n = 1 + run % 70;  // vector body and every tail length
+    std::vector<uchar> bgr(3 * static_cast<size_t>(n));
+    for (uchar& c : bgr) c = drawChannel(rng);
+    const uchar threshold = static_cast<uchar>(rng() % 255);
+    const uchar seed_level = static_cast<uchar>(rng() % 256);
+    std::vector<uchar> lit(static_cast<size_t>(n)), core(static_cast<size_t>(n));
+    const bool seed = markLitPixels(bgr.data(), n, threshold, seed_level, lit.data(), core.data());
+    bool any_seed = false;
+    for (int i = 0; i < n; ++i) {
+      const uchar* p = bgr.data() + 3 * i;
+      const uchar expected_lit = litMeasure(p) > threshold ? 255 : 0;
+      ASSERT_EQ(lit[static_cast<size_t>(i)], expected_lit) << "run " << run << " pixel " << i;
+      ASSERT_EQ(core[static_cast<size_t>(i)], coreMeasure(p)) << "run " << run << " pixel " << i;
+      any_seed = any_seed || isSeed(p, seed_level);
+      lit_pixels += expected_lit != 0;
+    }
+    ASSERT_EQ(seed, any_seed) << "run " << run;
+    pixels += n;
+    seeded_runs += seed;
+  }
+  // The draw reaches both outcomes often, so the comparison means something.
+  EXPECT_GT(lit_pixels, pixels / 10);
+  EXPECT_LT(lit_pixels, pixels * 9 / 10);
+  EXPECT_GT(seeded_runs, 400);
+}
+
+}  // namespace
