@@ -303,17 +303,13 @@ void dropDuplicateBars(std::vector<LightBar>& bars) {
   bars.swap(kept);
 }
 
-// The middle of B, G, R of a BGR patch: bright where at least two channels are (the white
-// core of a saturated bar, not the glow around it that saturates the bar's own channel only).
+// The middle channel (lit_pixels.hpp) of a BGR patch.
 cv::Mat middleChannelOf(const cv::Mat& bgr_patch) {
   cv::Mat mid(bgr_patch.size(), CV_8UC1);
   for (int y = 0; y < bgr_patch.rows; ++y) {
     const uchar* p = bgr_patch.ptr<uchar>(y);
     uchar* m = mid.ptr<uchar>(y);
-    for (int x = 0; x < bgr_patch.cols; ++x, p += 3) {
-      const uchar hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
-      m[x] = static_cast<uchar>(p[0] + p[1] + p[2] - hi - lo);
-    }
+    for (int x = 0; x < bgr_patch.cols; ++x, p += 3) m[x] = middleChannel(p);
   }
   return mid;
 }
@@ -445,11 +441,10 @@ struct Values {
 // another measure), else it is tried whole (a dim bar, unevenly lit, keeps too little above
 // core_tip_level).
 template <class TryBar>
-void cutIntoBars(const Values& values, const Region& region, int background,
+void cutIntoBars(const Values& values, const Region& region, int peak, int background,
                  const LightBarParams& params, const TryBar& try_bar,
                  std::vector<Region>* no_core) {
   const double min_area = params.min_area_px;
-  const int peak = peakOf(values.in(region.box), region);
   for (const Region& piece :
        coresOf(values.in(region.box), region, peak, background, params.core_level, min_area)) {
     const int piece_peak = peakOf(values.in(piece.box), piece);
@@ -474,7 +469,8 @@ void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& b
                 const cv::Mat& mid_background_map, std::vector<LightBar>& bars) {
   const cv::Point middle = 0.5 * (blob.box.tl() + blob.box.br());
   const int background = backgroundAt(max_background, middle);
-  if (peakOf(core_measure(blob.box), blob) < seedLevel(params, background)) return;
+  const int peak = peakOf(core_measure(blob.box), blob);
+  if (peak < seedLevel(params, background)) return;
   const int mid_background = backgroundAt(mid_background_map, middle);
   const int lit = std::max(params.brightness_threshold, background + params.lit_margin_dn);
   const int color_level =
@@ -488,7 +484,7 @@ void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& b
   };
   std::vector<Region> no_core;
   const Values core_values{core_measure, {0, 0}};
-  cutIntoBars(core_values, blob, background, params, try_bar, &no_core);
+  cutIntoBars(core_values, blob, peak, background, params, try_bar, &no_core);
   for (const Region& piece : no_core) {
     bool found = false;
     if (peakOf(core_values.in(piece.box), piece) >= kClippedDn) {
@@ -498,7 +494,8 @@ void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& b
         return shaped;
       };
       const Values mid{middleChannelOf(bgr(piece.box)), piece.box.tl()};
-      cutIntoBars(mid, piece, mid_background, params, try_mid, nullptr);
+      cutIntoBars(mid, piece, peakOf(mid.in(piece.box), piece), mid_background, params, try_mid,
+                  nullptr);
     }
     if (!found) try_bar(piece);
   }
@@ -538,9 +535,8 @@ void LightBarFinder::mapBackground(const cv::Mat& bgr) {
     int* count = counts.ptr<int>(y / kBlockPx);
     for (int x = kStride / 2; x < bgr.cols; x += kStride) {
       const uchar* px = p + 3 * x;
-      const uchar hi = std::max({px[0], px[1], px[2]}), lo = std::min({px[0], px[1], px[2]});
       max_sum[x / kBlockPx] += litMeasure(px);
-      mid_sum[x / kBlockPx] += px[0] + px[1] + px[2] - hi - lo;
+      mid_sum[x / kBlockPx] += middleChannel(px);
       ++count[x / kBlockPx];
     }
   }

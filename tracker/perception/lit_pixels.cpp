@@ -23,6 +23,11 @@ uchar coreMeasure(const uchar* p) {
   return coreOf(std::max(p[0], p[2]), std::min({p[0], p[1], p[2]}));
 }
 
+uchar middleChannel(const uchar* p) {
+  const uchar hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
+  return static_cast<uchar>(p[0] + p[1] + p[2] - hi - lo);
+}
+
 bool isSeed(const uchar* p, uchar seed_level) {
   const uchar hi = std::max(p[0], p[2]);
   const uchar lo = std::min({p[0], p[1], p[2]});

@@ -19,6 +19,10 @@ uchar litMeasure(const uchar* bgr);
 // (inside a blob: a bar's white core) is as bright as can be.
 uchar coreMeasure(const uchar* bgr);
 
+// The middle of B, G, R of one pixel: bright where at least two channels are (the white core
+// of a saturated bar, not the glow around it that saturates the bar's own channel only).
+uchar middleChannel(const uchar* bgr);
+
 // A seed is a lit pixel that can only be a light's: lit measure at least seed_level and a
 // vivid color (max(B, R) - min(B, G, R) at least max(B, R) / 3).
 bool isSeed(const uchar* bgr, uchar seed_level);
