@@ -21,6 +21,8 @@ mechanics:
   torque_ripple: 0.03
   recoil_impulse: 0.003                # N·m·s: 0.08 N·s of projectile momentum, 4 cm lever
   vibration_torque: 0.1                # N·m at 30 Hz
+  drive_resonance_hz: 40               # estimate: direct drive on a carbon frame
+  backlash_mrad: 1                     # estimate: bearing and coupling play
 calibration_error:                     # a careful team (docs/match-calibration.md); the
                                        # intrinsics errors stay off: their remap makes a run
                                        # 5x slower (docs/match.md)

@@ -24,7 +24,7 @@ aimloop_sim_stage(sensors
           ground_truth.cpp
   DEPS aimloop_world)
 aimloop_sim_stage(plant
-  SOURCES gimbal_firmware.cpp gimbal_mechanics.cpp gimbal_script_controller.cpp shooter.cpp
+  SOURCES elastic_drive.cpp gimbal_firmware.cpp gimbal_mechanics.cpp gimbal_script_controller.cpp shooter.cpp
           barrel_heat.cpp projectile.cpp projectile_field.cpp armor_sensor.cpp simulated_mcu.cpp
   DEPS aimloop_world tracker_drivers)
 aimloop_sim_stage(render

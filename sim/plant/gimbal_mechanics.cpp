@@ -45,4 +45,21 @@ GimbalTorques GimbalMechanics::disturbance(double t, double dt) {
   return out;
 }
 
+void GimbalMechanics::attachDrives(double yaw_load_inertia, double pitch_load_inertia, double yaw,
+                                   double pitch) {
+  const double backlash = spec_.backlash_mrad * 1e-3;
+  const auto drive = [&](double rotor, double load) {
+    return driveForResonance(rotor, load, spec_.drive_resonance_hz, spec_.drive_damping_ratio,
+                             backlash);
+  };
+  yaw_drive_.emplace(drive(spec_.rotor_inertia.x(), yaw_load_inertia), yaw);
+  pitch_drive_.emplace(drive(spec_.rotor_inertia.y(), pitch_load_inertia), pitch);
+}
+
+GimbalTorques GimbalMechanics::driveTorques(const GimbalTorques& motor, double yaw, double yaw_rate,
+                                            double pitch, double pitch_rate, double dt) {
+  return {yaw_drive_->step(motor.yaw, yaw, yaw_rate, dt),
+          pitch_drive_->step(motor.pitch, pitch, pitch_rate, dt)};
+}
+
 }  // namespace sim

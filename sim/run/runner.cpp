@@ -168,6 +168,10 @@ class Run {
     accel_sensor_ = sensorAddress(mjcf::kImuAccelSensor);
     imu_every_ = std::max(1, static_cast<int>(std::lround(plant_.physics_rate / plant_.imu.rate)));
     firmware_.hold(plant_.gimbal.yaw, plant_.gimbal.pitch);
+    if (mechanics_.elasticDrive()) {
+      const Eigen::Vector2d load = world_.gimbalInertia();
+      mechanics_.attachDrives(load.x(), load.y(), world_.gimbalYaw(), world_.gimbalPitch());
+    }
   }
 
   RunResult execute() {
@@ -341,9 +345,22 @@ class Run {
     firmwareAxes(world_, yaw, pitch);
     const GimbalTorques tau = mechanics_.motorTorques(firmware_.tick(t, yaw, pitch),
                                                       world_.gimbalYaw(), world_.gimbalPitch());
-    world_.setGimbalTorque(tau.yaw, tau.pitch);
-    const GimbalTorques outside = mechanics_.disturbance(t, 1.0 / plant_.physics_rate);
-    world_.setGimbalDisturbance(outside.yaw, outside.pitch);
+    const double dt = 1.0 / plant_.physics_rate;
+    const GimbalTorques outside = mechanics_.disturbance(t, dt);
+    if (!mechanics_.elasticDrive()) {
+      world_.setGimbalTorque(tau.yaw, tau.pitch);
+      world_.setGimbalDisturbance(outside.yaw, outside.pitch);
+      return;
+    }
+    // The motors turn their rotors; only the drives' torques reach the joints.
+    const GimbalSpec& g = plant_.gimbal;
+    const GimbalTorques motor{std::clamp(tau.yaw, -g.yaw_torque_limit, g.yaw_torque_limit),
+                              std::clamp(tau.pitch, -g.pitch_torque_limit, g.pitch_torque_limit)};
+    const GimbalTorques drive =
+        mechanics_.driveTorques(motor, world_.gimbalYaw(), world_.gimbalYawRate(),
+                                world_.gimbalPitch(), world_.gimbalPitchRate(), dt);
+    world_.setGimbalTorque(0.0, 0.0);
+    world_.setGimbalDisturbance(drive.yaw + outside.yaw, drive.pitch + outside.pitch);
   }
 
   void fire(double t) {

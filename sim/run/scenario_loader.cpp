@@ -245,6 +245,10 @@ void readMechanics(StrictReader& r, MechanicsSpec& m) {
   r.read("recoil_duration_ms", m.recoil_duration_ms, Range::openMin(0, 100), "ms");
   r.read("vibration_torque", m.vibration_torque, Range::closed(0, 2), "N·m");
   r.read("vibration_hz", m.vibration_hz, Range::openMin(0, 500), "Hz");
+  r.read("drive_resonance_hz", m.drive_resonance_hz, Range::closed(0, 200), "Hz");
+  r.read("drive_damping_ratio", m.drive_damping_ratio, Range::closed(0, 2));
+  r.read("backlash_mrad", m.backlash_mrad, Range::closed(0, 50), "mrad");
+  r.read("rotor_inertia", m.rotor_inertia, Range::openMin(0, 0.1), "kg·m²");
 }
 
 void readLink(StrictReader& r, LinkSpec& l) {
@@ -455,6 +459,9 @@ void checkRules(Scenario& sc, const std::string& file) {
     failAt(file, "calibration_error.muzzle_speed_bias",
            "mean - 5 std must be > -shooter.speed (" + num(-sc.shooter.speed) + " m/s), got " +
                num(bias.mean - 5 * bias.std));
+  if (sc.mechanics.backlash_mrad > 0.0 && !sc.mechanics.elasticDrive())
+    failAt(file, "mechanics.backlash_mrad",
+           "backlash needs mechanics.drive_resonance_hz > 0 (a rigid drive has no play)");
   if (sc.imu.rate > sc.physics_rate)
     failAt(file, "imu.rate",
            "must be <= physics_rate (" + num(sc.physics_rate) + " Hz), got " + num(sc.imu.rate));

@@ -454,6 +454,9 @@ Eigen::Quaterniond cameraMountQuat(const CameraSpec& c) {
 std::string ourRobot(const Scenario& s) {
   const GimbalSpec& g = s.gimbal;
   const CameraSpec& c = s.camera;
+  // An elastic drive models the motors' rotors itself (gimbal_mechanics.hpp), so the joints
+  // then carry no rotor inertia (armature).
+  const bool elastic = s.mechanics.elasticDrive();
   // The chassis is heavy so gimbal reaction torques barely disturb its scripted motion.
   // Pitch axis is -y so a positive pitch angle raises the barrel. The pitch link is
   // balanced (centre of mass on the axis), as real gimbals are.
@@ -464,11 +467,11 @@ std::string ourRobot(const Scenario& s) {
       <inertial pos="0 0 0.1" mass="1000" diaginertia="200 200 200"/>
       <geom name="our_chassis" type="box" size="0.22 0.22 0.06" pos="0 0 0.1" material="our_body" group="{grp}" {nc}/>
       <body name="{gyaw}" pos="0 0 {pivot}">
-        <joint name="{yaw}" type="hinge" axis="0 0 1" damping="0.02" armature="0.002"/>
+        <joint name="{yaw}" type="hinge" axis="0 0 1" damping="0.02" armature="{yarm}"/>
         <inertial pos="0 0 0" mass="1.5" diaginertia="0.012 0.012 0.02"/>
         <geom name="our_yaw_housing" type="cylinder" size="0.05 0.03" pos="0 0 -0.06" material="our_body" group="{grp}" {nc}/>
         <body name="{gpitch}" pos="0 0 0">
-          <joint name="{pitch}" type="hinge" axis="0 -1 0" range="{pmin} {pmax}" damping="0.01" armature="0.001"
+          <joint name="{pitch}" type="hinge" axis="0 -1 0" range="{pmin} {pmax}" damping="0.01" armature="{parm}"
                  solreflimit="0.002 1" solimplimit="0.99 0.999 0.001"/>
           <inertial pos="0 0 0" mass="1.0" diaginertia="0.004 0.008 0.008"/>
           <geom name="our_barrel" type="capsule" fromto="-0.05 0 0 0.12 0 0" size="0.012" material="our_body" group="{grp}" {nc}/>
@@ -485,10 +488,12 @@ std::string ourRobot(const Scenario& s) {
                      fmt::arg("gyaw", mjcf::kGimbalYawBody), fmt::arg("pivot", num(g.pivot_height)),
                      fmt::arg("yaw", mjcf::kYawJoint), fmt::arg("gpitch", mjcf::kGimbalPitchBody),
                      fmt::arg("pitch", mjcf::kPitchJoint), fmt::arg("pmin", num(g.pitch_min)),
-                     fmt::arg("pmax", num(g.pitch_max)), fmt::arg("cam", mjcf::kCamera),
-                     fmt::arg("cpos", vec(c.offset)), fmt::arg("cquat", quat(cameraMountQuat(c))),
-                     fmt::arg("fovy", num(c.fovy_deg)), fmt::arg("imu", mjcf::kImuSite),
-                     fmt::arg("sg", mjcf::kSiteGroup), fmt::arg("muzzle", mjcf::kMuzzleSite));
+                     fmt::arg("yarm", elastic ? "0" : "0.002"),
+                     fmt::arg("parm", elastic ? "0" : "0.001"), fmt::arg("pmax", num(g.pitch_max)),
+                     fmt::arg("cam", mjcf::kCamera), fmt::arg("cpos", vec(c.offset)),
+                     fmt::arg("cquat", quat(cameraMountQuat(c))), fmt::arg("fovy", num(c.fovy_deg)),
+                     fmt::arg("imu", mjcf::kImuSite), fmt::arg("sg", mjcf::kSiteGroup),
+                     fmt::arg("muzzle", mjcf::kMuzzleSite));
 }
 
 std::string actuatorsAndSensors(const GimbalSpec& g) {

@@ -205,6 +205,15 @@ struct MechanicsSpec {
   double recoil_duration_ms = 5.0;   // ms over which the impulse acts
   double vibration_torque = 0.0;     // N·m, std of the chassis' shaking on each axis
   double vibration_hz = 30.0;        // Hz, corner of the shaking's spectrum
+  // The drive between each motor and its load (sim/plant/elastic_drive.hpp): rigid while
+  // drive_resonance_hz is 0. Then the motor's rotor inertia moves off the joint (its armature)
+  // into the drive model.
+  double drive_resonance_hz = 0.0;              // Hz, first resonance of motor + load on the drive
+  double drive_damping_ratio = 0.1;             // of that resonance
+  double backlash_mrad = 0.0;                   // mrad, total play of each axis' drive
+  Eigen::Vector2d rotor_inertia{0.002, 0.001};  // kg·m², yaw and pitch rotors
+
+  bool elasticDrive() const { return drive_resonance_hz > 0.0; }
 };
 
 // Timing of the PC side of the loop, modelled so that runs stay deterministic (the real

@@ -228,6 +228,10 @@ void World::setGimbalDisturbance(double yaw, double pitch) {
   data_->qfrc_applied[ids_->pitch.dof] = pitch;
 }
 
+Eigen::Vector2d World::gimbalInertia() const {
+  return {data_->qM[model_->dof_Madr[ids_->yaw.dof]], data_->qM[model_->dof_Madr[ids_->pitch.dof]]};
+}
+
 void World::setGimbalAngles(double yaw, double pitch) {
   data_->qpos[ids_->yaw.qpos] = yaw;
   data_->qpos[ids_->pitch.qpos] = pitch;

@@ -69,6 +69,8 @@ class World {
   void setGimbalDisturbance(double yaw, double pitch);
   double yawTorque() const;
   double pitchTorque() const;
+  // The gimbal joints' inertias now (diagonal of the mass matrix: yaw, pitch), kg·m².
+  Eigen::Vector2d gimbalInertia() const;
   // Places the gimbal at the given angles (rates zero) and recomputes; for set-ups and tests.
   void setGimbalAngles(double yaw, double pitch);
 
