@@ -42,6 +42,9 @@ const std::vector<BudgetFactor>& budgetFactors() {
        "evasive spin and dodging (off: constant spin at enemy.spin.rate, standing still)",
        {"enemy.spin.kind=constant", "enemy.translation.kind=static"}},
       {"obstacles", "field elements that hide plates and stop projectiles", {"arena.obstacles=[]"}},
+      {"second_enemy",
+       "a second enemy robot in view (target selection)",
+       {"second_enemy.enabled=false"}},
   };
   return factors;
 }

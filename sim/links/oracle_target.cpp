@@ -16,11 +16,12 @@ Eigen::Vector3d bodyOrigin(const PlanarState& s) { return {s.position.x(), s.pos
 
 }  // namespace
 
-OracleTarget::OracleTarget(const World& world)
-    : motion_(world.enemyMotion()), type_(armorTypeOf(world.scenario().enemy.type)) {
-  const PlanarState now = world.enemyState();
+OracleTarget::OracleTarget(const World& world, int robot)
+    : motion_(world.robotMotion(robot)), type_(armorTypeOf(world.robotSpec(robot).type)) {
+  const PlanarState now = world.robotState(robot);
   const Eigen::Matrix3d R_world_body = yawRotation(now.yaw);
   for (const ArmorPlateState& p : world.armorPlates()) {
+    if (p.robot != robot) continue;
     local_centers_.push_back(R_world_body.transpose() * (p.center - bodyOrigin(now)));
     local_normals_.push_back(R_world_body.transpose() * p.normal);
   }

@@ -13,8 +13,9 @@ namespace sim {
 
 class OracleTarget : public tracker::TargetModel {
  public:
-  // Plate layout read from the world's current state (fixed in the enemy body frame).
-  explicit OracleTarget(const World& world);
+  // Plate layout of enemy robot `robot` (0: the first, 1: second_enemy) read from the world's
+  // current state (fixed in that robot's body frame). The oracle tracker engages robot 0 only.
+  explicit OracleTarget(const World& world, int robot = 0);
 
   // The n-frame of the query: world axes rotated by C_n_world, origin at `origin_world`.
   void setFrame(const Eigen::Matrix3d& C_n_world, const Eigen::Vector3d& origin_world);

@@ -37,8 +37,8 @@ void ProjectileField::launch(double t, const Eigen::Vector3d& position,
   flying_.push_back(f);
 }
 
-Eigen::Vector3d ProjectileField::enemyVelocityAt(const Eigen::Vector3d& p) const {
-  const PlanarState enemy = world_.enemyState();
+Eigen::Vector3d ProjectileField::enemyVelocityAt(const Eigen::Vector3d& p, int robot) const {
+  const PlanarState enemy = world_.robotState(robot);
   const Eigen::Vector2d r = p.head<2>() - enemy.position;
   return {enemy.velocity.x() - enemy.yaw_rate * r.y(), enemy.velocity.y() + enemy.yaw_rate * r.x(),
           0.0};
@@ -73,10 +73,11 @@ bool ProjectileField::traceSegment(Flying& f, double t_end, const Eigen::Vector3
     // Only the plate's front face registers a hit (the referee system's sensor is there).
     if (cos_incidence > 0.0) {
       f.outcome.plate = plate;
+      f.outcome.robot = it->robot;
       f.outcome.incidence_rad = std::acos(std::min(1.0, cos_incidence));
       // The sensor feels the impact in the plate's own frame: relative velocity.
       const Eigen::Vector3d impact = from + d * dir;
-      const Eigen::Vector3d relative = f.state.velocity - enemyVelocityAt(impact);
+      const Eigen::Vector3d relative = f.state.velocity - enemyVelocityAt(impact, it->robot);
       const ImpactVerdict verdict = sensor_.judge(plate, t_end, relative, it->normal);
       f.outcome.hit = verdict == ImpactVerdict::Hit;
       if (!f.outcome.hit) f.outcome.rejected = verdict;

@@ -19,7 +19,8 @@ struct ShotOutcome {
   double t_exit = 0.0;
   double t_end = 0.0;
   bool hit = false;
-  int plate = -1;              // armor id when hit
+  int plate = -1;              // armor id (ArmorPlateState::id) when hit
+  int robot = -1;              // with plate: 0 the first enemy, 1 the second
   double incidence_rad = 0.0;  // angle between the path and the plate's inward normal
   // Where it hit, from the plate centre in plate axes (y: the shooter's right, z: up), m.
   Eigen::Vector2d impact_on_plate = Eigen::Vector2d::Zero();
@@ -65,8 +66,8 @@ class ProjectileField {
   // Returns true when the flight ended on this segment, which ends at time t_end.
   bool traceSegment(Flying& f, double t_end, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                     const std::vector<ArmorPlateState>& plates);
-  // World velocity of the enemy's body at world point p (it moves and spins as scripted).
-  Eigen::Vector3d enemyVelocityAt(const Eigen::Vector3d& p) const;
+  // World velocity of an enemy robot's body at world point p (it moves and spins as scripted).
+  Eigen::Vector3d enemyVelocityAt(const Eigen::Vector3d& p, int robot) const;
 
   const World& world_;
   double drag_k_;

@@ -90,7 +90,9 @@ ChaseView::ChaseView(const World& world, cv::Size size) : size_(size) {
     const char* name = mj_id2name(m, mjOBJ_GEOM, g);
     const std::string n = name ? name : "";
     if (m->geom_group[g] == mjcf::kOurRobotGroup) tint_[g] = enemy_red ? kBlueBody : kRedBody;
-    if (n == "enemy_chassis" || n == "enemy_turret") tint_[g] = enemy_red ? kRedBody : kBlueBody;
+    if (n == "enemy_chassis" || n == "enemy_turret" || n == "enemy2_chassis" ||
+        n == "enemy2_turret")
+      tint_[g] = enemy_red ? kRedBody : kBlueBody;
   }
 }
 
@@ -108,8 +110,12 @@ ChaseCameraPose ChaseView::pose(const World& world) const {
 
   std::vector<Eigen::Vector3d> keys;
   robotKeyPoints(ours, 0.25, sc.gimbal.pivot_height + 0.05, keys);
-  const double enemy_radius = std::max(sc.enemy.r1, sc.enemy.r2) + 0.05;
-  robotKeyPoints(enemy, enemy_radius, sc.enemy.armor_height + std::abs(sc.enemy.dz) + 0.2, keys);
+  // Every enemy robot in the frame; the view looks along the line to the first.
+  for (int robot = 0; robot < world.robotCount(); ++robot) {
+    const EnemySpec& e = world.robotSpec(robot);
+    robotKeyPoints(world.robotState(robot).position, std::max(e.r1, e.r2) + 0.05,
+                   e.armor_height + std::abs(e.dz) + 0.2, keys);
+  }
 
   ChaseCameraPose pose;
   mjv_defaultCamera(&pose.camera);

@@ -142,6 +142,7 @@ void RunMetrics::addAimSample(double t, const Eigen::Vector3d& aim_point_world,
   std::size_t plate = 0;
   for (std::size_t i = 1; i < now.size(); ++i)
     if ((now[i] - aim_point_world).norm() < (now[plate] - aim_point_world).norm()) plate = i;
+  if (first_robot_plates_) countAimedRobot(static_cast<int>(plate) < *first_robot_plates_ ? 0 : 1);
   double flight = 0.0;
   for (int iter = 0; iter < 4; ++iter) {
     const Eigen::Vector3d target = plates_at(t + flight)[plate] - own.pivot_world;
@@ -154,19 +155,33 @@ void RunMetrics::addAimSample(double t, const Eigen::Vector3d& aim_point_world,
   aim_error_mrad_.push_back(angle * 1e3);
 }
 
+// Target selection: which robot the aim point is nearest to, sample by sample while tracking
+// (a gap in tracking does not reset it, so re-acquiring the other robot counts as a switch).
+void RunMetrics::countAimedRobot(int robot) {
+  ++aim_samples_;
+  if (robot == 1) ++aim_samples_second_;
+  if (last_aimed_robot_ >= 0 && robot != last_aimed_robot_) ++target_switches_;
+  last_aimed_robot_ = robot;
+}
+
 void RunMetrics::addClockError(int64_t error_ns) {
   clock_error_max_ns_ = std::max(clock_error_max_ns_.value_or(0), std::abs(error_ns));
 }
 
 std::vector<std::pair<std::string, nlohmann::json>> RunMetrics::entries(
     double sim_seconds, const std::vector<ShotOutcome>& outcomes) const {
-  int hits = 0, rejected = 0;
-  nlohmann::json time_to_kill = nullptr;
+  // Hits on either robot count in `hits`; each robot has its own HP (kHitsToKill hits).
+  int hits = 0, rejected = 0, hits_robot[2] = {0, 0};
+  nlohmann::json time_to_kill[2] = {nullptr, nullptr};
   for (const ShotOutcome& o : outcomes) {
     if (o.rejected) ++rejected;
     if (!o.hit) continue;
-    if (++hits == kHitsToKill) time_to_kill = o.t_end;
+    ++hits;
+    const int robot = o.robot == 1 ? 1 : 0;
+    if (++hits_robot[robot] == kHitsToKill) time_to_kill[robot] = o.t_end;
   }
+  const bool second = first_robot_plates_.has_value();
+  const auto ifSecond = [&](nlohmann::json value) { return second ? value : nlohmann::json(); };
   std::vector<double> aim_sq;
   for (double e : aim_error_mrad_) aim_sq.push_back(e * e);
   // The one list of metric names (metricNames() reads it), in report order.
@@ -187,9 +202,13 @@ std::vector<std::pair<std::string, nlohmann::json>> RunMetrics::entries(
       {"attitude_rms_deg", rms(attitude_sq_deg_, 1.0)},
       {"clock_map_error_max_us",
        clock_error_max_ns_ ? nlohmann::json(*clock_error_max_ns_ * 1e-3) : nlohmann::json(nullptr)},
-      {"time_to_kill_s", time_to_kill},
+      {"time_to_kill_s", time_to_kill[0]},
       {"hits_rejected", rejected},
       {"shots_refused_heat", shots_refused_heat_},
+      {"hits_second_enemy", ifSecond(hits_robot[1])},
+      {"time_to_kill_second_s", ifSecond(time_to_kill[1])},
+      {"target_switches", ifSecond(target_switches_)},
+      {"track_share_second_enemy", ifSecond(ratio(aim_samples_second_, aim_samples_))},
   };
 }
 

@@ -40,6 +40,12 @@ class RunMetrics {
                     const Eigen::Vector3d& barrel_world, const OwnTruth& own,
                     const PlatesAt& plates_at);
 
+  // A second enemy robot is in the scene: from now on plates_at(t) lists the first robot's
+  // `first_robot_plates` plates and then the second's, and the second-enemy metrics
+  // (hits_second_enemy, time_to_kill_second_s, target_switches, track_share_second_enemy)
+  // are measured; without this call they are null.
+  void setSecondEnemy(int first_robot_plates) { first_robot_plates_ = first_robot_plates; }
+
   // A processed frame's capture time as the tracker got it (mapped onto the MCU clock)
   // minus the camera stamp a perfect clock mapping gives, ns.
   void addClockError(int64_t error_ns);
@@ -56,6 +62,7 @@ class RunMetrics {
   void addDetections(const FrameGroundTruth& truth, const tracker::FrameDiagnostics& diag);
   void addTracking(const FrameGroundTruth& truth, const tracker::FrameDiagnostics& diag,
                    const OwnTruth& own);
+  void countAimedRobot(int robot);
 
   tracker::Ballistics ballistics_;
   tracker::Color enemy_color_;
@@ -63,6 +70,9 @@ class RunMetrics {
   int shots_refused_heat_ = 0;
   int visible_armors_ = 0, matched_armors_ = 0, enemy_detections_ = 0, true_detections_ = 0;
   std::optional<int64_t> clock_error_max_ns_;
+  std::optional<int> first_robot_plates_;  // set with a second enemy
+  int aim_samples_ = 0, aim_samples_second_ = 0, target_switches_ = 0;
+  int last_aimed_robot_ = -1;  // the robot of the previous aim sample's nearest plate
   std::vector<double> keypoint_sq_px_, pnp_sq_m_, pnp_normal_sq_deg_, track_sq_m_, attitude_sq_deg_,
       aim_error_mrad_;
 };

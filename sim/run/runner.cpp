@@ -70,12 +70,15 @@ struct TimedCommand {
   tracker::AimCommand command;
 };
 
-nlohmann::json shotLog(const std::vector<ShotOutcome>& outcomes) {
+// `robots`: name the robot of each plate hit (only with a second enemy, so that one-enemy
+// logs stay as they were).
+nlohmann::json shotLog(const std::vector<ShotOutcome>& outcomes, bool robots) {
   nlohmann::json log = nlohmann::json::array();
   for (const ShotOutcome& o : outcomes) {
     nlohmann::json entry = {{"t_exit", o.t_exit}, {"t_end", o.t_end}, {"hit", o.hit}};
     if (o.hit || o.rejected) {
       entry["plate"] = o.plate;
+      if (robots) entry["robot"] = o.robot;
       entry["incidence_deg"] = o.incidence_rad * 180.0 / M_PI;
       if (o.rejected) entry["rejected"] = toString(*o.rejected);
       entry["impact_mm"] = {o.impact_on_plate.x() * 1e3, o.impact_on_plate.y() * 1e3};
@@ -168,6 +171,10 @@ class Run {
     accel_sensor_ = sensorAddress(mjcf::kImuAccelSensor);
     imu_every_ = std::max(1, static_cast<int>(std::lround(plant_.physics_rate / plant_.imu.rate)));
     firmware_.hold(plant_.gimbal.yaw, plant_.gimbal.pitch);
+    if (world_.robotCount() > 1) {
+      second_oracle_.emplace(world_, 1);
+      metrics_.setSecondEnemy(armorCount(plant_.enemy.type));
+    }
   }
 
   RunResult execute() {
@@ -200,7 +207,7 @@ class Run {
     result.metrics =
         metrics_.toJson(static_cast<double>(steps) / plant_.physics_rate, projectiles_.outcomes());
     result.timing = timing_.toJson(wall, world_.time());
-    result.shots = shotLog(projectiles_.outcomes());
+    result.shots = shotLog(projectiles_.outcomes(), world_.robotCount() > 1);
     result.calibration_error = calibrationJson(calibration_);
     result.expectations = checkExpectations(plant_.expect, result.metrics);
     result.passed = std::all_of(result.expectations.begin(), result.expectations.end(),
@@ -316,9 +323,14 @@ class Run {
     const Eigen::Matrix3d C_world_n = own.R_world_b * diag.q_nb.conjugate().toRotationMatrix();
     const Eigen::Vector3d aim_world = C_world_n * diag.aim->aim_point + own.pivot_world;
     const Eigen::Vector3d barrel = own.R_world_b * Eigen::Vector3d::UnitX();
+    // Both robots' plates: the tracker is not wrong to engage the second enemy.
     metrics_.addAimSample(t, aim_world, barrel, own, [this](double when) {
-      std::vector<Eigen::Vector3d> centers, normals;
+      std::vector<Eigen::Vector3d> centers, normals, second;
       oracle_.platesAt(when, centers, normals);
+      if (second_oracle_) {
+        second_oracle_->platesAt(when, second, normals);
+        centers.insert(centers.end(), second.begin(), second.end());
+      }
       return centers;
     });
   }
@@ -368,7 +380,8 @@ class Run {
   GimbalMechanics mechanics_;
   GimbalScriptController script_;
   ProjectileField projectiles_;
-  OracleTarget oracle_;
+  OracleTarget oracle_;                        // the first enemy's plates (and the oracle's target)
+  std::optional<OracleTarget> second_oracle_;  // the second enemy's plates, when there is one
   RunMetrics metrics_;
   VideoOverlay overlay_;
   std::mt19937_64 link_rng_;

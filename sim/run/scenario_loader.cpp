@@ -118,9 +118,10 @@ void readTranslation(StrictReader& r, TranslationProfile& t) {
   r.read("max_jerk", t.max_jerk, Range::openMin(0, 10000), "m/s^3");
 }
 
-void readEnemy(StrictReader& r, EnemySpec& e) {
+// An enemy robot's build and script; `color` only for the first (the second wears it too).
+void readRobot(StrictReader& r, EnemySpec& e, bool with_color) {
   r.readEnum("type", e.type, kRobotTypes);
-  r.readEnum("color", e.color, kColors);
+  if (with_color) r.readEnum("color", e.color, kColors);
   r.read("number", e.number, 0, 8);
   // r1/r2/dz only matter for robots with armor pairs; accepted for every type.
   r.read("r1", e.r1, Range::closed(0.1, 0.6), "m");
@@ -131,6 +132,11 @@ void readEnemy(StrictReader& r, EnemySpec& e) {
   r.read("yaw", e.yaw, kStartYaw, "rad");
   readSection(r, "spin", [&](StrictReader& s) { readSpin(s, e.spin); });
   readSection(r, "translation", [&](StrictReader& s) { readTranslation(s, e.translation); });
+}
+
+void readSecondEnemy(StrictReader& r, SecondEnemySpec& s) {
+  r.read("enabled", s.enabled);
+  readRobot(r, s.robot, false);
 }
 
 void readOdometry(StrictReader& r, OdometrySpec& o) {
@@ -365,7 +371,8 @@ Scenario readScenarioKeys(const YAML::Node& root, const std::string& file) {
   r.read("seed", sc.seed);
   r.read("duration", sc.duration, Range::openMin(0, 600), "s");
   r.read("physics_rate", sc.physics_rate, Range::closed(100, 10000), "Hz");
-  readSection(r, "enemy", [&](StrictReader& s) { readEnemy(s, sc.enemy); });
+  readSection(r, "enemy", [&](StrictReader& s) { readRobot(s, sc.enemy, true); });
+  readSection(r, "second_enemy", [&](StrictReader& s) { readSecondEnemy(s, sc.second_enemy); });
   readSection(r, "chassis", [&](StrictReader& s) { readChassis(s, sc.chassis); });
   readSection(r, "gimbal", [&](StrictReader& s) { readGimbal(s, sc.gimbal); });
   readSection(r, "camera", [&](StrictReader& s) { readCamera(s, sc.camera); });
@@ -428,6 +435,8 @@ void checkRules(Scenario& sc, const std::string& file) {
   checkSpin(sc.enemy.spin, file, "enemy.spin");
   checkSpin(sc.chassis.spin, file, "chassis.spin");
   checkAndNormaliseTranslation(sc.enemy.translation, file, "enemy.translation");
+  checkSpin(sc.second_enemy.robot.spin, file, "second_enemy.spin");
+  checkAndNormaliseTranslation(sc.second_enemy.robot.translation, file, "second_enemy.translation");
   checkAndNormaliseTranslation(sc.chassis.translation, file, "chassis.translation");
   const GimbalSpec& g = sc.gimbal;
   if (!(g.pitch_min < g.pitch_max))

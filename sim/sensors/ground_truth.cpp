@@ -32,16 +32,17 @@ FrameGroundTruth computeGroundTruth(const World& world, const CameraModel& camer
   const Eigen::Matrix3d R_cw = frame.camera.R.transpose();  // world -> camera
   const Eigen::Vector3d& cam_pos = frame.camera.position;
   const int width = camera.spec().width, height = camera.spec().height;
-  const EnemySpec& enemy = world.scenario().enemy;
+  const tracker::Color enemy_color = world.scenario().enemy.color;  // both robots wear it
   const double max_tan_x = 1.5 * (width / 2.0) / camera.K()(0, 0);
   const double max_tan_y = 1.5 * (height / 2.0) / camera.K()(1, 1);
 
   for (const ArmorPlateState& plate : world.armorPlates()) {
     ArmorGroundTruth gt;
     gt.id = plate.id;
+    gt.robot = plate.robot;
     gt.type = plate.type;
-    gt.color = enemy.color;
-    gt.number = enemy.number;
+    gt.color = enemy_color;
+    gt.number = world.robotSpec(plate.robot).number;
     gt.R_c = R_cw * plate.R;
     gt.t_c = R_cw * (plate.center - cam_pos);
     gt.distance = gt.t_c.norm();

@@ -1,5 +1,5 @@
-// Per-frame ground truth: every enemy armor's pose in the camera frame, its four keypoints
-// in (distorted) pixels, and whether the camera can see it.
+// Per-frame ground truth: every enemy armor's pose in the camera frame (both robots' when
+// there are two), its four keypoints in (distorted) pixels, and whether the camera can see it.
 #pragma once
 
 #include <array>
@@ -15,7 +15,8 @@
 namespace sim {
 
 struct ArmorGroundTruth {
-  int id = 0;
+  int id = 0;     // ArmorPlateState::id: unique over both enemy robots
+  int robot = 0;  // 0: the first enemy, 1: the second (second_enemy)
   tracker::ArmorType type = tracker::ArmorType::Small;
   tracker::Color color = tracker::Color::Red;
   int number = -1;

@@ -1,5 +1,6 @@
 #include "sim/world/robot_mjcf.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,11 +16,18 @@ const char* const kCornerNames[4] = {"left_top", "left_bottom", "right_bottom", 
 }  // namespace
 
 namespace mjcf {
-std::string armorBody(int i) { return fmt::format("armor{}", i); }
-std::string armorPlateGeom(int i) { return fmt::format("armor{}_plate", i); }
-std::string armorKeypointSite(int i, int keypoint) {
+std::string armorBody(const std::string& prefix, int i) { return fmt::format("{}{}", prefix, i); }
+std::string armorPlateGeom(const std::string& prefix, int i) {
+  return fmt::format("{}{}_plate", prefix, i);
+}
+std::string armorKeypointSite(const std::string& prefix, int i, int keypoint) {
   if (keypoint < 0 || keypoint > 3) throw std::out_of_range("armor keypoint index must be 0..3");
-  return fmt::format("armor{}_{}", i, kCornerNames[keypoint]);
+  return fmt::format("{}{}_{}", prefix, i, kCornerNames[keypoint]);
+}
+std::string armorBody(int i) { return armorBody(kArmorPrefix, i); }
+std::string armorPlateGeom(int i) { return armorPlateGeom(kArmorPrefix, i); }
+std::string armorKeypointSite(int i, int keypoint) {
+  return armorKeypointSite(kArmorPrefix, i, keypoint);
 }
 std::string armorCenterSite(int i) { return fmt::format("armor{}_center", i); }
 std::string ledStripGeom(int i) { return fmt::format("led_strip{}", i); }
@@ -74,6 +82,9 @@ std::vector<std::string> sceneTextureFiles(const Scenario& s) {
   std::vector<std::string> files{stickerTextureFile(s.enemy.number)};
   const OwnColorRobotSpec& own = s.arena.own_color_robot;
   if (own.enabled && own.number != s.enemy.number) files.push_back(stickerTextureFile(own.number));
+  const std::string second = stickerTextureFile(s.second_enemy.robot.number);
+  if (s.second_enemy.enabled && std::find(files.begin(), files.end(), second) == files.end())
+    files.push_back(second);
   return files;
 }
 
@@ -143,6 +154,14 @@ void validate(const Scenario& s) {
   }
   stickerTextureFile(s.enemy.number);
   stickerTextureFile(s.arena.own_color_robot.number);
+  const EnemySpec& second = s.second_enemy.robot;
+  if (s.second_enemy.enabled && !(second.r1 > 0.05 && second.r2 > 0.05))
+    throw std::invalid_argument(
+        fmt::format("second_enemy.r1 and second_enemy.r2 must exceed 0.05 m, got {} and {}",
+                    second.r1, second.r2));
+  if (s.second_enemy.enabled && (second.number < 0 || second.number > 8))
+    throw std::invalid_argument(
+        fmt::format("second_enemy.number must be 0..8, got {}", second.number));
   if (!(s.arena.floor_reflectance >= 0.0 && s.arena.floor_reflectance <= 1.0)) {
     throw std::invalid_argument(fmt::format("arena.floor.reflectance must be in [0, 1], got {}",
                                             s.arena.floor_reflectance));
@@ -161,6 +180,15 @@ void validate(const Scenario& s) {
 
 std::string rgba(const Eigen::Vector3d& rgb) {
   return fmt::format("{} {} {} 1", rgb.x(), rgb.y(), rgb.z());
+}
+
+// The second enemy's sticker (its own number); its bars share the enemy's bar material.
+std::string secondEnemyAssets(const Scenario& s) {
+  if (!s.second_enemy.enabled) return "";
+  return fmt::format(R"(    <texture name="enemy2_sticker" type="2d" file="{}"/>
+    <material name="enemy2_sticker" texture="enemy2_sticker" rgba="1 1 1 1" specular="0" shininess="0" reflectance="0"/>
+)",
+                     stickerTextureFile(s.second_enemy.robot.number));
 }
 
 std::string assets(const Scenario& s) {
@@ -201,6 +229,7 @@ std::string assets(const Scenario& s) {
 )",
         mjcf::kScreenMaterial, rgba(lightRgb(LightColor::White, s)), num(a.screen.radiance));
   }
+  out += secondEnemyAssets(s);
   out += "  </asset>\n";
   return out;
 }
@@ -424,6 +453,14 @@ std::string enemy(const EnemySpec& e) {
                    fmt::format(R"(mocap="true" pos="{}")", vec(e.position.x(), e.position.y(), 0)));
 }
 
+// The second enemy: a mocap body like the first, its plates prefixed "enemy2_armor".
+std::string secondEnemy(const EnemySpec& e) {
+  const PlateStyle style{mjcf::kSecondArmorPrefix, mjcf::kBarMaterial, "enemy2_sticker",
+                         mjcf::kEnemyGroup};
+  return robotBody(e, mjcf::kSecondEnemyBody, "enemy_body", style, "enemy2",
+                   fmt::format(R"(mocap="true" pos="{}")", vec(e.position.x(), e.position.y(), 0)));
+}
+
 // An infantry of our colour, standing still; arena group, so it blocks rays like a wall.
 std::string ownColorRobot(const OwnColorRobotSpec& own) {
   EnemySpec spec;  // an infantry's default build
@@ -516,6 +553,7 @@ std::string sceneMjcf(const Scenario& s) {
   xml += "  <worldbody>\n";
   xml += arena(s.arena);
   xml += enemy(s.enemy);
+  if (s.second_enemy.enabled) xml += secondEnemy(s.second_enemy.robot);
   if (s.arena.own_color_robot.enabled) xml += ownColorRobot(s.arena.own_color_robot);
   xml += ourRobot(s);
   xml += "  </worldbody>\n";

@@ -51,6 +51,15 @@ constexpr const char* kFloorGeom = "floor";
 constexpr const char* kScreenGeom = "screen";
 constexpr const char* kOwnColorRobotBody = "own_color_robot";
 
+// The second enemy (second_enemy): body "enemy2", its plates named like the first's with
+// this prefix in place of "armor" ("enemy2_armor{i}", "enemy2_armor{i}_plate", ...).
+constexpr const char* kSecondEnemyBody = "enemy2";
+constexpr const char* kArmorPrefix = "armor";
+constexpr const char* kSecondArmorPrefix = "enemy2_armor";
+std::string armorBody(const std::string& prefix, int i);
+std::string armorPlateGeom(const std::string& prefix, int i);
+std::string armorKeypointSite(const std::string& prefix, int i, int keypoint);
+
 std::string armorBody(int i);       // "armor{i}"
 std::string armorPlateGeom(int i);  // "armor{i}_plate"
 // Light-bar endpoint sites in keypoint order: 0 left_top, 1 left_bottom, 2 right_bottom, 3

@@ -64,6 +64,22 @@ struct EnemySpec {
   TranslationProfile translation;
 };
 
+// A second enemy robot (issue 13: target selection matters): a full enemy in the enemy's
+// colour (`robot.color` is ignored) with its own script, plates, ground truth, hits and HP.
+// Its motion draws from its own seeded stream (kSecondEnemyMotionStream in world.hpp).
+struct SecondEnemySpec {
+  bool enabled = false;
+  EnemySpec robot = defaultRobot();
+
+  static EnemySpec defaultRobot() {
+    EnemySpec e;  // an infantry, number 4, to the left of and behind the first
+    e.number = 4;
+    e.position = {5.5, 1.2};
+    e.spin = {SpinProfile::Kind::Constant, 6.0};
+    return e;
+  }
+};
+
 // The MCU's wheel odometry: our gimbal pivot's true velocity over the ground, in b-frame
 // axes, plus seeded white noise, sent as ChassisVelocity messages (tracker/PROTOCOL.md).
 struct OdometrySpec {
@@ -320,6 +336,7 @@ struct Scenario {
   double duration = 3.0;         // s of simulated time
   double physics_rate = 1000.0;  // Hz
   EnemySpec enemy;
+  SecondEnemySpec second_enemy;
   ChassisSpec chassis;
   GimbalSpec gimbal;
   CameraSpec camera;

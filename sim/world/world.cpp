@@ -74,13 +74,14 @@ struct World::Ids {
   Joint chassis_x, chassis_y, chassis_yaw, yaw, pitch;
   int yaw_motor = -1, pitch_motor = -1;
   int imu_site = -1, muzzle_site = -1, pivot_body = -1;
-  int enemy_mocap = -1;
+  std::vector<int> robot_mocap;  // per enemy robot
   struct Armor {
+    int robot = 0, index = 0;
+    tracker::ArmorType type = tracker::ArmorType::Small;
     int body = -1, plate_geom = -1;
     std::array<int, 4> keypoint_sites{};
   };
   std::vector<Armor> armors;
-  tracker::ArmorType armor_type = tracker::ArmorType::Small;
 };
 
 World::World(const Scenario& scenario)
@@ -90,6 +91,10 @@ World::World(const Scenario& scenario)
       chassis_motion_(scenario.chassis.spin, scenario.chassis.translation, Eigen::Vector2d::Zero(),
                       0.0, deriveSeed(scenario.seed, kChassisMotionStream)),
       ids_(std::make_unique<Ids>()) {
+  const SecondEnemySpec& second = scenario.second_enemy;
+  if (second.enabled)
+    second_motion_.emplace(second.robot.spin, second.robot.translation, second.robot.position,
+                           second.robot.yaw, deriveSeed(scenario.seed, kSecondEnemyMotionStream));
   const GimbalSpec& g = scenario.gimbal;
   if (g.pitch < g.pitch_min || g.pitch > g.pitch_max) {
     throw std::invalid_argument(
@@ -128,17 +133,36 @@ void World::lookUpIds() {
   ids.imu_site = requireId(model_, mjOBJ_SITE, mjcf::kImuSite);
   ids.muzzle_site = requireId(model_, mjOBJ_SITE, mjcf::kMuzzleSite);
   ids.pivot_body = requireId(model_, mjOBJ_BODY, mjcf::kGimbalYawBody);
-  ids.enemy_mocap = model_->body_mocapid[requireId(model_, mjOBJ_BODY, mjcf::kEnemyBody)];
   camera_id_ = requireId(model_, mjOBJ_CAMERA, mjcf::kCamera);
-  ids.armor_type = armorTypeOf(scenario_.enemy.type);
-  for (int i = 0; i < armorCount(scenario_.enemy.type); ++i) {
-    Ids::Armor a;
-    a.body = requireId(model_, mjOBJ_BODY, mjcf::armorBody(i));
-    a.plate_geom = requireId(model_, mjOBJ_GEOM, mjcf::armorPlateGeom(i));
-    for (int k = 0; k < 4; ++k)
-      a.keypoint_sites[k] = requireId(model_, mjOBJ_SITE, mjcf::armorKeypointSite(i, k));
-    ids.armors.push_back(a);
+  const char* const bodies[2] = {mjcf::kEnemyBody, mjcf::kSecondEnemyBody};
+  const char* const prefixes[2] = {mjcf::kArmorPrefix, mjcf::kSecondArmorPrefix};
+  for (int robot = 0; robot < robotCount(); ++robot) {
+    ids.robot_mocap.push_back(model_->body_mocapid[requireId(model_, mjOBJ_BODY, bodies[robot])]);
+    const EnemySpec& spec = robotSpec(robot);
+    for (int i = 0; i < armorCount(spec.type); ++i) {
+      Ids::Armor a;
+      a.robot = robot;
+      a.index = i;
+      a.type = armorTypeOf(spec.type);
+      a.body = requireId(model_, mjOBJ_BODY, mjcf::armorBody(prefixes[robot], i));
+      a.plate_geom = requireId(model_, mjOBJ_GEOM, mjcf::armorPlateGeom(prefixes[robot], i));
+      for (int k = 0; k < 4; ++k)
+        a.keypoint_sites[k] =
+            requireId(model_, mjOBJ_SITE, mjcf::armorKeypointSite(prefixes[robot], i, k));
+      ids.armors.push_back(a);
+    }
   }
+}
+
+const ScriptedMotion& World::robotMotion(int robot) const {
+  if (robot == 1 && second_motion_) return *second_motion_;
+  if (robot != 0) throw std::out_of_range(fmt::format("no enemy robot {}", robot));
+  return enemy_motion_;
+}
+
+const EnemySpec& World::robotSpec(int robot) const {
+  robotMotion(robot);  // range check
+  return robot == 0 ? scenario_.enemy : scenario_.second_enemy.robot;
 }
 
 World::~World() {
@@ -146,20 +170,22 @@ World::~World() {
   mj_deleteModel(model_);
 }
 
-// Enemy: mocap pose from its script. Our chassis: joint positions and velocities set to
+// Enemies: mocap poses from their scripts. Our chassis: joint positions and velocities set to
 // the script, plus the generalised force that makes this step's integration land on the
 // script's next velocity, so accelerations (and later IMU readings) are consistent too.
 void World::applyScripts(double t) {
-  const PlanarState enemy = enemy_motion_.at(t);
-  mjtNum* mocap_pos = data_->mocap_pos + 3 * ids_->enemy_mocap;
-  mjtNum* mocap_quat = data_->mocap_quat + 4 * ids_->enemy_mocap;
-  mocap_pos[0] = enemy.position.x();
-  mocap_pos[1] = enemy.position.y();
-  mocap_pos[2] = 0.0;
-  mocap_quat[0] = std::cos(enemy.yaw / 2);
-  mocap_quat[1] = 0.0;
-  mocap_quat[2] = 0.0;
-  mocap_quat[3] = std::sin(enemy.yaw / 2);
+  for (int robot = 0; robot < robotCount(); ++robot) {
+    const PlanarState enemy = robotMotion(robot).at(t);
+    mjtNum* mocap_pos = data_->mocap_pos + 3 * ids_->robot_mocap[robot];
+    mjtNum* mocap_quat = data_->mocap_quat + 4 * ids_->robot_mocap[robot];
+    mocap_pos[0] = enemy.position.x();
+    mocap_pos[1] = enemy.position.y();
+    mocap_pos[2] = 0.0;
+    mocap_quat[0] = std::cos(enemy.yaw / 2);
+    mocap_quat[1] = 0.0;
+    mocap_quat[2] = 0.0;
+    mocap_quat[3] = std::sin(enemy.yaw / 2);
+  }
 
   const double dt = timestep();
   const PlanarState now = chassis_motion_.at(t);
@@ -242,7 +268,9 @@ std::vector<ArmorPlateState> World::armorPlates() const {
     const Ids::Armor& a = ids_->armors[i];
     ArmorPlateState p;
     p.id = static_cast<int>(i);
-    p.type = ids_->armor_type;
+    p.robot = a.robot;
+    p.armor = a.index;
+    p.type = a.type;
     p.center = vec3(data_->xpos + 3 * a.body);
     p.R = rowMajor3(data_->xmat + 9 * a.body);
     p.normal = p.R.col(0);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <mujoco/mujoco.h>
@@ -26,7 +27,9 @@ struct Pose {
 
 // One enemy armor plate in the world frame (plate frame: see robot_mjcf.hpp).
 struct ArmorPlateState {
-  int id = 0;
+  int id = 0;     // unique over the scene: the first enemy's 0..n-1, then the second's
+  int robot = 0;  // 0: the first enemy (`enemy`), 1: the second (`second_enemy`)
+  int armor = 0;  // the plate's index on its own robot
   tracker::ArmorType type = tracker::ArmorType::Small;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();   // on the light bars' front faces
   Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  // outward
@@ -38,8 +41,9 @@ struct ArmorPlateState {
 
 // Seeds of the world's own random streams, derived from the scenario seed (splitmix64).
 uint64_t deriveSeed(uint64_t scenario_seed, uint64_t stream);
-constexpr uint64_t kEnemyMotionStream = 0x656e656d79ull;    // "enemy"
-constexpr uint64_t kChassisMotionStream = 0x6368617373ull;  // "chass"
+constexpr uint64_t kEnemyMotionStream = 0x656e656d79ull;        // "enemy"
+constexpr uint64_t kChassisMotionStream = 0x6368617373ull;      // "chass"
+constexpr uint64_t kSecondEnemyMotionStream = 0x656e656d32ull;  // "enem2"
 
 class World {
  public:
@@ -72,6 +76,7 @@ class World {
   // Places the gimbal at the given angles (rates zero) and recomputes; for set-ups and tests.
   void setGimbalAngles(double yaw, double pitch);
 
+  // Every enemy plate: the first robot's, then the second's (when enabled).
   std::vector<ArmorPlateState> armorPlates() const;
   // Camera pose in OpenCV convention (x right, y down, z forward): R = C_c^world.
   Pose cameraPose() const;
@@ -86,6 +91,11 @@ class World {
   PlanarState chassisState() const { return chassis_motion_.at(time()); }
   const ScriptedMotion& enemyMotion() const { return enemy_motion_; }
   const ScriptedMotion& chassisMotion() const { return chassis_motion_; }
+  // Enemy robots by index (0: `enemy`, 1: `second_enemy` when enabled).
+  int robotCount() const { return second_motion_ ? 2 : 1; }
+  const ScriptedMotion& robotMotion(int robot) const;
+  const EnemySpec& robotSpec(int robot) const;
+  PlanarState robotState(int robot) const { return robotMotion(robot).at(time()); }
 
   const Scenario& scenario() const { return scenario_; }
   const mjModel* model() const { return model_; }
@@ -104,6 +114,7 @@ class World {
   mjData* data_ = nullptr;
   ScriptedMotion enemy_motion_;
   ScriptedMotion chassis_motion_;
+  std::optional<ScriptedMotion> second_motion_;  // set when second_enemy is enabled
   std::unique_ptr<Ids> ids_;
   int camera_id_ = -1;
 };
