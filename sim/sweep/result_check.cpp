@@ -27,7 +27,8 @@ bool isCount(const std::string& name) {
 
 // Metrics that are fractions: null (nothing to divide by) or in [0, 1].
 bool isRate(const std::string& name) {
-  return name == "hit_rate" || name == "detect_recall" || name == "detect_precision";
+  return name == "hit_rate" || name == "detect_recall" || name == "detect_precision" ||
+         name == "track_share_second_enemy";
 }
 
 std::string shown(const nlohmann::json& value) {

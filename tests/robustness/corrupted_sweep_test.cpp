@@ -75,7 +75,11 @@ nlohmann::json validResult() {
             {"clock_map_error_max_us", nullptr},
             {"time_to_kill_s", nullptr},
             {"hits_rejected", 0},
-            {"shots_refused_heat", 0}}},
+            {"shots_refused_heat", 0},
+            {"hits_second_enemy", nullptr},
+            {"time_to_kill_second_s", nullptr},
+            {"target_switches", nullptr},
+            {"track_share_second_enemy", nullptr}}},
           {"expectations", nlohmann::json::array()},
           {"shots", shots}};
 }
@@ -163,6 +167,9 @@ TEST(ResultCheck, RejectsEachCorruptionNamingTheKey) {
        "metrics.hit_rate: expected null with no shots"},
       {"recall above 1", [](nlohmann::json& r) { r["metrics"]["detect_recall"] = 1.5; },
        "metrics.detect_recall: a rate must lie in [0, 1], got 1.5"},
+      {"second enemy's share above 1",
+       [](nlohmann::json& r) { r["metrics"]["track_share_second_enemy"] = 1.25; },
+       "metrics.track_share_second_enemy: a rate must lie in [0, 1], got 1.25"},
       {"negative precision", [](nlohmann::json& r) { r["metrics"]["detect_precision"] = -0.1; },
        "metrics.detect_precision: expected a number >= 0"},
       {"negative aim error", [](nlohmann::json& r) { r["metrics"]["aim_error_rms_mrad"] = -4.0; },
