@@ -43,7 +43,7 @@ fs::path tempDir(const std::string& name) {
   return dir;
 }
 
-TEST(SecondEnemy, WithTheFirstBehindUsTheTrackerEngagesTheSecond) {
+TEST(SecondEnemyClosedLoop, WithTheFirstBehindUsTheTrackerEngagesTheSecond) {
   const fs::path dir = tempDir("alone");
   const nlohmann::json r = resultOf(kSecondAhead + " --set enemy.position=[-4,0]", dir);
   fs::remove_all(dir);
@@ -67,7 +67,7 @@ TEST(SecondEnemy, WithTheFirstBehindUsTheTrackerEngagesTheSecond) {
     }
 }
 
-TEST(SecondEnemy, WithBothInViewTheShotLogAndTheMetricsAgree) {
+TEST(SecondEnemyClosedLoop, WithBothInViewTheShotLogAndTheMetricsAgree) {
   const fs::path dir = tempDir("both");
   const nlohmann::json r = resultOf(
       "--set second_enemy.enabled=true --set second_enemy.position=[4.5,1.0] "
@@ -90,7 +90,7 @@ TEST(SecondEnemy, WithBothInViewTheShotLogAndTheMetricsAgree) {
               m["target_switches"].get<int>());
 }
 
-TEST(SecondEnemy, WithoutItTheNewMetricsAreNullAndTheShotLogUnchanged) {
+TEST(SecondEnemyClosedLoop, WithoutItTheNewMetricsAreNullAndTheShotLogUnchanged) {
   const fs::path dir = tempDir("none");
   const nlohmann::json r = resultOf("", dir);
   fs::remove_all(dir);
@@ -103,7 +103,7 @@ TEST(SecondEnemy, WithoutItTheNewMetricsAreNullAndTheShotLogUnchanged) {
   for (const nlohmann::json& shot : r["shots"]) EXPECT_FALSE(shot.contains("robot"));
 }
 
-TEST(SecondEnemy, ABadKeyIsExitStatusTwoNamingFileAndKey) {
+TEST(SecondEnemyClosedLoop, ABadKeyIsExitStatusTwoNamingFileAndKey) {
   const test_support::Outcome o = test_support::runCommand(
       kAimloop + " run " + kStatic + " --quiet --set second_enemy.color=blue --out " +
       tempDir("bad").string());
