@@ -29,7 +29,7 @@ aimloop_sim_stage(plant
   DEPS aimloop_world tracker_drivers)
 aimloop_sim_stage(render
   SOURCES egl_context.cpp offscreen_renderer.cpp emitter_footprint.cpp chase_view.cpp
-          video_overlay.cpp video_writer.cpp side_by_side.cpp
+          video_overlay.cpp video_writer.cpp side_by_side.cpp tracer_spheres.cpp
   DEPS aimloop_sensors aimloop_plant tracker_pipeline OpenGL::EGL OpenGL::OpenGL)
 aimloop_sim_stage(links
   SOURCES tracker_link.cpp exe_tracker_link.cpp serial_tracker_link.cpp oracle_target.cpp

@@ -42,6 +42,9 @@ const std::vector<BudgetFactor>& budgetFactors() {
        "evasive spin and dodging (off: constant spin at enemy.spin.rate, standing still)",
        {"enemy.spin.kind=constant", "enemy.translation.kind=static"}},
       {"obstacles", "field elements that hide plates and stop projectiles", {"arena.obstacles=[]"}},
+      {"tracers",
+       "our own glowing projectiles in the camera's view",
+       {"shooter.tracer.enabled=false"}},
   };
   return factors;
 }

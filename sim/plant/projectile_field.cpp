@@ -101,6 +101,13 @@ std::vector<ProjectileTrack> ProjectileField::tracks() const {
   return out;
 }
 
+std::vector<Eigen::Vector3d> ProjectileField::positions() const {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(flying_.size());
+  for (const Flying& f : flying_) out.push_back(f.state.position);
+  return out;
+}
+
 void ProjectileField::step(double t, double dt, const std::vector<ArmorPlateState>& plates) {
   std::vector<Flying> still;
   for (Flying& f : flying_) {

@@ -49,6 +49,8 @@ class ProjectileField {
   std::size_t inFlight() const { return flying_.size(); }
   // Projectiles in flight with their recent positions (for drawing tracers; not for physics).
   std::vector<ProjectileTrack> tracks() const;
+  // Where each projectile in flight is now, in launch order (for the camera's tracers).
+  std::vector<Eigen::Vector3d> positions() const;
 
   // Trail history: one sample every kTrailEvery steps, the last kTrailLength samples.
   static constexpr int kTrailEvery = 3;

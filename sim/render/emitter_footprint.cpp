@@ -77,7 +77,8 @@ std::vector<Mirror> mirrors(const mjModel* model, const mjData* data) {
 
 std::optional<std::vector<cv::Rect>> emitterFootprint(const mjModel* model, const mjData* data,
                                                       int camera_id, cv::Size frame,
-                                                      const std::vector<char>& is_emitter) {
+                                                      const std::vector<char>& is_emitter,
+                                                      const std::vector<EmitterSphere>& extra) {
   const mjtNum* p = data->cam_xpos + 3 * camera_id;
   const mjtNum* R = data->cam_xmat + 9 * camera_id;  // columns: camera x, y, z in the world
   const double f = (frame.height / 2.0) / std::tan(model->cam_fovy[camera_id] * M_PI / 360.0);
@@ -95,20 +96,25 @@ std::optional<std::vector<cv::Rect>> emitterFootprint(const mjModel* model, cons
     return true;
   };
   const std::vector<Mirror> mirror_list = mirrors(model, data);
+  // The sphere and its image in every mirror (q reflected through it).
+  auto add_with_images = [&](const double q[3], double r) {
+    if (!add(q, r)) return false;
+    for (const Mirror& m : mirror_list) {
+      const double h =
+          (q[0] - m.p[0]) * m.n[0] + (q[1] - m.p[1]) * m.n[1] + (q[2] - m.p[2]) * m.n[2];
+      const double image[3] = {q[0] - 2 * h * m.n[0], q[1] - 2 * h * m.n[1], q[2] - 2 * h * m.n[2]};
+      if (!add(image, r)) return false;
+    }
+    return true;
+  };
   for (int g = 0; g < model->ngeom; ++g) {
     const int mat = model->geom_matid[g];
     if (mat < 0 || !is_emitter[static_cast<size_t>(mat)]) continue;
     if (model->geom_type[g] == mjGEOM_PLANE) return std::nullopt;  // unbounded
-    const double r = model->geom_rbound[g];
-    const double* q = data->geom_xpos + 3 * g;
-    if (!add(q, r)) return std::nullopt;
-    for (const Mirror& m : mirror_list) {  // its image: q reflected through the mirror
-      const double h =
-          (q[0] - m.p[0]) * m.n[0] + (q[1] - m.p[1]) * m.n[1] + (q[2] - m.p[2]) * m.n[2];
-      const double image[3] = {q[0] - 2 * h * m.n[0], q[1] - 2 * h * m.n[1], q[2] - 2 * h * m.n[2]};
-      if (!add(image, r)) return std::nullopt;
-    }
+    if (!add_with_images(data->geom_xpos + 3 * g, model->geom_rbound[g])) return std::nullopt;
   }
+  for (const EmitterSphere& s : extra)
+    if (!add_with_images(s.center.data(), s.radius)) return std::nullopt;
   mergeRegions(regions);
   return regions;
 }

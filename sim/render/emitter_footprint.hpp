@@ -9,6 +9,8 @@
 #include <mujoco/mujoco.h>
 #include <opencv2/core.hpp>
 
+#include "sim/render/emitter_sphere.hpp"
+
 namespace sim {
 
 // Disjoint rectangles (top row first, inside `frame`) covering every emitter geom of
@@ -16,8 +18,10 @@ namespace sim {
 // reflective plane or box top (material reflectance > 0, as MuJoCo renders reflections);
 // empty: none in view. nullopt: only the whole frame is safe (an emitter or its image
 // crosses the near plane, or an emitter is a plane). `is_emitter` is indexed by material id.
+// `extra`: glowing spheres drawn besides the model's emitters (and mirrored like them).
 std::optional<std::vector<cv::Rect>> emitterFootprint(const mjModel* model, const mjData* data,
                                                       int camera_id, cv::Size frame,
-                                                      const std::vector<char>& is_emitter);
+                                                      const std::vector<char>& is_emitter,
+                                                      const std::vector<EmitterSphere>& extra = {});
 
 }  // namespace sim

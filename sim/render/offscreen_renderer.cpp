@@ -161,6 +161,27 @@ void OffscreenRenderer::recolourForEmitters(mjvScene& scene) const {
   }
 }
 
+// Tracers and other non-model emitters: unlit spheres in the same units as recoloured
+// emitter geoms (colour x emission / kEmitterScale, A divided out). Skipped when the scene
+// is full (it has room for hundreds).
+void OffscreenRenderer::addEmitterSpheres(mjvScene& scene,
+                                          const std::vector<EmitterSphere>& spheres) const {
+  for (const EmitterSphere& s : spheres) {
+    if (scene.ngeom >= scene.maxgeom) return;
+    const mjtNum size[3] = {s.radius, s.radius, s.radius};
+    const float level = static_cast<float>(s.emission / OffscreenRenderer::kEmitterScale);
+    float rgba[4] = {0.f, 0.f, 0.f, 1.f};
+    for (int c = 0; c < 3; ++c)
+      rgba[c] = std::min(1.f, static_cast<float>(s.rgb[c]) * level) /
+                static_cast<float>(1.0 + unlit_ambient_);
+    mjvGeom* g = scene.geoms + scene.ngeom++;
+    mjv_initGeom(g, mjGEOM_SPHERE, size, s.center.data(), nullptr, rgba);
+    g->category = mjCAT_DECOR;
+    g->emission = 1.f;
+    g->specular = g->shininess = g->reflectance = 0.f;
+  }
+}
+
 // A from one render with every geom white and unlit: what any covered pixel shows.
 void OffscreenRenderer::measureUnlitAmbient(mjData* data) {
   const SceneHook white = [](mjvScene& scene) {
@@ -180,13 +201,17 @@ void OffscreenRenderer::measureUnlitAmbient(mjData* data) {
   ambient_measured_ = true;
 }
 
-void OffscreenRenderer::renderEmitters(mjData* data, cv::Mat& out, bool whole_frame) {
+void OffscreenRenderer::renderEmitters(mjData* data, cv::Mat& out, bool whole_frame,
+                                       const std::vector<EmitterSphere>& spheres) {
   if (!ambient_measured_) measureUnlitAmbient(data);
   std::optional<std::vector<cv::Rect>> regions;
   if (!whole_frame)
-    regions = emitterFootprint(model_, data, camera_id_, {width_, height_}, is_emitter_);
+    regions = emitterFootprint(model_, data, camera_id_, {width_, height_}, is_emitter_, spheres);
   if (!regions) {
-    const SceneHook hook = [this](mjvScene& scene) { recolourForEmitters(scene); };
+    const SceneHook hook = [this, &spheres](mjvScene& scene) {
+      recolourForEmitters(scene);
+      addEmitterSpheres(scene, spheres);
+    };
     draw(data, camera_, {width_, height_}, &hook, out);
     return;
   }
@@ -196,6 +221,7 @@ void OffscreenRenderer::renderEmitters(mjData* data, cv::Mat& out, bool whole_fr
   context_.makeCurrent();
   mjv_updateScene(model_, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   recolourForEmitters(scene_);
+  addEmitterSpheres(scene_, spheres);
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
   const mjvGLCamera full = mjv_averageCamera(&scene_.camera[0], &scene_.camera[1]);
   for (const cv::Rect& r : *regions) renderRegion(full, r, out);

@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 
 #include "sim/render/egl_context.hpp"
+#include "sim/render/emitter_sphere.hpp"
 
 namespace sim {
 
@@ -41,7 +42,9 @@ class OffscreenRenderer {
   // where emitters and their reflections can project (sim/render/emitter_footprint.hpp).
   static constexpr double kEmitterScale = 2.0;
   // `whole_frame`: draw every pixel regardless (the reference the regions are tested against).
-  void renderEmitters(mjData* data, cv::Mat& out, bool whole_frame = false);
+  // `spheres`: glowing spheres that are not model geoms (tracers), drawn as emitters too.
+  void renderEmitters(mjData* data, cv::Mat& out, bool whole_frame = false,
+                      const std::vector<EmitterSphere>& spheres = {});
   bool hasEmitters() const { return !emitter_materials_.empty(); }
 
   // Called after mjv_updateScene and before mjr_render: may append geoms (scene.ngeom <
@@ -69,6 +72,7 @@ class OffscreenRenderer {
   void renderRegion(const mjvGLCamera& full, const cv::Rect& region, cv::Mat& out);
   void readBack(cv::Size size, cv::Mat out);
   void recolourForEmitters(mjvScene& scene) const;
+  void addEmitterSpheres(mjvScene& scene, const std::vector<EmitterSphere>& spheres) const;
   void measureUnlitAmbient(mjData* data);
 
   double unlit_ambient_ = 0.0;  // what an unlit white geom shows (A, see the .cpp)

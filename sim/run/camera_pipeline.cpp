@@ -1,6 +1,7 @@
 #include "sim/run/camera_pipeline.hpp"
 
 #include "sim/render/offscreen_renderer.hpp"
+#include "sim/render/tracer_spheres.hpp"
 
 #include <algorithm>
 
@@ -25,7 +26,8 @@ CameraPipeline::CameraPipeline(const Scenario& scenario, OffscreenRenderer* rend
       schedule_(scenario.camera, deriveSeed(scenario.seed, kFrameTimingStream)),
       noise_rng_(deriveSeed(scenario.seed, kCameraNoiseStream)),
       renderer_(renderer),
-      timing_(timing) {
+      timing_(timing),
+      tracer_(scenario.shooter.tracer) {
   startFrame();
 }
 
@@ -60,7 +62,9 @@ void CameraPipeline::capture(World& world, double t) {
       if (taken == buffers.size()) buffers.emplace_back();
       cv::Mat& out = buffers[taken++];
       if (emit)
-        renderer_->renderEmitters(world.mutableData(), out);
+        renderer_->renderEmitters(
+            world.mutableData(), out, false,
+            projectiles_ ? tracerSpheres(tracer_, *projectiles_) : std::vector<EmitterSphere>());
       else
         renderer_->render(world.mutableData(), out);
       timing_.since(RunStage::Render, start);

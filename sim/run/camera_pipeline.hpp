@@ -21,6 +21,7 @@
 namespace sim {
 
 class OffscreenRenderer;
+class ProjectileField;
 
 // Truth about our own robot now (its IMU's pose).
 OwnTruth ownTruth(const World& world);
@@ -42,6 +43,9 @@ class CameraPipeline {
   // At each physics step t: renders the sub-frames whose time falls in this step (nearest
   // step) and takes the ground truth at the step nearest mid-exposure.
   void capture(World& world, double t);
+  // Our projectiles in flight, drawn into the emitter pass when shooter.tracer.enabled
+  // (sim/render/tracer_spheres.hpp); `field` must outlive the pipeline; null: none drawn.
+  void showProjectiles(const ProjectileField* field) { projectiles_ = field; }
   // The next frame delivered by t, in order; dropped frames are skipped.
   std::optional<CapturedFrame> nextDelivered(double t);
 
@@ -53,6 +57,8 @@ class CameraPipeline {
   std::mt19937_64 noise_rng_;
   OffscreenRenderer* renderer_;
   RunTiming& timing_;
+  TracerSpec tracer_;
+  const ProjectileField* projectiles_ = nullptr;
 
   // One render to take during the exposure: the lit scene or the emitter pass.
   struct PlannedRender {

@@ -152,6 +152,7 @@ class Run {
       timing_.setGlRenderer(egl_->glRenderer());
     }
     camera_.emplace(plant_, renderer_ ? &*renderer_ : nullptr, timing_);
+    camera_->showProjectiles(&projectiles_);
     if (opt_.video || opt_.video_on_fail) {
       const std::string path = (std::filesystem::path(opt_.out_dir) / "video.mp4").string();
       // Gimbal camera (with overlays) on the left, the chase camera on the right.

@@ -216,6 +216,14 @@ void readBarrelHeat(StrictReader& r, BarrelHeatSpec& h) {
   r.read("per_shot", h.per_shot, Range::openMin(0, 1000), "heat");
 }
 
+void readTracer(StrictReader& r, TracerSpec& t) {
+  r.read("enabled", t.enabled);
+  // The emitter pass holds colour x radiance up to OffscreenRenderer::kEmitterScale (2).
+  r.read("radiance", t.radiance, Range::openMin(0, 2));
+  r.read("color", t.color, Range::closed(0, 1));
+  r.read("diameter_mm", t.diameter_mm, Range::closed(1, 100), "mm");
+}
+
 void readShooter(StrictReader& r, ShooterSpec& s) {
   r.read("speed", s.speed, Range::openMin(0, 40), "m/s");
   r.read("speed_std", s.speed_std, Range::closed(0, 5), "m/s");
@@ -230,6 +238,7 @@ void readShooter(StrictReader& r, ShooterSpec& s) {
          "mrad");
   r.read("barrel_wear_shots", s.barrel_wear_shots, 0, 1000000);
   readSection(r, "heat", [&](StrictReader& h) { readBarrelHeat(h, s.heat); });
+  readSection(r, "tracer", [&](StrictReader& t) { readTracer(t, s.tracer); });
 }
 
 void readArmorSensor(StrictReader& r, ArmorSensorSpec& a) {

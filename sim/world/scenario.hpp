@@ -171,6 +171,15 @@ struct BarrelHeatSpec {
   double per_shot = 10.0;      // heat units per projectile (17 mm: 10)
 };
 
+// Our own projectiles as the armor camera sees them: fluorescent balls lit by the UV LED at
+// the barrel exit, drawn as glowing spheres in the emitter pass (docs/camera-model.md).
+struct TracerSpec {
+  bool enabled = false;
+  double radiance = 0.08;                        // relative to camera.sensor.led_radiance
+  std::array<double, 3> color{0.55, 1.0, 0.25};  // r, g, b of the glow (yellow-green)
+  double diameter_mm = 16.8;                     // 17 mm projectile
+};
+
 // The launcher. Every imperfection below speed_std/dispersion_mrad defaults to off (the
 // ideal plant); realistic values and their sources: docs/match-launcher.md.
 struct ShooterSpec {
@@ -186,6 +195,7 @@ struct ShooterSpec {
   double dispersion_growth_mrad_per_100 = 0.0;  // dispersion added per 100 shots of wear
   int barrel_wear_shots = 0;                    // shots the barrel had fired before the run
   BarrelHeatSpec heat;
+  TracerSpec tracer;
 };
 
 // The referee's armor module: which impacts on a plate register as hits. Defaults count
