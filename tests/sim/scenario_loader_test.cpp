@@ -132,6 +132,14 @@ const std::vector<MalformedCase> kMalformed = {
      {{"x.yaml", "shooter: {heat: {per_shot: 0}}\n"}},
      {},
      {"x.yaml: shooter.heat.per_shot: expected a number in (0, 1000] heat, got \"0\""}},
+    {"tracer radiance over the emitter pass's range",
+     {{"x.yaml", "shooter: {tracer: {enabled: true, radiance: 5}}\n"}},
+     {},
+     {"x.yaml: shooter.tracer.radiance: expected a number in (0, 2], got \"5\""}},
+    {"tracer colour component over 1",
+     {{"x.yaml", "shooter: {tracer: {color: [0.5, 1.5, 0.2]}}\n"}},
+     {},
+     {"x.yaml: shooter.tracer.color"}},
     {"ricochet angle over 90",
      {{"x.yaml", "armor_sensor: {ricochet_incidence_deg: 120}\n"}},
      {},
@@ -600,6 +608,15 @@ TEST_F(ScenarioFiles, SetOverridesApplyInOrderAfterMerging) {
   EXPECT_EQ(sc.enemy.translation.axis, Eigen::Vector2d(0, 1));
   ASSERT_EQ(sc.expect.size(), 1u);
   EXPECT_EQ(sc.expect[0].value, 0.9);
+}
+
+// The tracers budget factor's override and its opposite reach the scenario.
+TEST_F(ScenarioFiles, TracerKeysReadAndSetOverride) {
+  const std::string x = write("x.yaml", "shooter: {tracer: {enabled: true, diameter_mm: 42.5}}\n");
+  EXPECT_TRUE(loadScenario(x).shooter.tracer.enabled);
+  EXPECT_EQ(loadScenario(x).shooter.tracer.diameter_mm, 42.5);
+  EXPECT_FALSE(loadScenario(x, {"shooter.tracer.enabled=false"}).shooter.tracer.enabled);
+  EXPECT_FALSE(Scenario().shooter.tracer.enabled);  // off by default
 }
 
 TEST_F(ScenarioFiles, CrossKeyRulesDoNotDependOnOverrideOrder) {

@@ -145,10 +145,11 @@ TEST(Tracer, GlowingDiscAtThePinholeProjectionOfTheProjectileSize) {
   const double radius_px = f * 0.5 * kDiameter / c.z();
   const cv::Vec3b core = on.image.at<cv::Vec3b>(cvRound(expected.y), cvRound(expected.x));
   const cv::Vec3b bg = off.image.at<cv::Vec3b>(cvRound(expected.y), cvRound(expected.x));
-  std::printf("projection (%.2f, %.2f) centroid (%.2f, %.2f); radius %.2f px, half-max %.2f px; "
-              "core BGR %d %d %d, off %d %d %d; peak excess %.0f DN\n",
-              expected.x, expected.y, b.centroid.x, b.centroid.y, radius_px, b.half_max_radius,
-              core[0], core[1], core[2], bg[0], bg[1], bg[2], b.peak);
+  std::printf(
+      "projection (%.2f, %.2f) centroid (%.2f, %.2f); radius %.2f px, half-max %.2f px; "
+      "core BGR %d %d %d, off %d %d %d; peak excess %.0f DN\n",
+      expected.x, expected.y, b.centroid.x, b.centroid.y, radius_px, b.half_max_radius, core[0],
+      core[1], core[2], bg[0], bg[1], bg[2], b.peak);
   EXPECT_NEAR(b.centroid.x, expected.x, 1.0);
   EXPECT_NEAR(b.centroid.y, expected.y, 1.0);
   // The PSF core (1.2 px) moves the half-maximum contour of a 7.9 px disc by well under 1 px.
@@ -163,6 +164,42 @@ TEST(Tracer, GlowingDiscAtThePinholeProjectionOfTheProjectileSize) {
   EXPECT_EQ(cv::norm(off.image, none.image, cv::NORM_INF), 0.0);
   EXPECT_LT(bg[1], 40);
   dump("tracer_1m5", on.image, expected);
+}
+
+// The emitter pass drawn only in the footprint's rectangles is the whole-frame pass, pixel
+// for pixel, with a tracer far from every light bar (its own rectangle) and its mirror image
+// in a glossy floor.
+TEST(Tracer, FootprintRegionsHoldTheTracer) {
+  static const EglContext context;
+  for (const bool glossy : {false, true}) {
+    Scenario s = openScene(true);
+    s.enemy.position = {4.0 + s.enemy.r1, 0.0};  // a plate facing us at 4 m: bars in view
+    s.enemy.yaw = M_PI;
+    s.arena.glossy_floor = glossy;
+    s.arena.floor_reflectance = 0.25;
+    World world(s);
+    OffscreenRenderer renderer(world, context);
+    const Pose cam = world.cameraPose();
+    EmitterSphere tracer;
+    const Eigen::Vector3d p = cam.position + cam.R * kAhead;
+    tracer.center = {p.x(), p.y(), p.z()};
+    tracer.radius = 0.5 * kDiameter;
+    tracer.rgb = s.shooter.tracer.color;
+    tracer.emission = s.shooter.tracer.radiance;
+    cv::Mat regions, whole, without;
+    renderer.renderEmitters(world.mutableData(), regions, false, {tracer});
+    renderer.renderEmitters(world.mutableData(), whole, true, {tracer});
+    renderer.renderEmitters(world.mutableData(), without, false);
+    EXPECT_EQ(cv::norm(regions, whole, cv::NORM_INF), 0.0) << "glossy " << glossy;
+    // The tracer is there: its projection is lit in its colour x radiance / 2.
+    const cv::Point2d c = pinhole(s, cam, p);
+    const cv::Vec3b px = regions.at<cv::Vec3b>(cvRound(c.y), cvRound(c.x));
+    EXPECT_NEAR(px[1], 255.0 * 1.0 * s.shooter.tracer.radiance / 2.0, 2.0);
+    EXPECT_EQ(without.at<cv::Vec3b>(cvRound(c.y), cvRound(c.x))[1], 0);
+    cv::Mat added;
+    cv::extractChannel(regions - without, added, 1);
+    std::printf("glossy %d: %d px added by the tracer\n", glossy, cv::countNonZero(added));
+  }
 }
 
 // A projectile crossing the view at 3 m/s: drawn at its position at each of the three
@@ -183,10 +220,11 @@ TEST(Tracer, MovingProjectileIsDrawnAtTheSubFramePositions) {
   double spread_x = 0.0;
   for (const cv::Point2d& p : px) spread_x += (p.x - mean.x) * (p.x - mean.x) / 3.0;
   const Blob b = measure(greenExcess(on.image, off.image));
-  std::printf("sub-frame x %.2f %.2f %.2f; centroid (%.2f, %.2f) mean (%.2f, %.2f); "
-              "var x - var y %.2f px^2, expected %.2f\n",
-              px[0].x, px[1].x, px[2].x, b.centroid.x, b.centroid.y, mean.x, mean.y,
-              b.var_x - b.var_y, spread_x);
+  std::printf(
+      "sub-frame x %.2f %.2f %.2f; centroid (%.2f, %.2f) mean (%.2f, %.2f); "
+      "var x - var y %.2f px^2, expected %.2f\n",
+      px[0].x, px[1].x, px[2].x, b.centroid.x, b.centroid.y, mean.x, mean.y, b.var_x - b.var_y,
+      spread_x);
   ASSERT_GT(px[2].x - px[0].x, 3.0);  // the test moves it visibly
   EXPECT_NEAR(b.centroid.x, mean.x, 1.0);
   EXPECT_NEAR(b.centroid.y, mean.y, 1.0);
