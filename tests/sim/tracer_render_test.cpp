@@ -2,7 +2,8 @@
 // 1.5 m ahead shows, through the whole camera pipeline (emitter pass, PSF, Bayer sensor), as
 // a glowing disc centred on its pinhole projection and of the projectile's size; with the
 // tracer off the frame is the same as without a projectile; a moving one is drawn where it
-// is at each emitter sub-frame. AIMLOOP_TEST_OUTPUT=DIR writes the crop as a PNG.
+// is at each emitter sub-frame; the tracker's detector never takes one crossing the plate for
+// a light bar. AIMLOOP_TEST_OUTPUT=DIR writes the crop as a PNG.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -19,7 +20,10 @@
 #include "sim/render/egl_context.hpp"
 #include "sim/render/offscreen_renderer.hpp"
 #include "sim/run/camera_pipeline.hpp"
+#include "sim/run/scenario_loader.hpp"
 #include "sim/world/world.hpp"
+#include "tracker/perception/armor_detector.hpp"
+#include "tracker/perception/number_classifier.hpp"
 
 namespace sim {
 namespace {
@@ -230,6 +234,94 @@ TEST(Tracer, MovingProjectileIsDrawnAtTheSubFramePositions) {
   EXPECT_NEAR(b.centroid.y, mean.y, 1.0);
   // A round disc has var_x = var_y; the smear adds the sub-frames' own variance along x.
   EXPECT_NEAR(b.var_x - b.var_y, spread_x, 0.25 * spread_x + 0.5);
+}
+
+// What the production detector makes of each frame: its light bars, armors and the number
+// classifier's reading of the first armor.
+struct Seen {
+  std::vector<tracker::LightBar> bars;
+  std::vector<tracker::ArmorDetection> armors;
+  int number = -1;
+  float score = 0.f;
+  cv::Mat crop;  // 200 x 120 px around the first armor
+};
+
+// regression/static_3m (plate at 3 m), a projectile from the muzzle to the nearest plate's
+// centre every 0.1 s (aimed 85 mm high for the drop), 40 frames.
+std::vector<Seen> detectorOverShots(bool tracer) {
+  static const EglContext context;
+  Scenario s = loadScenario(AIMLOOP_SOURCE_DIR "/scenarios/regression/static_3m.yaml");
+  s.shooter.tracer.enabled = tracer;
+  World world(s);
+  OffscreenRenderer renderer(world, context);
+  RunTiming timing;
+  CameraPipeline pipeline(s, &renderer, timing);
+  ProjectileField field(world, s.shooter.drag_k);
+  pipeline.showProjectiles(&field);
+  tracker::ArmorDetector detector;
+  tracker::OnnxNumberClassifier classifier(AIMLOOP_SOURCE_DIR "/models/number_classifier.onnx");
+  std::vector<Seen> out;
+  for (int step = 0; step < 400; ++step) {
+    const double t = world.time();
+    if (step % 100 == 0) {
+      const Pose muzzle = world.muzzlePose();
+      Eigen::Vector3d aim(1e9, 0, 0);
+      for (const ArmorPlateState& p : world.armorPlates())
+        if ((p.center - muzzle.position).norm() < (aim - muzzle.position).norm()) aim = p.center;
+      aim.z() += 0.085;
+      field.launch(t, muzzle.position, (aim - muzzle.position).normalized() * s.shooter.speed);
+    }
+    pipeline.capture(world, t);
+    while (std::optional<CapturedFrame> f = pipeline.nextDelivered(t)) {
+      Seen seen;
+      seen.armors = detector.detect(f->image);
+      seen.bars = detector.lightBars();
+      if (!seen.armors.empty()) {
+        const tracker::NumberClassification c = classifier.classify(f->image, seen.armors).at(0);
+        seen.number = c.number, seen.score = c.score;
+        const std::array<cv::Point2f, 4>& k = seen.armors[0].keypoints;
+        const cv::Point2f centre = (k[0] + k[1] + k[2] + k[3]) / 4.f;
+        const cv::Rect box(cvRound(centre.x) - 100, cvRound(centre.y) - 60, 200, 120);
+        seen.crop = f->image(box & cv::Rect({0, 0}, f->image.size())).clone();
+      }
+      out.push_back(std::move(seen));
+    }
+    field.step(t, world.timestep(), world.armorPlates());
+    world.step();
+  }
+  return out;
+}
+
+// The tracer is round and crosses the plate between its bars (docs/figures/tracer_static_3m.png):
+// the same bars and armors, keypoints within 0.5 px, in every frame. The number classifier's
+// readings are printed, not asserted (docs/camera-model.md "Tracers").
+TEST(Tracer, DetectorNeverTakesATracerForALightBar) {
+  const std::vector<Seen> off = detectorOverShots(false), on = detectorOverShots(true);
+  ASSERT_EQ(on.size(), off.size());
+  ASSERT_GE(on.size(), 38u);
+  int misread = 0;
+  for (std::size_t i = 0; i < on.size(); ++i) {
+    ASSERT_EQ(on[i].bars.size(), off[i].bars.size()) << "frame " << i;
+    ASSERT_EQ(on[i].armors.size(), off[i].armors.size()) << "frame " << i;
+    ASSERT_GE(on[i].armors.size(), 1u) << "frame " << i;
+    for (std::size_t a = 0; a < on[i].armors.size(); ++a)
+      for (int k = 0; k < 4; ++k)
+        EXPECT_LT(cv::norm(on[i].armors[a].keypoints[k] - off[i].armors[a].keypoints[k]), 0.5)
+            << "frame " << i << " armor " << a << " keypoint " << k;
+    if (on[i].number != off[i].number || std::abs(on[i].score - off[i].score) > 0.05f) {
+      ++misread;
+      std::printf("frame %zu: classifier %d (%.3f) with the tracer, %d (%.3f) without\n", i,
+                  on[i].number, on[i].score, off[i].number, off[i].score);
+    }
+  }
+  std::printf("%d of %zu frames read differently by the number classifier\n", misread, on.size());
+  if (const char* dir = std::getenv("AIMLOOP_TEST_OUTPUT")) {  // frames 2-7: the first flight
+    std::vector<cv::Mat> crops;
+    for (std::size_t i = 2; i < 8; ++i) crops.push_back(on[i].crop);
+    cv::Mat row;
+    cv::hconcat(crops, row);
+    cv::imwrite(std::string(dir) + "/tracer_static_3m.png", row);
+  }
 }
 
 }  // namespace
