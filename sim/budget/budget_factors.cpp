@@ -46,6 +46,9 @@ const std::vector<BudgetFactor>& budgetFactors() {
       {"second_enemy",
        "a second enemy robot in view (target selection)",
        {"second_enemy.enabled=false"}},
+      {"tracers",
+       "our own glowing projectiles in the camera's view",
+       {"shooter.tracer.enabled=false"}},
   };
   return factors;
 }
