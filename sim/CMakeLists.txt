@@ -14,7 +14,7 @@ endfunction()
 # Child processes (the tracker executable, sweep runs, the plot script): POSIX only.
 aimloop_sim_stage(process SOURCES child_process.cpp)
 aimloop_sim_stage(world SOURCES robot_mjcf.cpp robot_types.cpp world.cpp motion.cpp smooth_steps.cpp
-  evasive_motion.cpp calibration_error.cpp
+  evasive_motion.cpp calibration_error.cpp terrain.cpp chassis_rest.cpp terrain_mjcf.cpp
   DEPS tracker_core mujoco::mujoco)
 # Only the files that read it: other objects stay identical across checkouts (ccache).
 set_source_files_properties(world/robot_mjcf.cpp sweep/report.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -42,6 +42,9 @@ const std::vector<BudgetFactor>& budgetFactors() {
        "evasive spin and dodging (off: constant spin at enemy.spin.rate, standing still)",
        {"enemy.spin.kind=constant", "enemy.translation.kind=static"}},
       {"obstacles", "field elements that hide plates and stop projectiles", {"arena.obstacles=[]"}},
+      {"terrain",
+       "ramps and bumps that tilt the enemy's chassis",
+       {"arena.ramps=[]", "arena.bumps=[]"}},
   };
   return factors;
 }

@@ -12,16 +12,20 @@ Eigen::Matrix3d yawRotation(double yaw) {
   return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
-Eigen::Vector3d bodyOrigin(const PlanarState& s) { return {s.position.x(), s.position.y(), 0.0}; }
+// Body -> world; on a level floor exactly the planar yaw rotation.
+Eigen::Matrix3d bodyRotation(const ChassisPose& pose) {
+  const Eigen::Matrix3d R = yawRotation(pose.yaw);
+  return pose.level ? R : Eigen::Matrix3d(R * pose.tilt.toRotationMatrix());
+}
 
 }  // namespace
 
 OracleTarget::OracleTarget(const World& world)
-    : motion_(world.enemyMotion()), type_(armorTypeOf(world.scenario().enemy.type)) {
-  const PlanarState now = world.enemyState();
-  const Eigen::Matrix3d R_world_body = yawRotation(now.yaw);
+    : world_(world), type_(armorTypeOf(world.scenario().enemy.type)) {
+  const ChassisPose now = world.enemyPose();
+  const Eigen::Matrix3d R_world_body = bodyRotation(now);
   for (const ArmorPlateState& p : world.armorPlates()) {
-    local_centers_.push_back(R_world_body.transpose() * (p.center - bodyOrigin(now)));
+    local_centers_.push_back(R_world_body.transpose() * (p.center - now.position));
     local_normals_.push_back(R_world_body.transpose() * p.normal);
   }
 }
@@ -33,29 +37,27 @@ void OracleTarget::setFrame(const Eigen::Matrix3d& C_n_world, const Eigen::Vecto
 
 void OracleTarget::platesAt(double t, std::vector<Eigen::Vector3d>& centers,
                             std::vector<Eigen::Vector3d>& normals) const {
-  const PlanarState s = motion_.at(t);
-  const Eigen::Matrix3d R = yawRotation(s.yaw);
+  const ChassisPose s = world_.enemyPoseAt(t);
+  const Eigen::Matrix3d R = bodyRotation(s);
   centers.clear();
   normals.clear();
   for (std::size_t i = 0; i < local_centers_.size(); ++i) {
-    centers.push_back(bodyOrigin(s) + R * local_centers_[i]);
+    centers.push_back(s.position + R * local_centers_[i]);
     normals.push_back(R * local_normals_[i]);
   }
 }
 
 std::vector<tracker::PredictedArmor> OracleTarget::armorsAt(double t) const {
-  const PlanarState s = motion_.at(t);
-  const Eigen::Matrix3d R = yawRotation(s.yaw);
-  const Eigen::Vector3d omega(0.0, 0.0, s.yaw_rate);
-  const Eigen::Vector3d v_body(s.velocity.x(), s.velocity.y(), 0.0);
+  const ChassisPose s = world_.enemyPoseAt(t);
+  const Eigen::Matrix3d R = bodyRotation(s);
   std::vector<tracker::PredictedArmor> out;
   for (std::size_t i = 0; i < local_centers_.size(); ++i) {
     const Eigen::Vector3d lever = R * local_centers_[i];
     const Eigen::Vector3d normal_n = C_n_world_ * (R * local_normals_[i]);
     tracker::PredictedArmor a;
     a.id = static_cast<int>(i);
-    a.position = C_n_world_ * (bodyOrigin(s) + lever - origin_world_);
-    a.velocity = C_n_world_ * (v_body + omega.cross(lever));
+    a.position = C_n_world_ * (s.position + lever - origin_world_);
+    a.velocity = C_n_world_ * (s.velocity + s.angular_velocity.cross(lever));
     a.yaw = std::atan2(normal_n.y(), normal_n.x());
     a.yaw_known = true;
     out.push_back(a);
@@ -63,10 +65,17 @@ std::vector<tracker::PredictedArmor> OracleTarget::armorsAt(double t) const {
   return out;
 }
 
+// The body's axis at the first plate's height (on a level floor: straight above its origin).
 Eigen::Vector3d OracleTarget::centerAt(double t) const {
-  const PlanarState s = motion_.at(t);
-  Eigen::Vector3d c = bodyOrigin(s);
-  if (!local_centers_.empty()) c.z() = local_centers_.front().z();
+  const ChassisPose s = world_.enemyPoseAt(t);
+  Eigen::Vector3d c = s.position;
+  if (!local_centers_.empty()) {
+    const Eigen::Vector3d up(0.0, 0.0, local_centers_.front().z());
+    if (s.level)
+      c.z() += up.z();
+    else
+      c += bodyRotation(s) * up;
+  }
   return C_n_world_ * (c - origin_world_);
 }
 

@@ -1,5 +1,6 @@
-// Ground truth as a TargetModel: the enemy's scripted motion gives every armor's exact
-// position at any time, so the aim stage can be measured against perfect knowledge.
+// Ground truth as a TargetModel: the enemy's scripted motion, rested on the terrain, gives
+// every armor's exact position at any time, so the aim stage can be measured against perfect
+// knowledge.
 #pragma once
 
 #include <vector>
@@ -28,7 +29,7 @@ class OracleTarget : public tracker::TargetModel {
                 std::vector<Eigen::Vector3d>& normals) const;
 
  private:
-  const ScriptedMotion& motion_;
+  const World& world_;  // its enemy's pose at any time (script on terrain)
   tracker::ArmorType type_;
   std::vector<Eigen::Vector3d> local_centers_;  // enemy body frame
   std::vector<Eigen::Vector3d> local_normals_;

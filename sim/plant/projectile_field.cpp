@@ -38,10 +38,7 @@ void ProjectileField::launch(double t, const Eigen::Vector3d& position,
 }
 
 Eigen::Vector3d ProjectileField::enemyVelocityAt(const Eigen::Vector3d& p) const {
-  const PlanarState enemy = world_.enemyState();
-  const Eigen::Vector2d r = p.head<2>() - enemy.position;
-  return {enemy.velocity.x() - enemy.yaw_rate * r.y(), enemy.velocity.y() + enemy.yaw_rate * r.x(),
-          0.0};
+  return world_.enemyPose().velocityAt(p);
 }
 
 bool ProjectileField::traceSegment(Flying& f, double t_end, const Eigen::Vector3d& from,

@@ -129,6 +129,7 @@ void readEnemy(StrictReader& r, EnemySpec& e) {
   r.read("armor_height", e.armor_height, Range::closed(0.05, 2.0), "m");
   r.read("position", e.position, kFieldCoord, "m");
   r.read("yaw", e.yaw, kStartYaw, "rad");
+  if (auto v = r.take("wheelbase")) e.wheelbase = v->asVector<2>(Range::closed(0, 2), "m");
   readSection(r, "spin", [&](StrictReader& s) { readSpin(s, e.spin); });
   readSection(r, "translation", [&](StrictReader& s) { readTranslation(s, e.translation); });
 }
@@ -290,6 +291,45 @@ void readOwnColorRobot(StrictReader& r, OwnColorRobotSpec& o) {
   r.read("number", o.number, 0, 8);
 }
 
+// Terrain: low features only (a ramp up to 1 m, a bump up to 0.2 m), at most 32 of each.
+constexpr std::size_t kMaxTerrainFeatures = 32;
+
+void readRamp(StrictReader& r, RampSpec& ramp) {
+  r.read("position", ramp.position, kFieldCoord, "m");
+  r.read("yaw", ramp.yaw, kStartYaw, "rad");
+  r.read("length", ramp.length, Range::closed(0.05, 20), "m");
+  r.read("width", ramp.width, Range::closed(0.05, 20), "m");
+  r.read("height", ramp.height, Range::closed(0.005, 1), "m");
+  r.read("plateau", ramp.plateau, Range::closed(0, 20), "m");
+}
+
+void readBump(StrictReader& r, BumpSpec& bump) {
+  r.read("position", bump.position, kFieldCoord, "m");
+  r.read("yaw", bump.yaw, kStartYaw, "rad");
+  r.read("length", bump.length, Range::closed(0.05, 20), "m");
+  r.read("width", bump.width, Range::closed(0.02, 2), "m");
+  r.read("height", bump.height, Range::closed(0.002, 0.2), "m");
+}
+
+// A list of mappings under `key`, each read by `read_item` into a fresh Spec.
+template <class Spec, class ReadItem>
+void readList(StrictReader& r, const std::string& key, const char* what, std::vector<Spec>& out,
+              ReadItem read_item) {
+  auto list = r.take(key);
+  if (!list) return;
+  out.clear();
+  for (const StrictValue& item : list->asSequence(0, kMaxTerrainFeatures)) {
+    if (!item.node().IsMap())
+      item.fail(std::string("expected a mapping of ") + what + " keys, got " +
+                tracker::describeNode(item.node()));
+    StrictReader reader(item);
+    Spec spec;
+    read_item(reader, spec);
+    reader.finish();
+    out.push_back(spec);
+  }
+}
+
 void readArena(StrictReader& r, ArenaSpec& a) {
   r.readEnum("lighting", a.lighting, kLightings);
   readSection(r, "floor", [&](StrictReader& f) {
@@ -322,6 +362,8 @@ void readArena(StrictReader& r, ArenaSpec& a) {
       a.obstacles.push_back(spec);
     }
   }
+  readList(r, "ramps", "ramp", a.ramps, readRamp);
+  readList(r, "bumps", "bump", a.bumps, readBump);
   readSection(r, "screen", [&](StrictReader& s) { readScreen(s, a.screen); });
   readSection(r, "own_color_robot",
               [&](StrictReader& s) { readOwnColorRobot(s, a.own_color_robot); });

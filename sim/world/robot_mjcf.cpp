@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "sim/world/markup_escape.hpp"
+#include "sim/world/terrain_mjcf.hpp"
 
 namespace sim {
 
@@ -201,6 +202,7 @@ std::string assets(const Scenario& s) {
 )",
         mjcf::kScreenMaterial, rgba(lightRgb(LightColor::White, s)), num(a.screen.radiance));
   }
+  out += terrainAssets(a);
   out += "  </asset>\n";
   return out;
 }
@@ -329,7 +331,7 @@ std::string arena(const ArenaSpec& a) {
              R"(    <geom name="{}" type="plane" size="15 15 5" material="floor" group="{}" {}/>
 )",
              mjcf::kFloorGeom, mjcf::kArenaGroup, kNoContact) +
-         distractors(a) + obstacles(a);
+         distractors(a) + obstacles(a) + terrainGeoms(a);
 }
 
 // Names and materials of one robot's plates: the enemy's (ground truth reads them) or the

@@ -51,4 +51,18 @@ double armorPitchRad(RobotType t) {
   return t == RobotType::Outpost ? -deg15 : deg15;
 }
 
+// Assumptions (docs/scenario-format.md "Terrain"): an infantry's wheels about 0.4 m apart
+// each way, a hero's 0.5 m; a balance robot on its two wheels, 0.45 m apart; the outpost, a
+// fixed structure, rests like an infantry.
+Eigen::Vector2d defaultWheelbase(RobotType t) {
+  switch (t) {
+    case RobotType::Hero:
+      return {0.50, 0.50};
+    case RobotType::Balance:
+      return {0.0, 0.45};
+    default:
+      return {0.40, 0.40};
+  }
+}
+
 }  // namespace sim

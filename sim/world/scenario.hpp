@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,9 @@ struct EnemySpec {
   double yaw = 0.0;                    // rad: start yaw
   SpinProfile spin{SpinProfile::Kind::Constant, 5.0};
   TranslationProfile translation;
+  // m: wheel contacts' spread, length (along x) and width; unset: the type's default
+  // (defaultWheelbase). The chassis rests on these on ramps and bumps (terrain.hpp).
+  std::optional<Eigen::Vector2d> wheelbase;
 };
 
 // The MCU's wheel odometry: our gimbal pivot's true velocity over the ground, in b-frame
@@ -274,6 +278,28 @@ struct ObstacleSpec {
   Eigen::Vector3d size{1.0, 0.10, 0.30};  // m: length, thickness, height
 };
 
+// Terrain (terrain.hpp): low field features the enemy drives over, its chassis tilting with
+// them. They show in the camera, hide what lies behind them and stop projectiles, as the floor.
+// A ramp: a wedge rising along `yaw` from the floor to `height` over `length`, then a flat
+// top of `plateau` m at that height; `position` is the centre of the slope's footprint.
+struct RampSpec {
+  Eigen::Vector2d position{3.0, 0.0};  // m: world x, y
+  double yaw = 0.0;                    // rad: the uphill direction
+  double length = 1.0;                 // m: the slope's run
+  double width = 1.0;                  // m: across
+  double height = 0.2;                 // m: at the top of the slope
+  double plateau = 0.0;                // m: flat top beyond the slope (0: a bare wedge)
+};
+// A bump (a cable cover, a speed bump): a raised-cosine hump across `width`, uniform along
+// `length`, peak `height` on its centre line.
+struct BumpSpec {
+  Eigen::Vector2d position{3.0, 0.0};  // m: centre, world x, y
+  double yaw = 0.0;                    // rad: direction of its long axis
+  double length = 2.0;                 // m: along the long axis
+  double width = 0.3;                  // m: across, floor to floor
+  double height = 0.03;                // m: peak
+};
+
 struct ArenaSpec {
   Lighting lighting = Lighting::DimHall;
   bool glossy_floor = false;       // a polished floor that mirrors the bars
@@ -282,6 +308,8 @@ struct ArenaSpec {
   ScreenSpec screen;
   OwnColorRobotSpec own_color_robot;
   std::vector<ObstacleSpec> obstacles;
+  std::vector<RampSpec> ramps;  // empty (default): a flat floor
+  std::vector<BumpSpec> bumps;
 };
 
 // One `expect:` entry, e.g. hit_rate: ">= 0.8".
@@ -342,5 +370,7 @@ const char* toString(Lighting l);
 int armorCount(RobotType t);
 tracker::ArmorType armorTypeOf(RobotType t);
 double armorPitchRad(RobotType t);  // +15 deg (top leaning back), outpost -15 deg
+// Wheel contacts' spread (length, width), m; a balance robot stands on two wheels (length 0).
+Eigen::Vector2d defaultWheelbase(RobotType t);
 
 }  // namespace sim

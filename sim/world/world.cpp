@@ -89,6 +89,8 @@ World::World(const Scenario& scenario)
                     scenario.enemy.yaw, deriveSeed(scenario.seed, kEnemyMotionStream)),
       chassis_motion_(scenario.chassis.spin, scenario.chassis.translation, Eigen::Vector2d::Zero(),
                       0.0, deriveSeed(scenario.seed, kChassisMotionStream)),
+      terrain_(scenario.arena.ramps, scenario.arena.bumps),
+      enemy_wheelbase_(scenario.enemy.wheelbase.value_or(defaultWheelbase(scenario.enemy.type))),
       ids_(std::make_unique<Ids>()) {
   const GimbalSpec& g = scenario.gimbal;
   if (g.pitch < g.pitch_min || g.pitch > g.pitch_max) {
@@ -146,20 +148,20 @@ World::~World() {
   mj_deleteModel(model_);
 }
 
-// Enemy: mocap pose from its script. Our chassis: joint positions and velocities set to
-// the script, plus the generalised force that makes this step's integration land on the
-// script's next velocity, so accelerations (and later IMU readings) are consistent too.
+// Enemy: mocap pose from its script, rested on the terrain. Our chassis: joint positions and
+// velocities set to the script, plus the generalised force that makes this step's
+// integration land on the script's next velocity, so accelerations (and later IMU readings)
+// are consistent too.
 void World::applyScripts(double t) {
-  const PlanarState enemy = enemy_motion_.at(t);
+  const ChassisPose enemy = enemyPoseAt(t);
+  const Eigen::Quaterniond q = enemy.orientation();
   mjtNum* mocap_pos = data_->mocap_pos + 3 * ids_->enemy_mocap;
   mjtNum* mocap_quat = data_->mocap_quat + 4 * ids_->enemy_mocap;
-  mocap_pos[0] = enemy.position.x();
-  mocap_pos[1] = enemy.position.y();
-  mocap_pos[2] = 0.0;
-  mocap_quat[0] = std::cos(enemy.yaw / 2);
-  mocap_quat[1] = 0.0;
-  mocap_quat[2] = 0.0;
-  mocap_quat[3] = std::sin(enemy.yaw / 2);
+  for (int k = 0; k < 3; ++k) mocap_pos[k] = enemy.position[k];
+  mocap_quat[0] = q.w();
+  mocap_quat[1] = q.x();
+  mocap_quat[2] = q.y();
+  mocap_quat[3] = q.z();
 
   const double dt = timestep();
   const PlanarState now = chassis_motion_.at(t);
@@ -177,6 +179,10 @@ void World::applyScripts(double t) {
     data_->qvel[dof] = vel[k];
     data_->qfrc_applied[dof] = inertia * acc[k];
   }
+}
+
+ChassisPose World::enemyPoseAt(double t) const {
+  return restOn(terrain_, enemy_motion_.at(t), enemy_wheelbase_);
 }
 
 void World::step() {

@@ -12,8 +12,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "sim/world/chassis_rest.hpp"
 #include "sim/world/motion.hpp"
 #include "sim/world/scenario.hpp"
+#include "sim/world/terrain.hpp"
 #include "tracker/core/types.hpp"
 
 namespace sim {
@@ -86,6 +88,11 @@ class World {
   PlanarState chassisState() const { return chassis_motion_.at(time()); }
   const ScriptedMotion& enemyMotion() const { return enemy_motion_; }
   const ScriptedMotion& chassisMotion() const { return chassis_motion_; }
+  // The enemy body's full pose and velocity at time t: its script rested on the terrain
+  // (the mocap body's pose; ground truth, hits and the oracle follow it).
+  ChassisPose enemyPoseAt(double t) const;
+  ChassisPose enemyPose() const { return enemyPoseAt(time()); }
+  const Terrain& terrain() const { return terrain_; }
 
   const Scenario& scenario() const { return scenario_; }
   const mjModel* model() const { return model_; }
@@ -104,6 +111,8 @@ class World {
   mjData* data_ = nullptr;
   ScriptedMotion enemy_motion_;
   ScriptedMotion chassis_motion_;
+  Terrain terrain_;
+  Eigen::Vector2d enemy_wheelbase_;
   std::unique_ptr<Ids> ids_;
   int camera_id_ = -1;
 };

@@ -358,6 +358,26 @@ const std::vector<MalformedCase> kMalformed = {
      {{"x.yaml", "arena: {obstacles: [{position: [1, 0], hieght: 2}]}\n"}},
      {},
      {"x.yaml: arena.obstacles[0]: unknown key \"hieght\""}},
+    {"ramp with no height",
+     {{"x.yaml", "arena: {ramps: [{position: [2, 0], height: 0}]}\n"}},
+     {},
+     {"x.yaml: arena.ramps[0].height", "expected a number in [0.005, 1] m"}},
+    {"bump with an unknown key",
+     {{"x.yaml", "arena: {bumps: [{width: 0.3, hieght: 0.03}]}\n"}},
+     {},
+     {"x.yaml: arena.bumps[0]: unknown key \"hieght\""}},
+    {"bump too high",
+     {{"x.yaml", "arena: {bumps: [{height: 0.5}]}\n"}},
+     {},
+     {"x.yaml: arena.bumps[0].height", "expected a number in [0.002, 0.2] m"}},
+    {"ramps not a list of mappings",
+     {{"x.yaml", "arena: {ramps: [3]}\n"}},
+     {},
+     {"x.yaml: arena.ramps[0]", "expected a mapping of ramp keys"}},
+    {"wheelbase with one number",
+     {{"x.yaml", "enemy: {wheelbase: [0.4]}\n"}},
+     {},
+     {"x.yaml: enemy.wheelbase"}},
     {"negative recoil",
      {{"x.yaml", "mechanics: {recoil_impulse: -0.001}\n"}},
      {},
@@ -600,6 +620,36 @@ TEST_F(ScenarioFiles, SetOverridesApplyInOrderAfterMerging) {
   EXPECT_EQ(sc.enemy.translation.axis, Eigen::Vector2d(0, 1));
   ASSERT_EQ(sc.expect.size(), 1u);
   EXPECT_EQ(sc.expect[0].value, 0.9);
+}
+
+TEST_F(ScenarioFiles, TerrainKeysAndTheBudgetsEmptyListOverrides) {
+  const std::string x = write("x.yaml",
+                              "enemy: {type: hero}\n"
+                              "arena:\n"
+                              "  ramps: [{position: [2, 1], yaw: 0.5, length: 1.2, width: 0.8,\n"
+                              "           height: 0.25, plateau: 0.4}]\n"
+                              "  bumps: [{position: [3, 0], yaw: 1.5, length: 2, width: 0.25,\n"
+                              "           height: 0.04}, {}]\n");
+  const Scenario sc = loadScenario(x);
+  ASSERT_EQ(sc.arena.ramps.size(), 1u);
+  const RampSpec& r = sc.arena.ramps[0];
+  EXPECT_EQ(r.position, Eigen::Vector2d(2, 1));
+  EXPECT_EQ(r.yaw, 0.5);
+  EXPECT_EQ(r.length, 1.2);
+  EXPECT_EQ(r.width, 0.8);
+  EXPECT_EQ(r.height, 0.25);
+  EXPECT_EQ(r.plateau, 0.4);
+  ASSERT_EQ(sc.arena.bumps.size(), 2u);
+  EXPECT_EQ(sc.arena.bumps[0].width, 0.25);
+  EXPECT_EQ(sc.arena.bumps[0].height, 0.04);
+  EXPECT_EQ(sc.arena.bumps[1].height, BumpSpec{}.height);  // an empty entry: the defaults
+  EXPECT_FALSE(sc.enemy.wheelbase.has_value());            // the type's default applies
+  const Scenario flat =
+      loadScenario(x, {"arena.ramps=[]", "arena.bumps=[]", "enemy.wheelbase=[0.45, 0.35]"});
+  EXPECT_TRUE(flat.arena.ramps.empty());
+  EXPECT_TRUE(flat.arena.bumps.empty());
+  EXPECT_EQ(flat.enemy.wheelbase.value(), Eigen::Vector2d(0.45, 0.35));
+  EXPECT_TRUE(loadScenario(write("y.yaml", "seed: 2\n")).arena.ramps.empty());  // default: flat
 }
 
 TEST_F(ScenarioFiles, CrossKeyRulesDoNotDependOnOverrideOrder) {
