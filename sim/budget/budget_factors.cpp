@@ -49,6 +49,9 @@ const std::vector<BudgetFactor>& budgetFactors() {
       {"tracers",
        "our own glowing projectiles in the camera's view",
        {"shooter.tracer.enabled=false"}},
+      {"terrain",
+       "ramps and bumps that tilt the enemy's chassis",
+       {"arena.ramps=[]", "arena.bumps=[]"}},
   };
   return factors;
 }

@@ -90,6 +90,7 @@ World::World(const Scenario& scenario)
                     scenario.enemy.yaw, deriveSeed(scenario.seed, kEnemyMotionStream)),
       chassis_motion_(scenario.chassis.spin, scenario.chassis.translation, Eigen::Vector2d::Zero(),
                       0.0, deriveSeed(scenario.seed, kChassisMotionStream)),
+      terrain_(scenario.arena.ramps, scenario.arena.bumps),
       ids_(std::make_unique<Ids>()) {
   const SecondEnemySpec& second = scenario.second_enemy;
   if (second.enabled)
@@ -170,21 +171,21 @@ World::~World() {
   mj_deleteModel(model_);
 }
 
-// Enemies: mocap poses from their scripts. Our chassis: joint positions and velocities set to
-// the script, plus the generalised force that makes this step's integration land on the
-// script's next velocity, so accelerations (and later IMU readings) are consistent too.
+// Enemies: mocap poses from their scripts, rested on the terrain. Our chassis: joint
+// positions and velocities set to the script, plus the generalised force that makes this
+// step's integration land on the script's next velocity, so accelerations (and later IMU
+// readings) are consistent too.
 void World::applyScripts(double t) {
   for (int robot = 0; robot < robotCount(); ++robot) {
-    const PlanarState enemy = robotMotion(robot).at(t);
+    const ChassisPose enemy = robotPoseAt(robot, t);
+    const Eigen::Quaterniond q = enemy.orientation();
     mjtNum* mocap_pos = data_->mocap_pos + 3 * ids_->robot_mocap[robot];
     mjtNum* mocap_quat = data_->mocap_quat + 4 * ids_->robot_mocap[robot];
-    mocap_pos[0] = enemy.position.x();
-    mocap_pos[1] = enemy.position.y();
-    mocap_pos[2] = 0.0;
-    mocap_quat[0] = std::cos(enemy.yaw / 2);
-    mocap_quat[1] = 0.0;
-    mocap_quat[2] = 0.0;
-    mocap_quat[3] = std::sin(enemy.yaw / 2);
+    for (int k = 0; k < 3; ++k) mocap_pos[k] = enemy.position[k];
+    mocap_quat[0] = q.w();
+    mocap_quat[1] = q.x();
+    mocap_quat[2] = q.y();
+    mocap_quat[3] = q.z();
   }
 
   const double dt = timestep();
@@ -203,6 +204,11 @@ void World::applyScripts(double t) {
     data_->qvel[dof] = vel[k];
     data_->qfrc_applied[dof] = inertia * acc[k];
   }
+}
+
+ChassisPose World::robotPoseAt(int robot, double t) const {
+  const EnemySpec& spec = robotSpec(robot);
+  return restOn(terrain_, robotMotion(robot).at(t), spec.wheelbase.value_or(defaultWheelbase(spec.type)));
 }
 
 void World::step() {

@@ -13,8 +13,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "sim/world/chassis_rest.hpp"
 #include "sim/world/motion.hpp"
 #include "sim/world/scenario.hpp"
+#include "sim/world/terrain.hpp"
 #include "tracker/core/types.hpp"
 
 namespace sim {
@@ -98,6 +100,12 @@ class World {
   const ScriptedMotion& robotMotion(int robot) const;
   const EnemySpec& robotSpec(int robot) const;
   PlanarState robotState(int robot) const { return robotMotion(robot).at(time()); }
+  // A robot body's full pose and velocity at time t: its script rested on the terrain (the
+  // mocap body's pose; ground truth, hits and the oracle follow it).
+  ChassisPose robotPoseAt(int robot, double t) const;
+  ChassisPose enemyPoseAt(double t) const { return robotPoseAt(0, t); }
+  ChassisPose enemyPose() const { return enemyPoseAt(time()); }
+  const Terrain& terrain() const { return terrain_; }
 
   const Scenario& scenario() const { return scenario_; }
   const mjModel* model() const { return model_; }
@@ -117,6 +125,7 @@ class World {
   ScriptedMotion enemy_motion_;
   ScriptedMotion chassis_motion_;
   std::optional<ScriptedMotion> second_motion_;  // set when second_enemy is enabled
+  Terrain terrain_;
   std::unique_ptr<Ids> ids_;
   int camera_id_ = -1;
 };
