@@ -13,6 +13,8 @@ shooter:
   barrel_wear_shots: 2000              # a barrel used for a season's training
   heat: {limit: 120, cooling_per_s: 30, per_shot: 10}  # infantry level 10, cooling priority
                                        # (docs/match-launcher.md: unverified transcription)
+  tracer: {enabled: true}              # UV-lit fluorescent projectiles in our own camera's
+                                       # view (radiance 0.08 x a bar's, an estimate)
 armor_sensor:
   min_normal_speed: 10                 # m/s, estimate (the manual's table to check)
   ricochet_incidence_deg: 65           # estimate

@@ -1,5 +1,5 @@
 # An infantry 5.5 m away dodging and spinning about 7 rad/s beside a barrier that hides it
-# when it dodges to its right: the 5-6 m budget case.
+# when it dodges to its right, across a bump that tilts it: the 5-6 m budget case.
 extends: ../match_plant.yaml
 name: match_infantry_5m
 duration: 6.0
@@ -10,16 +10,18 @@ enemy:
 arena:
   obstacles:
     - {position: [4.7, 0.7], yaw: 0.0, size: [1.2, 0.1, 0.45]}  # hides it at y > ~0.1 m
+  bumps:                               # a rough-road strip it dodges across (3 cm, estimate)
+    - {position: [5.5, -0.3], yaw: 1.5708, length: 3.0, width: 0.3, height: 0.03}
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.57 0.61 0.57 0.64 0.61 of 28/28/28/22/23 shots
-#   aim_error_rms 34.8 33.5 27.4 41.5 30.0 mrad; track_pos_rms 70.1 92.4 48.0 93.1 96.2 mm
-#   detect_recall 0.723-0.763; attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+#   hit_rate 0.54 0.36 0.44 0.43 0.43 of 28/28/27/23/23 shots (heat refuses 0-3 slots)
+#   aim_error_rms 33.5 37.6 29.9 41.3 31.6 mrad; track_pos_rms 69.5 143.0 101.0 123.6 130.0 mm
+#   detect_recall 0.685-0.729; attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.47"
-  aim_error_rms_mrad: "<= 51.9"
-  track_pos_rms_mm: "<= 120.3"
-  detect_recall: ">= 0.67"
+  hit_rate: ">= 0.25"
+  aim_error_rms_mrad: "<= 51.7"
+  track_pos_rms_mm: "<= 178.8"
+  detect_recall: ">= 0.63"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

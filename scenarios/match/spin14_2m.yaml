@@ -6,15 +6,15 @@ enemy:
   spin: {rate: 14, min_rate: 12, max_rate: 16}
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 0.97 0.97 1.00 0.97 of 29 shots each (heat refuses 13-21 slots)
-#   aim_error_rms 38.4 58.9 39.0 42.9 39.4 mrad; track_pos_rms 13.6 18.5 17.3 13.9 12.1 mm
-#   detect_recall 0.715-0.721; attitude_rms max 0.212 deg; clock_map_error max 86.6 us
+#   hit_rate 1.00 1.00 1.00 1.00 0.97 of 29 shots each (heat refuses 14-21 slots)
+#   aim_error_rms 38.0 60.8 38.8 42.8 41.2 mrad; track_pos_rms 13.6 18.1 15.7 13.4 12.1 mm
+#   detect_recall 0.715-0.720; attitude_rms max 0.212 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
   hit_rate: ">= 0.86"
-  aim_error_rms_mrad: "<= 73.6"
-  track_pos_rms_mm: "<= 23.2"
+  aim_error_rms_mrad: "<= 76.0"
+  track_pos_rms_mm: "<= 22.7"
   detect_recall: ">= 0.66"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"
-  shots_refused_heat: ">= 6"
+  shots_refused_heat: ">= 7"

@@ -9,15 +9,15 @@ enemy:
   translation: {kind: evasive, speed: 1.5, amplitude: 0.5, hold: 0.8}
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 0.79 0.97 1.00 0.97 of 29/28/29/29/29 shots (heat refuses 6-11 slots)
-#   aim_error_rms 95.2 88.3 91.1 90.0 91.8 mrad; track_pos_rms 14.1 26.0 15.1 14.0 18.9 mm
-#   detect_recall 0.703-0.718; attitude_rms max 0.211 deg; clock_map_error max 86.6 us
+#   hit_rate 1.00 0.93 0.97 1.00 1.00 of 29/28/29/29/28 shots (heat refuses 5-11 slots)
+#   aim_error_rms 95.3 86.9 91.9 90.3 91.9 mrad; track_pos_rms 14.2 19.4 15.0 14.0 14.0 mm
+#   detect_recall 0.694-0.711; attitude_rms max 0.211 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.68"
-  aim_error_rms_mrad: "<= 119.0"
-  track_pos_rms_mm: "<= 32.5"
-  detect_recall: ">= 0.65"
+  hit_rate: ">= 0.82"
+  aim_error_rms_mrad: "<= 119.2"
+  track_pos_rms_mm: "<= 24.3"
+  detect_recall: ">= 0.64"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"
-  shots_refused_heat: ">= 3"
+  shots_refused_heat: ">= 2"
