@@ -208,7 +208,8 @@ void World::applyScripts(double t) {
 
 ChassisPose World::robotPoseAt(int robot, double t) const {
   const EnemySpec& spec = robotSpec(robot);
-  return restOn(terrain_, robotMotion(robot).at(t), spec.wheelbase.value_or(defaultWheelbase(spec.type)));
+  return restOn(terrain_, robotMotion(robot).at(t),
+                spec.wheelbase.value_or(defaultWheelbase(spec.type)));
 }
 
 void World::step() {

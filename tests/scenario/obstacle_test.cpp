@@ -4,35 +4,24 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include "../support/run_command.hpp"
+#include "../support/short_run.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kAimloop = std::string(AIMLOOP_BIN_DIR) + "/aimloop";
-const std::string kStatic =
-    std::string(AIMLOOP_SOURCE_DIR) + "/scenarios/regression/static_3m.yaml";
 // 1.5 m long, 0.6 m high, 1.8 m out: above the camera's line of sight to the plates.
 const std::string kBarrier =
     "--set 'arena.obstacles=[{position: [1.8, 0], size: [1.5, 0.1, 0.6]}]'";
 
 nlohmann::json metricsOf(const std::string& tracker, const std::string& extra,
                          const fs::path& out) {
-  const test_support::Outcome o = test_support::runCommand(
-      kAimloop + " run " + kStatic + " --quiet --set duration=1.5 --tracker " + tracker + " " +
-      extra + " --out " + out.string());
-  EXPECT_TRUE(o.status == 0 || o.status == 1) << o.output;  // 1: the file's own bounds fail
-  std::ifstream in(out / "result.json");
-  std::stringstream s;
-  s << in.rdbuf();
-  return nlohmann::json::parse(s.str(), nullptr, false)["metrics"];
+  return test_support::shortStaticRun("--tracker " + tracker + " " + extra, out)["metrics"];
 }
 
 TEST(Obstacles, ABarrierHidesThePlatesAndStopsTheProjectiles) {

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include "../support/run_command.hpp"
+#include "../support/short_run.hpp"
 
 namespace fs = std::filesystem;
 
@@ -26,14 +27,7 @@ const std::string kSecondAhead =
     "--set second_enemy.yaw=3.14159 --set second_enemy.spin.rate=0";
 
 nlohmann::json resultOf(const std::string& extra, const fs::path& out) {
-  const test_support::Outcome o =
-      test_support::runCommand(kAimloop + " run " + kStatic + " --quiet --set duration=1.5 " +
-                               extra + " --out " + out.string());
-  EXPECT_TRUE(o.status == 0 || o.status == 1) << o.output;  // 1: the file's own bounds fail
-  std::ifstream in(out / "result.json");
-  std::stringstream s;
-  s << in.rdbuf();
-  return nlohmann::json::parse(s.str(), nullptr, false);
+  return test_support::shortStaticRun(extra, out);
 }
 
 fs::path tempDir(const std::string& name) {

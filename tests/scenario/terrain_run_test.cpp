@@ -5,21 +5,17 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include "../support/run_command.hpp"
+#include "../support/short_run.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kAimloop = std::string(AIMLOOP_BIN_DIR) + "/aimloop";
-const std::string kStatic =
-    std::string(AIMLOOP_SOURCE_DIR) + "/scenarios/regression/static_3m.yaml";
 // Slope 0.2 rising to our left (+y), the robot at its centre: rolled 11.3 deg about our line
 // of sight, 0.1 m up.
 const std::string kRamp =
@@ -31,14 +27,7 @@ const std::string kBump =
 
 nlohmann::json metricsOf(const std::string& tracker, const std::string& extra,
                          const fs::path& out) {
-  const test_support::Outcome o = test_support::runCommand(
-      kAimloop + " run " + kStatic + " --quiet --set duration=1.5 --tracker " + tracker + " " +
-      extra + " --out " + out.string());
-  EXPECT_TRUE(o.status == 0 || o.status == 1) << o.output;  // 1: the file's own bounds fail
-  std::ifstream in(out / "result.json");
-  std::stringstream s;
-  s << in.rdbuf();
-  return nlohmann::json::parse(s.str(), nullptr, false)["metrics"];
+  return test_support::shortStaticRun("--tracker " + tracker + " " + extra, out)["metrics"];
 }
 
 TEST(Terrain, TheTrackerAndTheOracleFollowATiltedRobot) {
