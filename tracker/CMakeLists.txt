@@ -22,7 +22,7 @@ aimloop_tracker_stage(core SOURCES types.cpp strict_yaml.cpp checked_number.cpp
   DEPS ${OpenCV_LIBS} Eigen3::Eigen yaml-cpp fmt::fmt)
 aimloop_tracker_stage(perception
   SOURCES lit_pixels.cpp light_bar.cpp armor_detector.cpp number_classifier.cpp pnp_solver.cpp
-    known_pitch_pose.cpp
+    known_pitch_pose.cpp plate_size_memory.cpp
   DEPS tracker_core)
 aimloop_tracker_stage(estimation
   SOURCES attitude_ekf.cpp pose_history.cpp camera_extrinsics.cpp measurement_noise.cpp

@@ -52,15 +52,17 @@ constexpr const char* kExePrefix = "exe:";
 sim::TrackerKind parseTrackerKind(const std::string& name) {
   if (name == "none") return sim::TrackerKind::None;
   if (name == "oracle") return sim::TrackerKind::Oracle;
+  if (name == "oracle_causal") return sim::TrackerKind::CausalOracle;
   if (name.rfind(kExePrefix, 0) == 0) return sim::TrackerKind::Executable;
   return sim::TrackerKind::InProcess;
 }
 
-// --tracker: none, inproc, oracle or exe:PATH with PATH an executable file.
+// --tracker: none, inproc, oracle, oracle_causal or exe:PATH with PATH an executable file.
 std::string checkTrackerOption(const std::string& value) {
-  if (value == "none" || value == "inproc" || value == "oracle") return "";
+  if (value == "none" || value == "inproc" || value == "oracle" || value == "oracle_causal")
+    return "";
   if (value.rfind(kExePrefix, 0) != 0)
-    return "expected none, inproc, oracle or exe:PATH, got \"" + value + "\"";
+    return "expected none, inproc, oracle, oracle_causal or exe:PATH, got \"" + value + "\"";
   const std::string path = value.substr(std::string(kExePrefix).size());
   std::error_code ec;  // a directory passes access(X_OK) and then fails to start
   if (!std::filesystem::is_regular_file(path, ec) || ::access(path.c_str(), X_OK) != 0)
@@ -165,9 +167,9 @@ int main(int argc, char** argv) {
   RunArgs args;
   CLI::App* run = app.add_subcommand("run", "Run one scenario and write OUT/result.json");
   run->add_option("scenario", args.scenario, "Scenario YAML file")->required();
-  run->add_option(
-         "--tracker", args.tracker,
-         "Tracker link: none (open loop), inproc, oracle, exe:PATH (the tracker binary, lockstep)")
+  run->add_option("--tracker", args.tracker,
+                  "Tracker link: none (open loop), inproc, oracle, oracle_causal (the present "
+                  "only), exe:PATH (the tracker binary, lockstep)")
       ->check(CLI::Validator(checkTrackerOption, "TRACKER"))
       ->capture_default_str();
   run->add_option("--tracker-config", args.tracker_config,
@@ -221,7 +223,7 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   sweep
       ->add_option("--tracker", sweep_args.trackers,
-                   "Tracker links, each a variant: none, inproc, oracle")
+                   "Tracker links, each a variant: none, inproc, oracle, oracle_causal")
       ->delimiter(',')
       ->capture_default_str();
   sweep->add_flag("--oracle", sweep_args.oracle,

@@ -31,6 +31,15 @@ OracleTarget::OracleTarget(const World& world, int robot)
   }
 }
 
+ChassisPose OracleTarget::poseAt(double t) const {
+  if (!present_) return world_.robotPoseAt(robot_, t);
+  ChassisPose p = world_.robotPoseAt(robot_, *present_);
+  const double dt = t - *present_;
+  p.position += p.velocity * dt;
+  p.yaw += p.angular_velocity.z() * dt;
+  return p;
+}
+
 void OracleTarget::setFrame(const Eigen::Matrix3d& C_n_world, const Eigen::Vector3d& origin_world) {
   C_n_world_ = C_n_world;
   origin_world_ = origin_world;
@@ -38,7 +47,7 @@ void OracleTarget::setFrame(const Eigen::Matrix3d& C_n_world, const Eigen::Vecto
 
 void OracleTarget::platesAt(double t, std::vector<Eigen::Vector3d>& centers,
                             std::vector<Eigen::Vector3d>& normals) const {
-  const ChassisPose s = world_.robotPoseAt(robot_, t);
+  const ChassisPose s = poseAt(t);
   const Eigen::Matrix3d R = bodyRotation(s);
   centers.clear();
   normals.clear();
@@ -49,7 +58,7 @@ void OracleTarget::platesAt(double t, std::vector<Eigen::Vector3d>& centers,
 }
 
 std::vector<tracker::PredictedArmor> OracleTarget::armorsAt(double t) const {
-  const ChassisPose s = world_.robotPoseAt(robot_, t);
+  const ChassisPose s = poseAt(t);
   const Eigen::Matrix3d R = bodyRotation(s);
   std::vector<tracker::PredictedArmor> out;
   for (std::size_t i = 0; i < local_centers_.size(); ++i) {
@@ -68,7 +77,7 @@ std::vector<tracker::PredictedArmor> OracleTarget::armorsAt(double t) const {
 
 // The body's axis at the first plate's height (on a level floor: straight above its origin).
 Eigen::Vector3d OracleTarget::centerAt(double t) const {
-  const ChassisPose s = world_.robotPoseAt(robot_, t);
+  const ChassisPose s = poseAt(t);
   Eigen::Vector3d c = s.position;
   if (!local_centers_.empty()) {
     const Eigen::Vector3d up(0.0, 0.0, local_centers_.front().z());

@@ -58,8 +58,9 @@ class InProcessTracker : public SerialTrackerLink {
 // (the muzzle's, now): otherwise our own motion during latency and flight goes unaimed.
 class OracleTracker : public TrackerLink {
  public:
-  OracleTracker(const tracker::TrackerConfig& config, const World& world)
-      : world_(world),
+  OracleTracker(const tracker::TrackerConfig& config, const World& world, bool causal)
+      : causal_(causal),
+        world_(world),
         target_(world),
         aim_(config.aim, config.ballistics),
         lead_(config.aim.processing_latency + config.aim.command_latency) {}
@@ -67,9 +68,11 @@ class OracleTracker : public TrackerLink {
   bool needsImages() const override { return false; }
   const tracker::FrameDiagnostics* diagnostics() const override { return &diag_; }
 
-  std::optional<tracker::AimCommand> onFrame(const cv::Mat&, int64_t,
+  std::optional<tracker::AimCommand> onFrame(const cv::Mat&, int64_t t_capture_ns,
                                              int64_t t_delivery_ns) override {
     const double t = t_delivery_ns * 1e-9;
+    // What the frame shows is the present; the latency since is predicted like the rest.
+    if (causal_) target_.predictFrom(t_capture_ns * 1e-9);
     const Pose imu = world_.imuPose();
     target_.setFrame(Eigen::Matrix3d::Identity(), imu.position);
     diag_ = tracker::FrameDiagnostics{};
@@ -88,6 +91,7 @@ class OracleTracker : public TrackerLink {
   }
 
  private:
+  bool causal_;
   const World& world_;
   OracleTarget target_;
   tracker::AimController aim_;
@@ -113,6 +117,8 @@ const char* toString(TrackerKind k) {
       return "inproc";
     case TrackerKind::Oracle:
       return "oracle";
+    case TrackerKind::CausalOracle:
+      return "oracle_causal";
     case TrackerKind::Executable:
       return "exe";
   }
@@ -133,7 +139,9 @@ std::unique_ptr<TrackerLink> makeTrackerLink(TrackerKind kind, const Scenario& s
     case TrackerKind::InProcess:
       return std::make_unique<InProcessTracker>(scenario, seed, setup.config, our_color);
     case TrackerKind::Oracle:
-      return std::make_unique<OracleTracker>(oracleConfig(scenario, setup.config), world);
+    case TrackerKind::CausalOracle:
+      return std::make_unique<OracleTracker>(oracleConfig(scenario, setup.config), world,
+                                             kind == TrackerKind::CausalOracle);
     case TrackerKind::Executable: {
       ExeLinkOptions exe;
       exe.executable = executable;

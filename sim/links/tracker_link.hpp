@@ -17,7 +17,9 @@
 
 namespace sim {
 
-enum class TrackerKind { None, InProcess, Oracle, Executable };
+// Oracle: the target's true motion, future included; CausalOracle: its true present state,
+// extrapolated at constant velocity and spin (OracleTarget::predictFrom).
+enum class TrackerKind { None, InProcess, Oracle, CausalOracle, Executable };
 const char* toString(TrackerKind k);
 
 class TrackerLink {

@@ -294,8 +294,9 @@ std::vector<SweepVariant> makeVariants(const std::vector<std::string>& tracker_l
   std::vector<SweepVariant> variants;
   std::set<std::string> links_seen;
   for (const std::string& link : tracker_links) {
-    if (link != "none" && link != "inproc" && link != "oracle")
-      throw ConfigError("--tracker", "", "expected none, inproc or oracle, got \"" + link + "\"");
+    if (link != "none" && link != "inproc" && link != "oracle" && link != "oracle_causal")
+      throw ConfigError("--tracker", "",
+                        "expected none, inproc, oracle or oracle_causal, got \"" + link + "\"");
     if (!links_seen.insert(link).second) continue;
     const bool runs_tracker = link == "inproc";
     std::vector<SweepVariant> combos{{"", link, {}}};

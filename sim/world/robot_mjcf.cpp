@@ -425,13 +425,17 @@ std::string robotBody(const EnemySpec& e, const std::string& name, const char* b
                       const PlateStyle& style, const std::string& geom_prefix,
                       const std::string& body_attributes) {
   const std::vector<ArmorMount> mounts = armorMounts(e);
-  double inner = 1e9, top = 0.0;
+  // The body box stays 5 cm inside every plate (their backs and pitched tops lean inwards
+  // ~3 cm). Along a plate's outward direction the box reaches half * (|cos az| + |sin az|):
+  // half itself for plates on the box's axes, 1.37 half for the outpost's plates at 120°,
+  // whose bars a box sized for axis plates would hide.
+  double half = 1e9, top = 0.0;
   for (const ArmorMount& m : mounts) {
-    inner = std::min(inner, m.radius);
+    const double reach = std::abs(std::cos(m.azimuth)) + std::abs(std::sin(m.azimuth));
+    half = std::min(half, (m.radius - 0.05) / (reach > 1.0 + 1e-9 ? reach : 1.0));
     top = std::max(top, m.height);
   }
-  // Body box stays inside the plates (their backs and pitched tops lean inwards ~3 cm).
-  const double half = std::max(0.03, inner - 0.05);
+  half = std::max(0.03, half);
   const double body_bottom = std::max(0.03, e.armor_height - 0.09);
   const double body_top = std::max(top + 0.02, body_bottom + 0.05);
   std::string out = fmt::format(

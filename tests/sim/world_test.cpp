@@ -94,6 +94,31 @@ TEST(World, OutpostPlatesPitchDownAndBalanceHasTwo) {
   EXPECT_EQ(balance.armorPlates().size(), 2u);
 }
 
+// Seen from 3 m in front of any plate, its four bar ends are not hidden by the robot's own
+// body (the outpost's plates at 120° once sank into a box sized for plates on its axes).
+TEST(World, NoBodyHidesTheBarsOfAPlateFacingTheViewer) {
+  for (const RobotType type :
+       {RobotType::Infantry, RobotType::Hero, RobotType::Balance, RobotType::Outpost}) {
+    Scenario s;
+    s.enemy.type = type;
+    const World w(s);
+    const int chassis = mj_name2id(w.model(), mjOBJ_GEOM, "enemy_chassis");
+    const int turret = mj_name2id(w.model(), mjOBJ_GEOM, "enemy_turret");
+    ASSERT_GE(chassis, 0);
+    for (const ArmorPlateState& p : w.armorPlates()) {
+      const Eigen::Vector3d outward = Eigen::Vector3d(p.normal.x(), p.normal.y(), 0).normalized();
+      const Eigen::Vector3d eye = p.center + 3.0 * outward;
+      for (const Eigen::Vector3d& tip : p.keypoints) {
+        const Eigen::Vector3d dir = tip - eye;
+        int geom = -1;
+        mj_ray(w.model(), w.data(), eye.data(), dir.data(), nullptr, 1, -1, &geom);
+        EXPECT_NE(geom, chassis) << toString(type) << " plate " << p.armor;
+        EXPECT_NE(geom, turret) << toString(type) << " plate " << p.armor;
+      }
+    }
+  }
+}
+
 TEST(World, ChassisFollowsItsScriptWithConsistentAcceleration) {
   Scenario s;
   s.chassis.translation.kind = TranslationProfile::Kind::Strafe;

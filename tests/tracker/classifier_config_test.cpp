@@ -51,6 +51,24 @@ TEST(ClassifierConfig, PriorityByClassName) {
   EXPECT_DOUBLE_EQ(c.classifier.min_score, 0.7);
 }
 
+TEST(ClassifierConfig, PlateSizeByClass) {
+  const TrackerConfig d = tracker::loadTrackerConfig(tracker::defaultTrackerConfigPath());
+  EXPECT_EQ(d.classifier.plate_size.large_classes, (std::vector<int>{1}));
+  EXPECT_EQ(d.classifier.plate_size.small_classes,
+            (std::vector<int>{tracker::kSentryClass, 2, tracker::kOutpostClass}));
+  EXPECT_EQ(d.classifier.plate_size.large_after_frames, 3);
+  const TrackerConfig c =
+      apply("classifier: {large_classes: [1, base], small_classes: [], large_after_frames: 7}");
+  EXPECT_EQ(c.classifier.plate_size.large_classes, (std::vector<int>{1, tracker::kBaseClass}));
+  EXPECT_TRUE(c.classifier.plate_size.small_classes.empty());
+  EXPECT_EQ(c.classifier.plate_size.large_after_frames, 7);
+  EXPECT_NE(errorOf("classifier: {large_classes: [1, 3], small_classes: [3]}")
+                .find("classifier.small_classes"),
+            std::string::npos);
+  EXPECT_NE(errorOf("classifier: {large_after_frames: 0}").find("classifier.large_after_frames"),
+            std::string::npos);
+}
+
 TEST(ClassifierConfig, BadValuesNameTheKey) {
   EXPECT_NE(errorOf("classifier: {priority: [3, 3]}").find("classifier.priority"),
             std::string::npos);

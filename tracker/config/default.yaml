@@ -67,7 +67,6 @@ pose_history:
 # known pitch, with the fit's covariance as the filters' measurement noise.
 plate_pose:
   known_pitch: true                # false: the free PnP pose, noise from measurement_noise
-  known_pitch_large: false         # the same for large plates: off (docs/estimation.md)
   pitch_deg: 15.0                  # robots' plates: outward normal this far above horizontal
   outpost_pitch_deg: -15.0         # the outpost's (classifier class outpost)
   keypoint_noise_px: 1.0           # keypoint std the pose covariance assumes
@@ -87,6 +86,12 @@ classifier:
   priority: [1, 3, 4, 5, sentry, 2, outpost, base]   # most wanted first; unlisted: never aimed at
   select_model: true               # outpost -> 3 armors, large 3/4/5 (balance) -> 2, others 4
   model_switch_frames: 5           # frames a class must lead before the model changes
+  # Plate size per class (a robot's plates are all small or all large; the bars' spacing
+  # tells only on a plate facing us). Classes in neither list are large once
+  # large_after_frames frames have shown one of theirs large (3-5: infantry or balance).
+  large_classes: [1]               # hero
+  small_classes: [sentry, 2, outpost]
+  large_after_frames: 3
 
 estimator: spinning_robot          # spinning_robot | armor_cv
 

@@ -67,6 +67,7 @@ Tracker::Tracker(const TrackerConfig& config)
       attitude_(config.attitude),
       history_(config.pose_history),
       classifier_(makeNumberClassifier(config)),
+      plate_sizes_(config.classifier.plate_size),
       estimator_(makeEstimator(config)),
       armor_count_(config.spinning_robot.armor_count),
       state_machine_(config.state_machine),
@@ -103,9 +104,7 @@ std::vector<SolvedArmor> Tracker::solveTargets(const std::vector<ArmorDetection>
     m.t = t;
     m.type = d.type;
     m.number = d.number;
-    const bool known_pitch = d.type == ArmorType::Large ? config_.plate_pose.known_pitch_large
-                                                        : config_.plate_pose.known_pitch;
-    if (known_pitch) {
+    if (config_.plate_pose.known_pitch) {
       const std::optional<KnownPitchPose> fit =
           known_pitch_pnp_.solve(d.keypoints, d.type, *pose, R_n_c, platePitch(d.number));
       if (!fit) continue;
@@ -133,6 +132,7 @@ void Tracker::classify(const cv::Mat& bgr, FrameDiagnostics& diag) {
   if (!classifier_) return;
   diag.detections =
       keepClassifiedPlates(*classifier_, bgr, diag.detections, diag.classifier_rejected);
+  plate_sizes_.apply(diag.detections);
 }
 
 std::vector<ArmorDetection> Tracker::selectTarget(const std::vector<ArmorDetection>& detections,

@@ -19,6 +19,7 @@
 #include "tracker/perception/armor_detector.hpp"
 #include "tracker/perception/known_pitch_pose.hpp"
 #include "tracker/perception/number_classifier.hpp"
+#include "tracker/perception/plate_size_memory.hpp"
 #include "tracker/perception/pnp_solver.hpp"
 #include "tracker/pipeline/tracker_config.hpp"
 
@@ -84,7 +85,7 @@ class Tracker {
   double platePitch(int number) const;
   std::vector<SolvedArmor> solveTargets(const std::vector<ArmorDetection>& detections, double t,
                                         const Eigen::Quaterniond& q_nb) const;
-  // Classifies the detections, dropping negative and unsure ones.
+  // Classifies the detections, dropping negative and unsure ones, and sizes them by class.
   void classify(const cv::Mat& bgr, FrameDiagnostics& diag);
   // The enemy plates of the most wanted class present (all of them without a classifier).
   std::vector<ArmorDetection> selectTarget(const std::vector<ArmorDetection>& detections,
@@ -103,6 +104,7 @@ class Tracker {
   PoseHistory history_;
   OwnMotion own_motion_;
   std::unique_ptr<NumberClassifier> classifier_;  // null: classifier disabled
+  PlateSizeMemory plate_sizes_;
   std::unique_ptr<TargetEstimator> estimator_;
   int armor_count_;              // the spinning-robot model's, as built
   int pending_armor_count_ = 0;  // the count the recent frames ask for

@@ -173,6 +173,20 @@ std::string resolveBeside(const std::string& file, const std::string& path) {
   return (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
 }
 
+// A list of distinct robot classes by name (sentry, 1-5, outpost, base), at least min_size.
+void readClassList(StrictReader& r, const char* key, std::vector<int>& classes,
+                   std::size_t min_size) {
+  const auto v = r.take(key);
+  if (!v) return;
+  classes.clear();
+  for (const StrictValue& e : v->asSequence(min_size, kNumberClassCount - 1)) {
+    const int cls = e.asEnum(numberClassNames());
+    if (std::find(classes.begin(), classes.end(), cls) != classes.end())
+      r.fail(key, std::string("class ") + numberClassName(cls) + " listed twice");
+    classes.push_back(cls);
+  }
+}
+
 void readClassifier(StrictReader& r, ClassifierConfig& c) {
   r.read("enabled", c.enabled);
   std::string model;
@@ -182,17 +196,18 @@ void readClassifier(StrictReader& r, ClassifierConfig& c) {
       r.fail("model", "expected a readable ONNX file, \"" + c.model + "\" cannot be read");
   }
   r.read("min_score", c.min_score, Range::closed(0.0, 1.0));
-  if (auto v = r.take("priority")) {
-    c.priority.clear();
-    for (const StrictValue& e : v->asSequence(1, kNumberClassCount - 1)) {
-      const int cls = e.asEnum(numberClassNames());
-      if (std::find(c.priority.begin(), c.priority.end(), cls) != c.priority.end())
-        r.fail("priority", std::string("class ") + numberClassName(cls) + " listed twice");
-      c.priority.push_back(cls);
-    }
-  }
+  readClassList(r, "priority", c.priority, 1);
   r.read("select_model", c.select_model);
   r.read("model_switch_frames", c.model_switch_frames, 1, 1000);
+  PlateSizeParams& size = c.plate_size;
+  readClassList(r, "large_classes", size.large_classes, 0);
+  readClassList(r, "small_classes", size.small_classes, 0);
+  for (const int cls : size.large_classes)
+    if (std::find(size.small_classes.begin(), size.small_classes.end(), cls) !=
+        size.small_classes.end())
+      r.fail("small_classes", std::string("class ") + numberClassName(cls) +
+                                  " is also in large_classes: expected one size per class");
+  r.read("large_after_frames", size.large_after_frames, 1, 1000);
 }
 
 void readAngleDeg(StrictReader& r, const char* key, double& rad, const Range& range_deg) {
@@ -202,7 +217,6 @@ void readAngleDeg(StrictReader& r, const char* key, double& rad, const Range& ra
 
 void readPlatePose(StrictReader& r, PlatePoseConfig& p) {
   r.read("known_pitch", p.known_pitch);
-  r.read("known_pitch_large", p.known_pitch_large);
   readAngleDeg(r, "pitch_deg", p.pitch_rad, Range::closed(-45.0, 45.0));
   readAngleDeg(r, "outpost_pitch_deg", p.outpost_pitch_rad, Range::closed(-45.0, 45.0));
   r.read("keypoint_noise_px", p.keypoint_noise_px, Range::closed(0.01, 20.0), "px");

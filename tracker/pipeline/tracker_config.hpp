@@ -20,6 +20,7 @@
 #include "tracker/estimation/pose_history.hpp"
 #include "tracker/estimation/spinning_robot_filter.hpp"
 #include "tracker/perception/armor_detector.hpp"
+#include "tracker/perception/plate_size_memory.hpp"
 #include "tracker/perception/pnp_solver.hpp"
 
 namespace tracker {
@@ -39,14 +40,13 @@ struct ClassifierConfig {
   // (balance) 2, any other robot 4; base keeps spinning_robot.armor_count.
   bool select_model = true;
   int model_switch_frames = 5;  // frames in a row a class must lead before the model changes
+  PlateSizeParams plate_size;   // each class's plate size (plate_size_memory.hpp)
 };
 
 // Plate pose from the keypoints (tracker/perception/known_pitch_pose.hpp).
 struct PlatePoseConfig {
   bool known_pitch = true;          // fit position and yaw at the known plate pitch; false:
                                     // the free PnP pose with measurement_noise's model
-  bool known_pitch_large = false;   // the same for large plates (docs/estimation.md: off,
-                                    // the fit loses hits on spinning heroes, cause open)
   double pitch_rad = 0.2617993878;  // robots' plates: outward normal 15 deg above horizontal
   double outpost_pitch_rad = -0.2617993878;  // the outpost's (class outpost): 15 deg below
   double keypoint_noise_px = 1.0;            // keypoint std the pose covariance assumes

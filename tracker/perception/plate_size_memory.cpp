@@ -1,0 +1,31 @@
+#include "tracker/perception/plate_size_memory.hpp"
+
+#include <algorithm>
+
+namespace tracker {
+
+bool PlateSizeMemory::listed(const std::vector<int>& classes, int number) const {
+  return std::find(classes.begin(), classes.end(), number) != classes.end();
+}
+
+void PlateSizeMemory::apply(std::vector<ArmorDetection>& detections) {
+  std::array<bool, kNumberClassCount> looked_large{};
+  for (const ArmorDetection& d : detections)
+    if (d.number >= 0 && d.number < kNumberClassCount && d.type == ArmorType::Large)
+      looked_large[static_cast<std::size_t>(d.number)] = true;
+  for (int c = 0; c < kNumberClassCount; ++c)
+    if (looked_large[static_cast<std::size_t>(c)]) ++large_frames_[static_cast<std::size_t>(c)];
+
+  for (ArmorDetection& d : detections) {
+    if (d.number < 0 || d.number >= kNumberClassCount) continue;
+    if (listed(params_.large_classes, d.number)) {
+      d.type = ArmorType::Large;
+    } else if (listed(params_.small_classes, d.number)) {
+      d.type = ArmorType::Small;
+    } else if (large_frames_[static_cast<std::size_t>(d.number)] >= params_.large_after_frames) {
+      d.type = ArmorType::Large;
+    }
+  }
+}
+
+}  // namespace tracker
