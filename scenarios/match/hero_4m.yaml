@@ -11,14 +11,15 @@ enemy:
   translation: {kind: strafe, axis: [0, 1], amplitude: 0.5, period: 3.0}
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.61 0.62 0.59 0.64 0.54 of 28/29/29/28/28 shots (heat refuses 1-15 slots)
-#   aim_error_rms 78.4 76.1 69.1 52.7 71.9 mrad; track_pos_rms 268.2 262.6 296.3 268.2 269.6 mm
-#   detect_recall 0.779-0.799; attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+#   hit_rate 0.83 0.90 0.90 1.00 0.93 of 29/29/29/29/29 shots
+#   aim_error_rms 44.3 41.8 41.0 44.8 41.4 mrad; track_pos_rms 9.1 13.1 13.7 11.3 164.2 mm
+#   detect_recall 0.798-0.811; attitude_rms max 0.210 deg; clock_map_error max 86.6 us
+#   (before the plate size by class: hit_rate 0.54-0.64, track_pos_rms 263-296 mm)
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.43"
-  aim_error_rms_mrad: "<= 98.1"
-  track_pos_rms_mm: "<= 370.4"
-  detect_recall: ">= 0.72"
+  hit_rate: ">= 0.72"
+  aim_error_rms_mrad: "<= 56.0"
+  track_pos_rms_mm: "<= 205.3"
+  detect_recall: ">= 0.74"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

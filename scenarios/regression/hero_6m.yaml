@@ -8,18 +8,16 @@ enemy:
   position: [6.0, 0.0]
   spin: {kind: constant, rate: 2.0}
 
-# Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
-# Measured 2026-12-16, seeds 1-5 (seed 1 is the test), number 1, gyro calibrated at boot:
-#   hit_rate 0.78 0.67 0.76 0.75 0.94 of 18/18/17/16/17 shots (oracle 1.00 of 24)
-#   aim_error_rms 46.1 38.6 31.2 65.4 35.5 mrad; track_pos_rms 351 410 362 468 351 mm
-#   detect_recall 0.748-0.812; detect_precision 1.000
-#   attitude_rms max 0.212 deg; clock_map_error max 86.6 us
-# (bounds kept from the earlier measurement, number 3: they hold these seeds with margin)
-# Bounds: the worst seed with margins (docs/regression.md).
+# Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
+#   hit_rate 1.00 1.00 1.00 0.96 1.00 of 23/23/23/23/23 shots
+#   aim_error_rms 16.7 15.0 16.0 14.0 15.7 mrad; track_pos_rms 17.7 15.2 12.2 25.6 17.9 mm
+#   detect_recall 0.824-0.829; attitude_rms max 0.212 deg; clock_map_error max 86.6 us
+#   (before the plate size by class: hit_rate 0.62-0.82, track_pos_rms 351-468 mm)
+# Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.52"
-  aim_error_rms_mrad: "<= 65.3"
-  track_pos_rms_mm: "<= 660"
+  hit_rate: ">= 0.85"
+  aim_error_rms_mrad: "<= 21.0"
+  track_pos_rms_mm: "<= 32.1"
   detect_recall: ">= 0.77"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

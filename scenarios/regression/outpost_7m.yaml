@@ -1,0 +1,22 @@
+# Outpost (3 armors, fixed centre, 0.8*pi rad/s) at 7 m.
+extends: ../base.yaml
+name: outpost_7m
+duration: 4.0
+enemy:
+  type: outpost
+  number: 6
+  position: [7.0, 0.0]
+  spin: {kind: constant, rate: 2.5133}
+
+# Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.87 0.86 0.76 0.86 0.81 of 23/22/21/21/21 shots (oracle 129/140 = 0.92)
+#   aim_error_rms 18.3 18.9 19.0 18.6 19.3 mrad; track_pos_rms 45.7 42.9 42.9 36.8 52.0 mm
+#   detect_recall 0.538-0.543; attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+# Bounds: the worst seed with the margins of docs/regression.md.
+expect:
+  hit_rate: ">= 0.66"
+  aim_error_rms_mrad: "<= 24.2"
+  track_pos_rms_mm: "<= 65.0"
+  detect_recall: ">= 0.48"
+  attitude_rms_deg: "<= 0.32"
+  clock_map_error_max_us: "<= 130"
