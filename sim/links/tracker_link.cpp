@@ -63,7 +63,7 @@ class OracleTracker : public TrackerLink {
         world_(world),
         target_(world),
         aim_(config.aim, config.ballistics),
-        lead_(config.aim.processing_latency + config.aim.command_latency) {}
+        lead_(config.aim.compute_latency + config.aim.command_latency) {}
   void onImu(const tracker::ImuSample&, int64_t) override {}
   bool needsImages() const override { return false; }
   const tracker::FrameDiagnostics* diagnostics() const override { return &diag_; }
@@ -102,7 +102,7 @@ class OracleTracker : public TrackerLink {
 // The oracle is the physical limit: it knows the loop's true remaining latency (delivery to
 // command landing); the real tracker uses its own configured estimate.
 tracker::TrackerConfig oracleConfig(const Scenario& scenario, tracker::TrackerConfig config) {
-  config.aim.processing_latency = scenario.link.compute_latency_ms * 1e-3;
+  config.aim.compute_latency = scenario.link.compute_latency_ms * 1e-3;
   config.aim.command_latency = scenario.link.command_latency_ms * 1e-3;
   return config;
 }

@@ -57,7 +57,7 @@ void wholeFrame(benchmark::State& state) {
     feedImu(tracker, t + kImuPeriodNs, t + kFramePeriodNs);
     t += kFramePeriodNs;
     state.ResumeTiming();
-    const auto cmd = tracker.onFrame(frame, t - 3'000'000);
+    const auto cmd = tracker.onFrame(frame, t - 3'000'000, t);
     commands += cmd.has_value();
     const tracker::StageTimesMs& ms = tracker.diagnostics().timing_ms;
     sum.detect += ms.detect;

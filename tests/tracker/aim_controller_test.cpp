@@ -82,7 +82,7 @@ TEST(AimController, StaticRobotAimsAtTheFacingArmorAndHitsIt) {
   EXPECT_NEAR(r.yaw, 0.0, 1e-9);
   EXPECT_GT(r.pitch, 0.0);  // gravity: aim above a plate at barrel height
   EXPECT_LT(missDistance(aim, robot, r), 1e-3);
-  EXPECT_NEAR(r.impact_time - 1.0 - 0.007, r.flight_time, 1e-4);
+  EXPECT_NEAR(r.impact_time - 1.0 - 0.004, r.flight_time, 1e-4);  // compute + command latency
   EXPECT_NEAR(r.yaw_rate_ff, 0.0, 1e-6);
   EXPECT_NEAR(r.pitch_rate_ff, 0.0, 1e-6);
 }
@@ -241,7 +241,7 @@ TEST(AimController, NoTargetOrUnreachableGivesNoShot) {
 
 TEST(AimController, RejectsBadParams) {
   AimParams p;
-  p.processing_latency = -0.001;
+  p.compute_latency = -0.001;
   EXPECT_THROW(AimController{p}, std::invalid_argument);
   p = {};
   p.max_facing_angle = 2.0;

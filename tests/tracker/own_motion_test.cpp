@@ -147,7 +147,7 @@ AimErrors strafeAimErrors() {
   OwnMotion own(OwnMotionParams{2.0, 0.1});
   ArmorCvFilter ground, relative;
   AimController aim_ground(aim_params), aim_relative(aim_params);
-  const double lead = aim_params.processing_latency + aim_params.command_latency;
+  const double lead = aim_params.compute_latency + aim_params.command_latency;
   AimErrors e;
   for (int k = 0; k <= 600; ++k) {  // odometry at 200 Hz, frames at 100 Hz, 3 s
     const double t = k * 0.005;

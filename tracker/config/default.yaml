@@ -138,7 +138,8 @@ ballistics:                        # 17 mm projectile
   max_pitch: 0.7
 
 aim:                               # prediction, armor choice, fire control
-  processing_latency_ms: 5.0       # frame capture to command sent
+  compute_latency_ms: 2.0          # frame delivery to command sent: the tracker's own time
+                                   # (capture to delivery is measured from each frame's stamps)
   command_latency_ms: 2.0          # command sent to the gimbal acting on it
   feedforward_dt: 0.01             # s
   switch_hysteresis: 0.17          # rad: a new armor must face us this much better

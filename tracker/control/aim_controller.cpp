@@ -21,7 +21,7 @@ double facingAngle(const Eigen::Vector3d& plate_position, double plate_yaw) {
 
 AimController::AimController(const AimParams& p, const BallisticsParams& ballistics)
     : params_(p), ballistics_(ballistics) {
-  require(p.processing_latency >= 0.0 && p.command_latency >= 0.0, "latencies must be >= 0 s");
+  require(p.compute_latency >= 0.0 && p.command_latency >= 0.0, "latencies must be >= 0 s");
   require(p.feedforward_dt > 0.0, "feedforward_dt must be > 0 s");
   require(p.switch_hysteresis >= 0.0, "switch_hysteresis must be >= 0 rad");
   require(p.max_facing_angle > 0.0 && p.max_facing_angle <= kPi / 2,
@@ -101,10 +101,10 @@ bool AimController::insidePlate(const AimResult& r, ArmorType type) const {
          std::abs(r.vertical_error) < half_height - params_.fire_margin;
 }
 
-AimResult AimController::compute(const TargetModel& target, double t_frame, double gimbal_yaw,
+AimResult AimController::compute(const TargetModel& target, double t_now, double gimbal_yaw,
                                  double gimbal_pitch) {
   AimResult r;
-  const double t_shot = t_frame + params_.processing_latency + params_.command_latency;
+  const double t_shot = t_now + params_.compute_latency + params_.command_latency;
   const Shot shot = solveShot(target, t_shot, -1, last_shot_.found ? &last_shot_ : nullptr);
   r.ballistic_status = shot.solution.status;
   last_shot_ = shot;

@@ -1,6 +1,6 @@
 // Aim and fire control: from a TargetModel to gimbal yaw/pitch targets, feed-forward rates
 // and a fire decision. The target is predicted to the moment the projectile arrives
-// (frame time + processing and command latency + flight time, iterated), the armor that
+// (now + compute and command latency + flight time, iterated), the armor that
 // will face us best then is chosen (with hysteresis), and ballistics turns the plate's
 // predicted position into angles.
 #pragma once
@@ -13,7 +13,7 @@
 namespace tracker {
 
 struct AimParams {
-  double processing_latency = 0.005;  // s, frame capture to command sent (detect, solve, aim)
+  double compute_latency = 0.002;     // s, frame in hand to command sent (detect, solve, aim)
   double command_latency = 0.002;     // s, command sent to the gimbal/shooter acting on it
   double feedforward_dt = 0.01;       // s, finite-difference step of the feed-forward rates
   double switch_hysteresis = 0.17;    // rad, a new armor must face us this much better
@@ -51,9 +51,10 @@ class AimController {
   // Throws std::invalid_argument on bad params.
   explicit AimController(const AimParams& params = {}, const BallisticsParams& ballistics = {});
 
-  // t_frame: capture time of the frame the target model was updated with (s).
-  // gimbal_yaw / gimbal_pitch: the tracker's estimate of the gimbal angles now (rad, n-frame).
-  AimResult compute(const TargetModel& target, double t_frame, double gimbal_yaw,
+  // t_now: when the frame the target model was updated with is in hand (its delivery, s);
+  // the command leaves compute_latency later. gimbal_yaw / gimbal_pitch: the tracker's
+  // estimate of the gimbal angles (rad, n-frame).
+  AimResult compute(const TargetModel& target, double t_now, double gimbal_yaw,
                     double gimbal_pitch);
   // Forgets the chosen armor (call when the target changes or the estimator re-initialises).
   void reset() {

@@ -209,13 +209,17 @@ AimCommand makeAimCommand(const AimResult* aim, double t, double lead,
   return cmd;
 }
 
-std::optional<AimCommand> Tracker::onFrame(const cv::Mat& bgr, int64_t t_capture_ns) {
+std::optional<AimCommand> Tracker::onFrame(const cv::Mat& bgr, int64_t t_capture_ns,
+                                           int64_t t_delivery_ns) {
   const auto start = SteadyClock::now();
   FrameDiagnostics& diag = diagnostics_;
   diag = FrameDiagnostics{};
   diag.t_capture_ns = t_capture_ns;
   diag.t_imu_ns = t_capture_ns - history_.cameraClockOffsetNs();
   const double t = diag.t_imu_ns * kNsToS;
+  // A delivery stamped before the capture (a bad stamp) counts as no latency.
+  const double t_now = std::max(t, t_delivery_ns * kNsToS);
+  diag.delivery_latency_ms = (t_now - t) * 1e3;
 
   diag.detections = detector_.detect(bgr);
   classify(bgr, diag);  // part of the detect stage's time: its budget includes the classifier
@@ -256,11 +260,13 @@ std::optional<AimCommand> Tracker::onFrame(const cv::Mat& bgr, int64_t t_capture
   diag.timing_ms.filter = msSince(stage);
 
   stage = SteadyClock::now();
-  double yaw_est = 0, pitch_est = 0;
-  barrelAngles(*q_nb, yaw_est, pitch_est);
+  // The fire decision compares the barrel now (the attitude at the newest IMU sample: the
+  // feeder hands over every sample up to the delivery) with the shot that leaves from now.
+  double yaw_now = 0, pitch_now = 0;
+  barrelAngles(attitude_.initialized() ? attitude_.q_nb() : *q_nb, yaw_now, pitch_now);
   if (estimator_->initialized() && diag.state != TrackState::Lost)
-    diag.aim = aim_.compute(from_us, t, yaw_est, pitch_est);
-  const double lead = config_.aim.processing_latency + config_.aim.command_latency;
+    diag.aim = aim_.compute(from_us, t_now, yaw_now, pitch_now);
+  const double lead = (t_now - t) + config_.aim.compute_latency + config_.aim.command_latency;
   const AimCommand cmd =
       makeAimCommand(diag.aim ? &*diag.aim : nullptr, t, lead, *q_nb, diag.state);
   diag.timing_ms.aim = msSince(stage);

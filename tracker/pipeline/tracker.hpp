@@ -38,8 +38,9 @@ struct StageTimesMs {
 
 // Everything the tracker saw and decided for one frame (for metrics, logs, video overlays).
 struct FrameDiagnostics {
-  int64_t t_capture_ns = 0;  // as given (camera clock)
-  int64_t t_imu_ns = 0;      // the same instant on the IMU clock
+  int64_t t_capture_ns = 0;        // as given (camera clock)
+  int64_t t_imu_ns = 0;            // the same instant on the IMU clock
+  double delivery_latency_ms = 0;  // capture to delivery, measured from the two stamps
   bool attitude_valid = false;
   Eigen::Quaterniond q_nb = Eigen::Quaterniond::Identity();  // at the frame
   // Every armor found, both colors, with its class; those the classifier called negative
@@ -65,9 +66,12 @@ class Tracker {
   // Our chassis velocity (MCU wheel odometry); rotated into the n-frame with the attitude at
   // its stamp, so feed it after the IMU samples up to that stamp (TrackerFeeder does).
   void onChassisVelocity(const ChassisVelocitySample& sample);
-  // Processes one frame captured (mid-exposure) at t_capture_ns on the camera clock.
-  // Returns no command when the attitude at that instant is unknown (no IMU data yet).
-  std::optional<AimCommand> onFrame(const cv::Mat& bgr, int64_t t_capture_ns);
+  // Processes one frame captured (mid-exposure) at t_capture_ns on the camera clock and in
+  // hand at t_delivery_ns on the IMU clock: the aim leads from delivery by the configured
+  // compute and command latencies, so the camera's own latency is measured, not configured.
+  // Returns no command when the attitude at capture is unknown (no IMU data yet).
+  std::optional<AimCommand> onFrame(const cv::Mat& bgr, int64_t t_capture_ns,
+                                    int64_t t_delivery_ns);
 
   // The match's enemy color, as the MCU's status message says; before the first status,
   // config().enemy_color.

@@ -139,9 +139,13 @@ void readBallistics(StrictReader& r, BallisticsParams& b) {
 }
 
 void readAim(StrictReader& r, AimParams& a) {
-  double processing_ms = a.processing_latency * 1e3, command_ms = a.command_latency * 1e3;
-  if (r.read("processing_latency_ms", processing_ms, Range::closed(0.0, 1000.0), "ms"))
-    a.processing_latency = processing_ms * 1e-3;
+  if (r.take("processing_latency_ms"))
+    r.fail("processing_latency_ms",
+           "replaced by compute_latency_ms (frame delivery to command sent): the camera's "
+           "latency is now measured from each frame's capture and delivery stamps");
+  double compute_ms = a.compute_latency * 1e3, command_ms = a.command_latency * 1e3;
+  if (r.read("compute_latency_ms", compute_ms, Range::closed(0.0, 1000.0), "ms"))
+    a.compute_latency = compute_ms * 1e-3;
   if (r.read("command_latency_ms", command_ms, Range::closed(0.0, 1000.0), "ms"))
     a.command_latency = command_ms * 1e-3;
   r.read("feedforward_dt", a.feedforward_dt, Range::openMin(0.0, 1.0), "s");

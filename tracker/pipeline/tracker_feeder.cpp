@@ -38,7 +38,7 @@ std::optional<AimCommand> TrackerFeeder::pushFrame(const cv::Mat& bgr, int64_t t
     chassis_.pop_front();
   }
   feedImuUntil(t_delivery_ns);
-  return tracker_.onFrame(bgr, t_capture_ns);
+  return tracker_.onFrame(bgr, t_capture_ns, t_delivery_ns);
 }
 
 }  // namespace tracker

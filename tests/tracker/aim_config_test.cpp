@@ -1,0 +1,43 @@
+// The tracker config's latencies: the compute and command latencies are configured, the
+// camera's is measured (Tracker::onFrame), and the old capture-to-command key is refused
+// with a message that says what replaced it.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "tracker/core/strict_yaml.hpp"
+#include "tracker/pipeline/tracker_config.hpp"
+
+namespace {
+
+using tracker::TrackerConfig;
+
+TEST(AimConfig, LatenciesFromTheDefaultFile) {
+  const TrackerConfig c = tracker::loadTrackerConfig(tracker::defaultTrackerConfigPath());
+  EXPECT_DOUBLE_EQ(c.aim.compute_latency, 0.002);
+  EXPECT_DOUBLE_EQ(c.aim.command_latency, 0.002);
+  EXPECT_DOUBLE_EQ(TrackerConfig{}.aim.compute_latency, 0.002);  // the struct agrees
+}
+
+TEST(AimConfig, ComputeLatencyInMilliseconds) {
+  TrackerConfig c;
+  tracker::applyTrackerConfig(YAML::Load("aim: {compute_latency_ms: 3.5}"), "/cfg/t.yaml", c);
+  EXPECT_DOUBLE_EQ(c.aim.compute_latency, 0.0035);
+}
+
+TEST(AimConfig, TheOldProcessingLatencyKeyNamesItsReplacement) {
+  TrackerConfig c;
+  try {
+    tracker::applyTrackerConfig(YAML::Load("aim: {processing_latency_ms: 5}"), "/cfg/t.yaml", c);
+    FAIL() << "expected a ConfigError";
+  } catch (const tracker::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("/cfg/t.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find("aim.processing_latency_ms"), std::string::npos) << what;
+    EXPECT_NE(what.find("compute_latency_ms"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
