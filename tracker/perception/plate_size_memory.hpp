@@ -18,7 +18,7 @@ namespace tracker {
 
 struct PlateSizeParams {
   std::vector<int> large_classes = {1};                               // hero
-  std::vector<int> small_classes = {kSentryClass, 2, kOutpostClass};  // sentry, engineer
+  std::vector<int> small_classes = {kSentryClass, 2, kOutpostClass};  // and the engineer
   int large_after_frames = 3;  // frames with a large-looking plate before a class is large
 };
 
