@@ -18,11 +18,11 @@ void PlateSizeMemory::apply(std::vector<ArmorDetection>& detections) {
 
   for (ArmorDetection& d : detections) {
     if (d.number < 0 || d.number >= kNumberClassCount) continue;
-    if (listed(params_.large_classes, d.number)) {
-      d.type = ArmorType::Large;
-    } else if (listed(params_.small_classes, d.number)) {
+    const bool seen_large =
+        large_frames_[static_cast<std::size_t>(d.number)] >= params_.large_after_frames;
+    if (listed(params_.small_classes, d.number)) {
       d.type = ArmorType::Small;
-    } else if (large_frames_[static_cast<std::size_t>(d.number)] >= params_.large_after_frames) {
+    } else if (listed(params_.large_classes, d.number) || seen_large) {
       d.type = ArmorType::Large;
     }
   }
