@@ -50,19 +50,15 @@ struct RunArgs {
 constexpr const char* kExePrefix = "exe:";
 
 sim::TrackerKind parseTrackerKind(const std::string& name) {
-  if (name == "none") return sim::TrackerKind::None;
-  if (name == "oracle") return sim::TrackerKind::Oracle;
-  if (name == "oracle_causal") return sim::TrackerKind::CausalOracle;
   if (name.rfind(kExePrefix, 0) == 0) return sim::TrackerKind::Executable;
-  return sim::TrackerKind::InProcess;
+  return sim::builtInTrackerKind(name).value_or(sim::TrackerKind::InProcess);
 }
 
 // --tracker: none, inproc, oracle, oracle_causal or exe:PATH with PATH an executable file.
 std::string checkTrackerOption(const std::string& value) {
-  if (value == "none" || value == "inproc" || value == "oracle" || value == "oracle_causal")
-    return "";
+  if (sim::builtInTrackerKind(value)) return "";
   if (value.rfind(kExePrefix, 0) != 0)
-    return "expected none, inproc, oracle, oracle_causal or exe:PATH, got \"" + value + "\"";
+    return "expected " + sim::builtInTrackerNames() + " or exe:PATH, got \"" + value + "\"";
   const std::string path = value.substr(std::string(kExePrefix).size());
   std::error_code ec;  // a directory passes access(X_OK) and then fails to start
   if (!std::filesystem::is_regular_file(path, ec) || ::access(path.c_str(), X_OK) != 0)

@@ -125,6 +125,24 @@ const char* toString(TrackerKind k) {
   return "?";
 }
 
+namespace {
+constexpr TrackerKind kBuiltInKinds[] = {TrackerKind::None, TrackerKind::InProcess,
+                                         TrackerKind::Oracle, TrackerKind::CausalOracle};
+}  // namespace
+
+std::optional<TrackerKind> builtInTrackerKind(const std::string& name) {
+  for (const TrackerKind k : kBuiltInKinds)
+    if (name == toString(k)) return k;
+  return std::nullopt;
+}
+
+std::string builtInTrackerNames() {
+  std::string names;
+  for (const TrackerKind k : kBuiltInKinds)
+    names += std::string(names.empty() ? "" : ", ") + toString(k);
+  return names;
+}
+
 std::unique_ptr<TrackerLink> makeTrackerLink(TrackerKind kind, const Scenario& scenario,
                                              const TrackerSetup& setup, const World& world,
                                              const std::string& executable,

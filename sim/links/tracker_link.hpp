@@ -21,6 +21,11 @@ namespace sim {
 // extrapolated at constant velocity and spin (OracleTarget::predictFrom).
 enum class TrackerKind { None, InProcess, Oracle, CausalOracle, Executable };
 const char* toString(TrackerKind k);
+// The link a name without a path means (none, inproc, oracle, oracle_causal: toString's
+// names but exe); nullopt for any other name.
+std::optional<TrackerKind> builtInTrackerKind(const std::string& name);
+// Those names, "none, inproc, oracle, oracle_causal", for error messages.
+std::string builtInTrackerNames();
 
 class TrackerLink {
  public:

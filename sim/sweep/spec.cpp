@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "sim/links/tracker_link.hpp"
 #include "sim/links/tracker_setup.hpp"
 #include "sim/run/runner.hpp"
 #include "sim/run/scenario_loader.hpp"
@@ -294,9 +295,9 @@ std::vector<SweepVariant> makeVariants(const std::vector<std::string>& tracker_l
   std::vector<SweepVariant> variants;
   std::set<std::string> links_seen;
   for (const std::string& link : tracker_links) {
-    if (link != "none" && link != "inproc" && link != "oracle" && link != "oracle_causal")
+    if (!builtInTrackerKind(link))
       throw ConfigError("--tracker", "",
-                        "expected none, inproc, oracle or oracle_causal, got \"" + link + "\"");
+                        "expected one of " + builtInTrackerNames() + ", got \"" + link + "\"");
     if (!links_seen.insert(link).second) continue;
     const bool runs_tracker = link == "inproc";
     std::vector<SweepVariant> combos{{"", link, {}}};

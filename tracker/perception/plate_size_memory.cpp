@@ -4,9 +4,13 @@
 
 namespace tracker {
 
-bool PlateSizeMemory::listed(const std::vector<int>& classes, int number) const {
+namespace {
+
+bool listed(const std::vector<int>& classes, int number) {
   return std::find(classes.begin(), classes.end(), number) != classes.end();
 }
+
+}  // namespace
 
 void PlateSizeMemory::apply(std::vector<ArmorDetection>& detections) {
   std::array<bool, kNumberClassCount> looked_large{};

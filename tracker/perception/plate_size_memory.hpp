@@ -31,8 +31,6 @@ class PlateSizeMemory {
   void apply(std::vector<ArmorDetection>& detections);
 
  private:
-  bool listed(const std::vector<int>& classes, int number) const;
-
   PlateSizeParams params_;
   std::array<int, kNumberClassCount> large_frames_{};  // per class, frames that looked large
 };
