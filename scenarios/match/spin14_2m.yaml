@@ -7,12 +7,12 @@ enemy:
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
 #   hit_rate 1.00 1.00 1.00 1.00 0.97 of 29 shots each (heat refuses 14-21 slots)
-#   aim_error_rms 38.0 60.8 38.8 42.8 41.2 mrad; track_pos_rms 13.6 18.1 15.7 13.4 12.1 mm
-#   detect_recall 0.715-0.720; attitude_rms max 0.212 deg; clock_map_error max 86.6 us
+#   aim_error_rms 36.8 58.4 36.0 42.2 40.0 mrad; track_pos_rms 9.6 18.1 10.6 9.9 12.2 mm
+#   detect_recall 0.716-0.720; attitude_rms max 0.212 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
   hit_rate: ">= 0.86"
-  aim_error_rms_mrad: "<= 76.0"
+  aim_error_rms_mrad: "<= 73.0"
   track_pos_rms_mm: "<= 22.7"
   detect_recall: ">= 0.66"
   attitude_rms_deg: "<= 0.32"

@@ -15,16 +15,16 @@ link:
   serial_jitter_ms: 0.5
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
-# Measured 2026-12-16, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 0.89 0.72 1.00 1.00 of 37/37/36/36/37 shots
-#   aim_error_rms 47.5 54.4 33.9 47.3 48.1 mrad; track_pos_rms 79.3 106.2 83.1 81.9 86.8 mm
-#   detect_recall 0.724 0.723 0.723 0.726 0.723; detect_precision 1.000-1.000
+# Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
+#   hit_rate 1.00 1.00 0.97 1.00 1.00 of 37 shots each
+#   aim_error_rms 37.3 37.7 38.1 40.5 38.8 mrad; track_pos_rms 23.5 23.8 23.7 22.8 25.5 mm
+#   detect_recall 0.723 0.723 0.723 0.724 0.725; detect_precision 1.000-1.000
 #   attitude_rms max 0.207 deg; clock_map_error max 422.4 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.62"
-  aim_error_rms_mrad: "<= 68.1"
-  track_pos_rms_mm: "<= 132.9"
+  hit_rate: ">= 0.87"
+  aim_error_rms_mrad: "<= 50.7"
+  track_pos_rms_mm: "<= 32.0"
   detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 634"

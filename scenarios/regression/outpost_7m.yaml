@@ -9,14 +9,14 @@ enemy:
   spin: {kind: constant, rate: 2.5133}
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.91 0.86 0.76 0.86 0.86 of 23/22/21/22/22 shots (oracle 129/140 = 0.92)
-#   aim_error_rms 18.6 19.1 18.9 18.8 19.3 mrad; track_pos_rms 43.6 44.4 48.4 43.4 59.7 mm
-#   detect_recall 0.539-0.541; attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+#   hit_rate 0.88 0.95 0.78 1.00 0.91 of 25/21/23/20/22 shots (oracle 129/140 = 0.92)
+#   aim_error_rms 18.7 18.7 18.8 18.7 18.2 mrad; track_pos_rms 56.4 49.7 54.2 39.2 71.5 mm
+#   detect_recall 0.538-0.545; attitude_rms max 0.209 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.66"
-  aim_error_rms_mrad: "<= 24.1"
-  track_pos_rms_mm: "<= 74.7"
+  hit_rate: ">= 0.68"
+  aim_error_rms_mrad: "<= 23.6"
+  track_pos_rms_mm: "<= 89.4"
   detect_recall: ">= 0.48"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -12,17 +12,17 @@ arena:
   own_color_robot: {enabled: true, position: [3.0, -0.9], yaw: 0.4, number: 4}
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
-# Measured 2026-12-16, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.94 0.95 0.78 1.00 0.89 of 18/20/18/18/18 shots
-#   aim_error_rms 48.4 50.8 34.4 48.7 46.3 mrad; track_pos_rms 84.1 79.6 82.7 79.5 106.0 mm
-#   detect_recall 0.721 0.723 0.724 0.721 0.724; detect_precision 1.000-1.000
+# Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.94 1.00 1.00 1.00 1.00 of 18/17/18/17/17 shots
+#   aim_error_rms 38.0 38.8 37.6 41.2 39.8 mrad; track_pos_rms 23.4 24.2 23.9 22.7 22.1 mm
+#   detect_recall 0.719 0.723 0.726 0.723 0.723; detect_precision 1.000-1.000
 #   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
 # Precision 1.000: the own robot's plates are never taken for the enemy's.
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.67"
-  aim_error_rms_mrad: "<= 63.5"
-  track_pos_rms_mm: "<= 132.5"
-  detect_recall: ">= 0.67"
+  hit_rate: ">= 0.84"
+  aim_error_rms_mrad: "<= 51.5"
+  track_pos_rms_mm: "<= 30.3"
+  detect_recall: ">= 0.66"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

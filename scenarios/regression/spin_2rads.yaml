@@ -7,16 +7,16 @@ enemy:
   spin: {kind: constant, rate: 2.0}
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
-# Measured 2026-12-16, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 0.96 1.00 1.00 of 25/23/23/26/24 shots
-#   aim_error_rms 32.3 32.5 30.7 30.7 35.6 mrad; track_pos_rms 65.9 63.5 67.4 65.0 69.5 mm
-#   detect_recall 0.728 0.729 0.728 0.731 0.729; detect_precision 1.000-1.000
+# Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
+#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 25 shots each
+#   aim_error_rms 31.4 31.1 30.0 30.6 30.6 mrad; track_pos_rms 25.1 24.5 22.0 23.2 27.4 mm
+#   detect_recall 0.729 0.729 0.729 0.729 0.728; detect_precision 1.000-1.000
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.85"
-  aim_error_rms_mrad: "<= 44.5"
-  track_pos_rms_mm: "<= 87.0"
+  hit_rate: ">= 0.90"
+  aim_error_rms_mrad: "<= 39.3"
+  track_pos_rms_mm: "<= 34.3"
   detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -7,16 +7,16 @@ enemy:
   spin: {kind: sinusoidal, rate: 6.0, amplitude: 3.0, period: 1.5}
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
-# Measured 2026-12-16, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.70 0.63 0.72 0.63 0.75 of 20/19/18/19/16 shots
-#   aim_error_rms 32.4 38.5 38.5 35.7 72.6 mrad; track_pos_rms 94.3 98.8 98.3 99.2 107.9 mm
-#   detect_recall 0.724 0.720 0.726 0.728 0.712; detect_precision 1.000-1.000
+# Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.89 0.79 0.84 0.79 0.84 of 19 shots each
+#   aim_error_rms 33.8 33.6 33.1 33.2 33.5 mrad; track_pos_rms 25.3 24.5 24.7 23.4 25.6 mm
+#   detect_recall 0.724 0.726 0.724 0.729 0.731; detect_precision 1.000-1.000
 #   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.53"
-  aim_error_rms_mrad: "<= 90.8"
-  track_pos_rms_mm: "<= 134.9"
-  detect_recall: ">= 0.66"
+  hit_rate: ">= 0.68"
+  aim_error_rms_mrad: "<= 42.3"
+  track_pos_rms_mm: "<= 32.1"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

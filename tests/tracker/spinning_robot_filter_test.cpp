@@ -90,6 +90,7 @@ std::vector<ArmorMeasurement> observe(const TruthRobot& robot, double t, const P
 struct RunStats {
   double center_rms = 0.0;        // m, over the evaluation window
   double yaw_rate_rel_rms = 0.0;  // relative
+  double yaw_rate_rms = 0.0;      // rad/s
   double armor_rms = 0.0;         // m, predicted plate positions vs truth
   double radius_error_max = 0.0;  // m, |r_est - r_true| for both pairs at the end
   double dz_error = 0.0;          // m, at the end
@@ -103,7 +104,7 @@ RunStats run(const TruthRobot& robot, double duration, double window, uint64_t s
   SpinningRobotFilter filter(params);
   std::mt19937_64 rng(seed);
   RunStats stats;
-  double center_sq = 0, rate_sq = 0, armor_sq = 0;
+  double center_sq = 0, rate_sq = 0, rate_abs_sq = 0, armor_sq = 0;
   int samples = 0, armor_samples = 0;
   const int frames = static_cast<int>(std::lround(duration / kFramePeriod));
   for (int k = 0; k <= frames; ++k) {
@@ -116,6 +117,7 @@ RunStats run(const TruthRobot& robot, double duration, double window, uint64_t s
     center_sq += (filter.centerAt(t) - robot.meanCenter(t)).squaredNorm();
     const double rate = robot.yaw_rate(t);
     rate_sq += std::pow((s.yaw_rate - rate) / rate, 2);
+    rate_abs_sq += std::pow(s.yaw_rate - rate, 2);
     ++samples;
     // The filter's armor 0 is whichever plate it first saw: match by nearest plate.
     for (const auto& a : filter.armorsAt(t)) {
@@ -128,6 +130,7 @@ RunStats run(const TruthRobot& robot, double duration, double window, uint64_t s
   }
   stats.center_rms = std::sqrt(center_sq / samples);
   stats.yaw_rate_rel_rms = std::sqrt(rate_sq / samples);
+  stats.yaw_rate_rms = std::sqrt(rate_abs_sq / samples);
   stats.armor_rms = std::sqrt(armor_sq / armor_samples);
   // Radii and dz at the end, with the filter's labelling mapped onto the truth's.
   const auto armors = filter.armorsAt(duration);
@@ -148,10 +151,16 @@ RunStats run(const TruthRobot& robot, double duration, double window, uint64_t s
 
 void print(const char* what, const RunStats& s) {
   std::cout << what << ": centre RMS " << s.center_rms * 100 << " cm, yaw-rate RMS "
-            << s.yaw_rate_rel_rms * 100 << " %, plate RMS " << s.armor_rms * 100
-            << " cm, radius err " << s.radius_error_max * 100 << " cm, dz err " << s.dz_error * 100
-            << " cm, resets " << s.resets << "\n";
+            << s.yaw_rate_rel_rms * 100 << " % (" << s.yaw_rate_rms << " rad/s), plate RMS "
+            << s.armor_rms * 100 << " cm, radius err " << s.radius_error_max * 100 << " cm, dz err "
+            << s.dz_error * 100 << " cm, resets " << s.resets << "\n";
 }
+
+// The spin-acceleration state is what lets the filter follow a spin rate that swings; its price
+// is a noisier rate on a steady spin: 0.26-0.30 rad/s RMS here at any rate, against 0.04-0.06 rad/s
+// with yaw_jerk_noise 0 (FollowsASpinRateThatSwings shows the gain). In the closed loop the
+// trade pays (docs/estimation.md, "A spin rate that swings").
+constexpr double kSteadyRateRms = 0.35;  // rad/s
 
 class SpinRate : public ::testing::TestWithParam<double> {};
 
@@ -161,7 +170,7 @@ TEST_P(SpinRate, RecoversYawRateAndCentreThroughArmorSwitches) {
   print(("spin " + std::to_string(rate) + " rad/s").c_str(), s);
   EXPECT_TRUE(s.finite);
   EXPECT_EQ(s.resets, 0);
-  EXPECT_LT(s.yaw_rate_rel_rms, 0.05);
+  EXPECT_LT(s.yaw_rate_rms, kSteadyRateRms);
   EXPECT_LT(s.center_rms, 0.02);
   EXPECT_LT(s.armor_rms, 0.03);
   EXPECT_LT(s.radius_error_max, 0.03);
@@ -191,6 +200,25 @@ TEST(SpinningRobotFilter, SpinDirectionReversalDoesNotBlowUp) {
   EXPECT_LT(s.armor_rms, 0.03);
 }
 
+TEST(SpinningRobotFilter, FollowsASpinRateThatSwings) {
+  // 6 +- 4 rad/s over a 2 s period: up to 12.6 rad/s^2, as scenarios/regression/spin_swing.
+  TruthRobot robot;
+  const double mean = 6.0, amplitude = 4.0, w = kPi;
+  robot.yaw_rate = [=](double t) { return mean + amplitude * std::sin(w * t); };
+  robot.yaw = [=](double t) { return 0.3 + mean * t + amplitude / w * (1.0 - std::cos(w * t)); };
+  SpinningRobotFilterParams constant_rate;  // the model without the acceleration state
+  constant_rate.yaw_jerk_noise = 0.0;
+  constant_rate.initial_yaw_accel_std = 0.0;
+  const RunStats with_accel = run(robot, 5.0, 4.0, 12);
+  const RunStats without = run(robot, 5.0, 4.0, 12, constant_rate);
+  print("swing 6 +- 4 rad/s", with_accel);
+  print("swing, constant-rate model", without);
+  EXPECT_EQ(with_accel.resets, 0);
+  EXPECT_LT(with_accel.yaw_rate_rms, 0.6);  // rad/s; measured 0.41, and 1.50 without
+  EXPECT_LT(with_accel.yaw_rate_rms, 0.5 * without.yaw_rate_rms);
+  EXPECT_LT(with_accel.armor_rms, 0.03);
+}
+
 TEST(SpinningRobotFilter, FollowsADodgingSpinningRobot) {
   TruthRobot robot = constantSpin(5.0);
   robot.velocity.setZero();
@@ -198,7 +226,9 @@ TEST(SpinningRobotFilter, FollowsADodgingSpinningRobot) {
   const RunStats s = run(robot, 4.0, 2.0, 8);
   print("dodging +-1 m/s, spin 5 rad/s", s);
   EXPECT_EQ(s.resets, 0);
-  EXPECT_LT(s.yaw_rate_rel_rms, 0.05);
+  // Part of the dodge's sideways acceleration is taken for spin acceleration: 0.83 rad/s RMS
+  // (0.11 rad/s without the acceleration state).
+  EXPECT_LT(s.yaw_rate_rms, 1.0);
   EXPECT_LT(s.center_rms, 0.02);
 }
 
@@ -214,7 +244,7 @@ TEST(SpinningRobotFilter, OutpostWithThreeArmors) {
   const RunStats s = run(outpost, 4.0, 1.0, 3, p);
   print("outpost 0.8 pi rad/s", s);
   EXPECT_EQ(s.resets, 0);
-  EXPECT_LT(s.yaw_rate_rel_rms, 0.05);
+  EXPECT_LT(s.yaw_rate_rms, kSteadyRateRms);
   EXPECT_LT(s.center_rms, 0.02);
   EXPECT_LT(s.radius_error_max, 0.03);
 }
@@ -233,13 +263,14 @@ TEST(SpinningRobotFilter, ArmorPredictionCarriesVelocityAndFacing) {
       if ((a.position - robot.armorPosition(i, t)).norm() <
           (a.position - robot.armorPosition(nearest, t)).norm())
         nearest = i;
-    EXPECT_LT((a.position - robot.armorPosition(nearest, t)).norm(), 0.03);
-    EXPECT_LT(std::abs(wrapToPi(a.yaw - robot.armorYaw(nearest, t))), 5.0 * kDeg);
+    // The steady spin's rate noise (kSteadyRateRms) shows 50 ms ahead: measured 4.0 cm, 5.2 deg.
+    EXPECT_LT((a.position - robot.armorPosition(nearest, t)).norm(), 0.05);
+    EXPECT_LT(std::abs(wrapToPi(a.yaw - robot.armorYaw(nearest, t))), 7.0 * kDeg);
     // Plate velocity = centre velocity + spin x lever arm (~1.25 m/s at 5 rad/s, 0.25 m).
     const double h = 1e-4;
     const Eigen::Vector3d v_true =
         (robot.armorPosition(nearest, t + h) - robot.armorPosition(nearest, t - h)) / (2 * h);
-    EXPECT_LT((a.velocity - v_true).norm(), 0.15);
+    EXPECT_LT((a.velocity - v_true).norm(), 0.35);  // measured 0.24-0.27 m/s
   }
 }
 
@@ -261,10 +292,10 @@ TEST(SpinningRobotFilter, IsDeterministic) {
   const auto near = [](double actual, double golden) {
     return std::abs(actual - golden) <= 1e-9 * std::abs(golden);
   };
-  EXPECT_TRUE(near(a.center_rms, 0.0073407145718079317)) << std::setprecision(17) << a.center_rms;
-  EXPECT_TRUE(near(a.yaw_rate_rel_rms, 0.0074124845378235604))
+  EXPECT_TRUE(near(a.center_rms, 0.0083987100530166295)) << std::setprecision(17) << a.center_rms;
+  EXPECT_TRUE(near(a.yaw_rate_rel_rms, 0.059363057807004377))
       << std::setprecision(17) << a.yaw_rate_rel_rms;
-  EXPECT_TRUE(near(a.armor_rms, 0.0078286650158887142)) << std::setprecision(17) << a.armor_rms;
+  EXPECT_TRUE(near(a.armor_rms, 0.010610765416467159)) << std::setprecision(17) << a.armor_rms;
   EXPECT_EQ(a.resets, 0);
 
   // Another seed gives other noise and other errors: the comparisons above are not vacuous.
@@ -319,6 +350,12 @@ TEST(SpinningRobotFilter, RejectsBadParams) {
   EXPECT_THROW(SpinningRobotFilter{p}, std::invalid_argument);
   p = {};
   p.yaw_measurement_std = 0.0;
+  EXPECT_THROW(SpinningRobotFilter{p}, std::invalid_argument);
+  p = {};
+  p.yaw_accel_time_constant = 0.0;
+  EXPECT_THROW(SpinningRobotFilter{p}, std::invalid_argument);
+  p = {};
+  p.yaw_jerk_noise = -1.0;
   EXPECT_THROW(SpinningRobotFilter{p}, std::invalid_argument);
 }
 

@@ -103,7 +103,7 @@ armor_cv:                          # the seed's 6-state constant-velocity filter
   initial_velocity_std: 2.0        # m/s
   switch_chi2: 16.27               # 3 dof, 99.9 %: above it the target switched (reset)
 
-spinning_robot:                    # whole-robot model: centre, velocity, yaw, yaw rate, r1, r2, dz
+spinning_robot:                    # whole-robot model: centre, velocity, yaw, yaw rate, r1, r2, dz, spin accel
   armor_count: 4                   # 4 infantry/hero, 2 balance, 3 outpost
   initial_radius: 0.25
   min_radius: 0.15
@@ -115,6 +115,10 @@ spinning_robot:                    # whole-robot model: centre, velocity, yaw, y
   yaw_accel_noise: 3.0
   yaw_accel_noise_max: 30.0
   nis_smoothing: 0.1
+  yaw_jerk_noise: 15.0             # rad/s^3/sqrt(Hz): drives the spin-acceleration state (0: off)
+  yaw_accel_time_constant: 0.5     # s, the spin acceleration decays towards zero (Singer model)
+  max_yaw_accel: 60.0              # rad/s^2
+  initial_yaw_accel_std: 10.0      # rad/s^2
   radius_noise: 1.0e-3
   dz_noise: 1.0e-3
   yaw_measurement_std: 0.15        # rad: PnP plate yaw is noisy
@@ -131,7 +135,7 @@ ballistics:                        # 17 mm projectile
   drag_coefficient: 0.019          # 1/m
   gravity: 9.81
   muzzle_offset: [0.12, 0.0, 0.0]  # m, muzzle from the gimbal pivot (b-frame)
-  integration_step: 5.0e-3         # s, RK4 (its error at this step is far below 1 um)
+  integration_step: 2.0e-2         # s, RK4: misses the target by 9 um at 5 ms, 20 ms and 40 ms alike
   max_range: 20.0                  # m
   max_flight_time: 3.0             # s
   min_pitch: -0.7                  # rad

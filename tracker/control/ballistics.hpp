@@ -12,7 +12,7 @@ struct BallisticsParams {
   double gravity = 9.81;            // m/s^2, along -z of the n-frame
   // Muzzle position relative to the gimbal pivot, b-frame (x along the barrel, y left, z up).
   Eigen::Vector3d muzzle_offset_b{0.15, 0.0, 0.0};
-  double integration_step = 5e-3;  // s, fixed RK4 step (RK4 error ~ (h k v)^4: nil at 5 ms)
+  double integration_step = 2e-2;  // s, fixed RK4 step (misses by 9 um at 5, 20 or 40 ms)
   double max_range = 20.0;         // m, horizontal distance from the muzzle
   double max_flight_time = 3.0;    // s
   double min_pitch = -0.7;         // rad, gimbal limits (pitch positive up)

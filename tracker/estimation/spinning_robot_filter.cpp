@@ -13,7 +13,7 @@ namespace tracker {
 namespace {
 
 // State slots.
-enum Slot { CX = 0, CY, CZ, VX, VY, VZ, YAW, YAW_RATE, R1, R2, DZ };
+enum Slot { CX = 0, CY, CZ, VX, VY, VZ, YAW, YAW_RATE, R1, R2, DZ, YAW_ACCEL };
 
 void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("SpinningRobotFilterParams: ") + what);
@@ -39,6 +39,18 @@ void addKinematicNoise(SpinningRobotFilter::StateMatrix& Q, int pos, int vel, do
   Q(vel, vel) += s2 * dt * dt;
 }
 
+// Continuous white jerk of spectral density sigma^2 for one (angle, rate, acceleration) triple.
+void addJerkNoise(SpinningRobotFilter::StateMatrix& Q, int pos, int vel, int acc, double sigma,
+                  double dt) {
+  const double q = sigma * sigma, d2 = dt * dt, d3 = d2 * dt;
+  const int slot[3] = {pos, vel, acc};
+  const double block[3][3] = {{d3 * d2 / 20.0, d2 * d2 / 8.0, d3 / 6.0},
+                              {d2 * d2 / 8.0, d3 / 3.0, d2 / 2.0},
+                              {d3 / 6.0, d2 / 2.0, dt}};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) Q(slot[i], slot[j]) += q * block[i][j];
+}
+
 }  // namespace
 
 SpinningRobotFilter::SpinningRobotFilter(const SpinningRobotFilterParams& p) : params_(p) {
@@ -55,6 +67,10 @@ SpinningRobotFilter::SpinningRobotFilter(const SpinningRobotFilterParams& p) : p
   require(p.nis_smoothing > 0.0 && p.nis_smoothing <= 1.0, "nis_smoothing must be in (0, 1]");
   require(p.nis_ratio_calm > 0.0 && p.nis_ratio_calm < p.nis_ratio_full,
           "need 0 < nis_ratio_calm < nis_ratio_full");
+  require(p.yaw_jerk_noise >= 0.0 && p.initial_yaw_accel_std >= 0.0,
+          "yaw_jerk_noise and initial_yaw_accel_std must be >= 0");
+  require(p.yaw_accel_time_constant > 0.0 && p.max_yaw_accel > 0.0,
+          "yaw_accel_time_constant and max_yaw_accel must be > 0");
   require(p.spin_reopen_frames >= 1, "spin_reopen_frames must be >= 1");
   require(p.radius_noise >= 0.0 && p.dz_noise >= 0.0, "radius_noise and dz_noise must be >= 0");
   require(p.yaw_measurement_std > 0.0, "yaw_measurement_std must be > 0");
@@ -148,7 +164,7 @@ void SpinningRobotFilter::initialize(double t, const std::vector<ArmorMeasuremen
   x_[R2] = r;
 
   // P0 = J U J^T: the centre inherits the plate's, the yaw's and the radius' uncertainty.
-  constexpr int kInputs = 11;  // p(3), yaw, r1, r2, dz, v(3), yaw_rate
+  constexpr int kInputs = 12;  // p(3), yaw, r1, r2, dz, v(3), yaw_rate, yaw_accel
   Eigen::Matrix<double, kInputs, kInputs> U = Eigen::Matrix<double, kInputs, kInputs>::Zero();
   U.topLeftCorner<4, 4>() = measurementCovariance(m);
   U(4, 4) = U(5, 5) = params_.initial_radius_std * params_.initial_radius_std;
@@ -156,6 +172,7 @@ void SpinningRobotFilter::initialize(double t, const std::vector<ArmorMeasuremen
   for (int i = 7; i < 10; ++i)
     U(i, i) = params_.initial_velocity_std * params_.initial_velocity_std;
   U(10, 10) = params_.initial_yaw_rate_std * params_.initial_yaw_rate_std;
+  U(11, 11) = params_.initial_yaw_accel_std * params_.initial_yaw_accel_std;
   Eigen::Matrix<double, kStateSize, kInputs> J = Eigen::Matrix<double, kStateSize, kInputs>::Zero();
   J(CX, 0) = 1.0;
   J(CX, 3) = r * s;
@@ -172,6 +189,7 @@ void SpinningRobotFilter::initialize(double t, const std::vector<ArmorMeasuremen
   J(VY, 8) = 1.0;
   J(VZ, 9) = 1.0;
   J(YAW_RATE, 10) = 1.0;
+  J(YAW_ACCEL, 11) = 1.0;
   P_ = J * U * J.transpose();
 
   t_ = t;
@@ -199,12 +217,15 @@ void SpinningRobotFilter::predict(double t) {
   if (!(dt > 0.0)) return;
   StateMatrix F = StateMatrix::Identity();
   F(CX, VX) = F(CY, VY) = F(CZ, VZ) = dt;
-  F(YAW, YAW_RATE) = dt;
+  F(YAW, YAW_RATE) = F(YAW_RATE, YAW_ACCEL) = dt;
+  F(YAW, YAW_ACCEL) = 0.5 * dt * dt;
+  F(YAW_ACCEL, YAW_ACCEL) = std::exp(-dt / params_.yaw_accel_time_constant);
   StateMatrix Q = StateMatrix::Zero();
   addKinematicNoise(Q, CX, VX, params_.accel_noise_xy, dt);
   addKinematicNoise(Q, CY, VY, params_.accel_noise_xy, dt);
   addKinematicNoise(Q, CZ, VZ, params_.accel_noise_z, dt);
   addKinematicNoise(Q, YAW, YAW_RATE, yawAccelNoise(), dt);
+  addJerkNoise(Q, YAW, YAW_RATE, YAW_ACCEL, params_.yaw_jerk_noise, dt);
   Q(R1, R1) = params_.radius_noise * params_.radius_noise * dt;
   if (params_.armor_count == 4) {  // r2 and dz are unobserved (and frozen) otherwise
     Q(R2, R2) = Q(R1, R1);
@@ -342,6 +363,7 @@ void SpinningRobotFilter::applyBounds() {
   x_[R2] = std::clamp(x_[R2], params_.min_radius, params_.max_radius);
   x_[DZ] = std::clamp(x_[DZ], -params_.max_dz, params_.max_dz);
   x_[YAW_RATE] = std::clamp(x_[YAW_RATE], -params_.max_yaw_rate, params_.max_yaw_rate);
+  x_[YAW_ACCEL] = std::clamp(x_[YAW_ACCEL], -params_.max_yaw_accel, params_.max_yaw_accel);
 }
 
 SpinningRobotFilter::StateVector SpinningRobotFilter::extrapolated(double t) const {
@@ -389,6 +411,7 @@ SpinningRobotState SpinningRobotFilter::state() const {
   s.velocity = x_.segment<3>(VX);
   s.yaw = x_[YAW];
   s.yaw_rate = x_[YAW_RATE];
+  s.yaw_accel = x_[YAW_ACCEL];
   s.r1 = x_[R1];
   s.r2 = x_[R2];
   s.dz = x_[DZ];

@@ -1,15 +1,19 @@
 // Whole-robot EKF for a spinning ("top") target: one state for the robot, every armor
 // plate predicted from it, so switching between plates does not disturb the estimate.
 //
-// State (11): x = [cx, cy, cz, vx, vy, vz, yaw, yaw_rate, r1, r2, dz], n-frame.
+// State (12): x = [cx, cy, cz, vx, vy, vz, yaw, yaw_rate, r1, r2, dz, yaw_accel], n-frame.
 //   (cx, cy) robot centre; cz height of the even armors (0, 2); v the centre's velocity;
 //   yaw the heading of armor 0's outward normal; r1 radius of the even armors, r2 of the
-//   odd ones; dz height of the odd armors above the even ones.
+//   odd ones; dz height of the odd armors above the even ones; yaw_accel the spin's angular
+//   acceleration.
 // Armor i (0..N-1): heading  a_i = yaw + 2*pi*i/N,
 //   position  (cx, cy, cz) + r_i * (cos a_i, sin a_i, 0) + (0, 0, dz_i),
 //   with r_i = r1, dz_i = 0 for even i and r_i = r2, dz_i = dz for odd i when N = 4;
 //   r_i = r1, dz_i = 0 for every armor when N = 2 (balance) or N = 3 (outpost).
-// Motion: constant velocity and constant yaw rate driven by white acceleration noise.
+// Motion: constant velocity driven by white acceleration noise; the spin's acceleration decays
+// (Singer model) and is driven by white jerk, so a spin rate that swings is followed without the
+// lag of a constant-rate model. Predictions (armorsAt) extrapolate at the current rate: leading
+// the aim with the acceleration gained nothing in the loop (docs/estimation.md).
 // Measurement per plate: its position (PnP covariance) and its yaw (large variance, wrapped).
 // Each plate is associated with the predicted armor of least Mahalanobis distance; the
 // yaw state is continuous across plate switches because the armor index absorbs 2*pi/N.
@@ -40,14 +44,20 @@ struct SpinningRobotFilterParams {
   double nis_smoothing = 0.1;         // EWMA weight of each plate's NIS
   double nis_ratio_calm = 1.5;
   double nis_ratio_full = 2.5;
-  double radius_noise = 1e-3;          // m/sqrt(s), random walk of r1, r2 (nearly constant)
-  double dz_noise = 1e-3;              // m/sqrt(s)
-  double yaw_measurement_std = 0.15;   // rad, plate yaw std when the measurement has none
-  double initial_velocity_std = 2.0;   // m/s
-  double initial_yaw_rate_std = 10.0;  // rad/s
-  double initial_radius_std = 0.08;    // m
-  double initial_dz_std = 0.05;        // m
-  double gate_chi2 = 18.47;            // 4 dof, 99.9 %: plates beyond it are not fused
+  // The spin's acceleration state: it decays with yaw_accel_time_constant and is driven by white
+  // jerk of yaw_jerk_noise. Zero noise and zero initial std keep it at zero (constant rate).
+  double yaw_jerk_noise = 15.0;          // rad/s^3/sqrt(Hz)
+  double yaw_accel_time_constant = 0.5;  // s
+  double max_yaw_accel = 60.0;           // rad/s^2, |yaw_accel| bound
+  double initial_yaw_accel_std = 10.0;   // rad/s^2
+  double radius_noise = 1e-3;            // m/sqrt(s), random walk of r1, r2 (nearly constant)
+  double dz_noise = 1e-3;                // m/sqrt(s)
+  double yaw_measurement_std = 0.15;     // rad, plate yaw std when the measurement has none
+  double initial_velocity_std = 2.0;     // m/s
+  double initial_yaw_rate_std = 10.0;    // rad/s
+  double initial_radius_std = 0.08;      // m
+  double initial_dz_std = 0.05;          // m
+  double gate_chi2 = 18.47;              // 4 dof, 99.9 %: plates beyond it are not fused
   // Frames in a row with no plate inside the gate: after spin_reopen_frames the yaw and spin
   // uncertainty is widened (a sudden spin change), after max_inconsistent_frames re-init.
   int spin_reopen_frames = 2;
@@ -62,13 +72,14 @@ struct SpinningRobotState {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s
   double yaw = 0.0;           // rad, armor 0's outward normal, wrapped to (-pi, pi]
   double yaw_rate = 0.0;      // rad/s
+  double yaw_accel = 0.0;     // rad/s^2
   double r1 = 0.0, r2 = 0.0;  // m
   double dz = 0.0;            // m
 };
 
 class SpinningRobotFilter : public TargetEstimator {
  public:
-  static constexpr int kStateSize = 11;
+  static constexpr int kStateSize = 12;
   using StateVector = Eigen::Matrix<double, kStateSize, 1>;
   using StateMatrix = Eigen::Matrix<double, kStateSize, kStateSize>;
 

@@ -112,6 +112,10 @@ void readSpinningRobot(StrictReader& r, SpinningRobotFilterParams& p) {
   r.read("yaw_accel_noise", p.yaw_accel_noise, kPositive, "rad/s^2");
   r.read("yaw_accel_noise_max", p.yaw_accel_noise_max, kPositive, "rad/s^2");
   r.read("nis_smoothing", p.nis_smoothing, Range::openMin(0.0, 1.0));
+  r.read("yaw_jerk_noise", p.yaw_jerk_noise, kNonNegative, "rad/s^3");
+  r.read("yaw_accel_time_constant", p.yaw_accel_time_constant, kPositive, "s");
+  r.read("max_yaw_accel", p.max_yaw_accel, kPositive, "rad/s^2");
+  r.read("initial_yaw_accel_std", p.initial_yaw_accel_std, kNonNegative, "rad/s^2");
   r.read("radius_noise", p.radius_noise, kNonNegative, "m/sqrt(s)");
   r.read("dz_noise", p.dz_noise, kNonNegative, "m/sqrt(s)");
   r.read("yaw_measurement_std", p.yaw_measurement_std, kPositive, "rad");
