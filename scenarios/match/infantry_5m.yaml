@@ -14,14 +14,14 @@ arena:
     - {position: [5.5, -0.3], yaw: 1.5708, length: 3.0, width: 0.3, height: 0.03}
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.68 0.57 0.48 0.50 0.42 of 28/28/25/22/24 shots (heat refuses 0-3 slots)
-#   aim_error_rms 37.4 35.9 56.0 46.1 37.4 mrad; track_pos_rms 70.3 135.7 120.0 103.7 132.6 mm
-#   detect_recall 0.695-0.726; attitude_rms max 0.210 deg; clock_map_error max 86.6 us
+#   hit_rate 0.61 0.46 0.54 0.44 0.62 of 28/28/28/25/24 shots (heat refuses 0-3 slots)
+#   aim_error_rms 33.1 33.0 29.2 37.7 28.3 mrad; track_pos_rms 69.6 120.3 77.0 83.3 119.6 mm
+#   detect_recall 0.677-0.722; attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.31"
-  aim_error_rms_mrad: "<= 70.1"
-  track_pos_rms_mm: "<= 169.6"
-  detect_recall: ">= 0.64"
+  hit_rate: ">= 0.34"
+  aim_error_rms_mrad: "<= 47.2"
+  track_pos_rms_mm: "<= 150.5"
+  detect_recall: ">= 0.62"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -6,14 +6,14 @@ enemy:
   spin: {rate: 14, min_rate: 12, max_rate: 16}
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 1.00 0.97 of 29 shots each (heat refuses 14-21 slots)
-#   aim_error_rms 36.8 58.4 36.0 42.2 40.0 mrad; track_pos_rms 9.6 18.1 10.6 9.9 12.2 mm
-#   detect_recall 0.716-0.720; attitude_rms max 0.212 deg; clock_map_error max 86.6 us
+#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 29 shots each (heat refuses 14-21 slots)
+#   aim_error_rms 36.8 59.3 36.1 42.3 38.4 mrad; track_pos_rms 9.6 11.3 10.6 9.8 11.3 mm
+#   detect_recall 0.715-0.720; attitude_rms max 0.212 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.86"
-  aim_error_rms_mrad: "<= 73.0"
-  track_pos_rms_mm: "<= 22.7"
+  hit_rate: ">= 0.90"
+  aim_error_rms_mrad: "<= 74.2"
+  track_pos_rms_mm: "<= 14.2"
   detect_recall: ">= 0.66"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -12,17 +12,17 @@ arena:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.74 0.79 0.70 0.75 0.75 of 19/19/20/20/20 shots
-#   aim_error_rms 53.3 53.1 52.6 53.0 53.9 mrad; track_pos_rms 32.9 32.8 30.6 29.3 32.8 mm
-#   detect_recall 0.731 0.733 0.729 0.731 0.729; detect_precision 1.000-1.000
+#   hit_rate 0.68 0.68 0.68 0.75 0.70 of 19/19/19/20/20 shots
+#   aim_error_rms 53.1 53.2 53.3 53.1 54.0 mrad; track_pos_rms 32.1 33.3 30.2 28.3 34.3 mm
+#   detect_recall 0.731 0.729 0.729 0.729 0.729; detect_precision 1.000-1.000
 #   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
 # Recall 0.73, as in the dim hall (the old detector's was 0.38-0.41: it lost plates to the lit
-# sticker print between the bars); hit rate 0.70-0.79 (the old detector: 0.60-0.68).
+# sticker print between the bars); hit rate 0.68-0.75 (the old detector: 0.60-0.68).
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.60"
-  aim_error_rms_mrad: "<= 67.4"
-  track_pos_rms_mm: "<= 41.1"
+  hit_rate: ">= 0.58"
+  aim_error_rms_mrad: "<= 67.5"
+  track_pos_rms_mm: "<= 42.9"
   detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

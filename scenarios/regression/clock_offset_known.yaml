@@ -16,19 +16,19 @@ tracker:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.65 0.71 0.56 0.71 0.65 of 17/17/18/17/17 shots
-#   aim_error_rms 58.0 59.9 58.5 59.2 59.0 mrad; track_pos_rms 25.7 24.7 23.2 24.3 24.5 mm
-#   detect_recall 0.726 0.725 0.725 0.726 0.723; detect_precision 0.998-1.000
+#   hit_rate 0.65 0.61 0.56 0.65 0.59 of 17/18/18/17/17 shots
+#   aim_error_rms 59.0 59.3 58.7 58.9 59.1 mrad; track_pos_rms 24.6 24.8 23.1 24.7 24.7 mm
+#   detect_recall 0.725 0.725 0.723 0.723 0.726; detect_precision 0.998-1.000
 #   attitude_rms max 0.209 deg; clock_map_error max 86.7 us
 # With the MCU's chassis velocity (0.02 m/s odometry noise on a still chassis, 2026-12-16):
-#   hit_rate 0.65 0.71 0.56 0.71 0.65 of 17/17/18/17/17 shots; aim_error_rms 55.5 58.3 72.0
+#   hit_rate 0.65 0.61 0.56 0.65 0.59 of 17/18/18/17/17 shots; aim_error_rms 55.5 58.3 72.0
 #   59.5 59.8 mrad; track_pos_rms 88.5 80.4 116.5 76.4 84.0 mm (mean hit rate 0.49 against
 #   0.51: the loop's seed-to-seed chaos; without the noise seed 1 is bit-identical to before)
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.45"
-  aim_error_rms_mrad: "<= 75.0"
-  track_pos_rms_mm: "<= 32.2"
+  aim_error_rms_mrad: "<= 74.2"
+  track_pos_rms_mm: "<= 31.1"
   detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

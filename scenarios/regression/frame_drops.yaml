@@ -10,15 +10,15 @@ camera:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 0.94 1.00 of 18 shots each
-#   aim_error_rms 36.8 36.6 38.5 41.8 40.9 mrad; track_pos_rms 27.9 27.1 25.5 26.4 28.3 mm
-#   detect_recall 0.723 0.723 0.730 0.725 0.733; detect_precision 1.000-1.000
+#   hit_rate 1.00 1.00 0.89 1.00 1.00 of 18 shots each
+#   aim_error_rms 39.3 39.3 38.4 40.7 41.4 mrad; track_pos_rms 28.5 26.6 26.0 26.7 28.8 mm
+#   detect_recall 0.723 0.723 0.729 0.725 0.733; detect_precision 1.000-1.000
 #   attitude_rms max 0.208 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.84"
-  aim_error_rms_mrad: "<= 52.3"
-  track_pos_rms_mm: "<= 35.4"
+  hit_rate: ">= 0.78"
+  aim_error_rms_mrad: "<= 51.8"
+  track_pos_rms_mm: "<= 36.0"
   detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -9,14 +9,14 @@ enemy:
   spin: {kind: constant, rate: 2.5133}
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.88 0.95 0.78 1.00 0.91 of 25/21/23/20/22 shots (oracle 129/140 = 0.92)
-#   aim_error_rms 18.7 18.7 18.8 18.7 18.2 mrad; track_pos_rms 56.4 49.7 54.2 39.2 71.5 mm
-#   detect_recall 0.538-0.545; attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+#   hit_rate 0.91 0.95 0.90 1.00 0.94 of 22/22/20/22/17 shots (oracle 129/140 = 0.92)
+#   aim_error_rms 18.8 18.3 18.6 18.3 18.4 mrad; track_pos_rms 50.4 52.0 46.4 56.8 43.8 mm
+#   detect_recall 0.538-0.541; attitude_rms max 0.209 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.68"
+  hit_rate: ">= 0.80"
   aim_error_rms_mrad: "<= 23.6"
-  track_pos_rms_mm: "<= 89.4"
+  track_pos_rms_mm: "<= 71.1"
   detect_recall: ">= 0.48"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

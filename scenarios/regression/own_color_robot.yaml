@@ -14,15 +14,15 @@ arena:
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
 #   hit_rate 0.94 1.00 1.00 1.00 1.00 of 18/17/18/17/17 shots
-#   aim_error_rms 38.0 38.8 37.6 41.2 39.8 mrad; track_pos_rms 23.4 24.2 23.9 22.7 22.1 mm
-#   detect_recall 0.719 0.723 0.726 0.723 0.723; detect_precision 1.000-1.000
+#   aim_error_rms 37.8 39.0 37.9 38.4 40.4 mrad; track_pos_rms 23.2 24.7 23.8 23.2 23.8 mm
+#   detect_recall 0.723 0.723 0.724 0.721 0.721; detect_precision 1.000-1.000
 #   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
 # Precision 1.000: the own robot's plates are never taken for the enemy's.
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.84"
-  aim_error_rms_mrad: "<= 51.5"
-  track_pos_rms_mm: "<= 30.3"
-  detect_recall: ">= 0.66"
+  aim_error_rms_mrad: "<= 50.6"
+  track_pos_rms_mm: "<= 31.0"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

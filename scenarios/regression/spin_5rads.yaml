@@ -9,14 +9,14 @@ enemy:
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
 #   hit_rate 1.00 1.00 1.00 1.00 1.00 of 18 shots each
-#   aim_error_rms 37.9 36.7 38.7 41.1 40.6 mrad; track_pos_rms 26.7 26.9 25.4 25.9 27.6 mm
-#   detect_recall 0.726 0.728 0.729 0.726 0.729; detect_precision 1.000-1.000
+#   aim_error_rms 39.5 39.2 38.1 40.2 40.9 mrad; track_pos_rms 27.3 28.5 26.4 25.2 28.9 mm
+#   detect_recall 0.728 0.726 0.728 0.724 0.723; detect_precision 1.000-1.000
 #   attitude_rms max 0.211 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 51.5"
-  track_pos_rms_mm: "<= 34.5"
+  aim_error_rms_mrad: "<= 51.1"
+  track_pos_rms_mm: "<= 36.2"
   detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

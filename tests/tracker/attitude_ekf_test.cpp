@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <iomanip>
+#include <iostream>
 #include <random>
 
 #include "tracker/core/angles.hpp"
@@ -71,6 +72,7 @@ class SyntheticImu {
 
   Eigen::Quaterniond attitude(int64_t k) const { return attitude_(1e-9 * k * kImuPeriodNs); }
   const Eigen::Vector3d& bias() const { return bias_; }
+  void setBias(const Eigen::Vector3d& bias) { bias_ = bias; }
 
  private:
   AttitudeFn attitude_;
@@ -207,6 +209,42 @@ TEST(AttitudeEkfTest, WithoutTheGateTheBurstCorruptsTilt) {
   run(ekf, imu, 0, 10'000, 0);
   const RunStats burst = run(ekf, imu, 10'000, 500, 0);
   EXPECT_GT(burst.max_tilt_error, 1.0 * kDeg);
+}
+
+// Our chassis strafing 0.5 m either side with a 2 s period: up to 4.9 m/s^2 sideways.
+Eigen::Vector3d strafe(double t) {
+  const double w = kPi;
+  return Eigen::Vector3d(0.0, -0.5 * w * w * std::sin(w * t), 0.0);
+}
+
+// Tilt RMS over a 3 s strafe, with the gyro bias a boot calibration leaves (0.01 deg/s).
+double strafeTiltRms(double turn_on_bias_prior, uint64_t seed) {
+  AttitudeEkfParams params;
+  params.gyro_turn_on_bias_std = turn_on_bias_prior;
+  AttitudeEkf ekf(params);
+  SyntheticImu imu(slowSwing, strafe, seed);
+  imu.setBias(Eigen::Vector3d(1.5e-4, -1.0e-4, 1.2e-4));
+  double sum_sq = 0.0;
+  constexpr int64_t kSamples = 3'000;
+  for (int64_t k = 0; k < kSamples; ++k) {
+    ekf.update(imu.sample(k));
+    sum_sq += std::pow(tiltError(imu.attitude(k), ekf.q_nb()), 2);
+  }
+  return std::sqrt(sum_sq / kSamples);
+}
+
+TEST(AttitudeEkfTest, ACalibratedGyroPriorKeepsAStrafingChassisLevel) {
+  // The accelerometer reads our acceleration on top of gravity. With the raw turn-on bias
+  // prior (1 deg/s) the filter turns that apparent tilt into a gyro bias and drifts; with the
+  // prior of a boot-calibrated gyro (0.001 rad/s, the default config's) it stays within about
+  // a degree (measured 0.97-1.30 deg, against 5.6-6.1 deg; the loop's own_strafe_spin: 1.4 / 6.1).
+  for (uint64_t seed : SEEDS) {
+    const double calibrated = strafeTiltRms(0.001, seed), raw = strafeTiltRms(0.0174533, seed);
+    std::cout << "seed " << seed << ": strafe tilt RMS " << calibrated / kDeg << " deg (raw prior "
+              << raw / kDeg << " deg)\n";
+    EXPECT_LT(calibrated, 1.5 * kDeg) << "seed " << seed;
+    EXPECT_GT(raw, 3.0 * calibrated) << "seed " << seed;
+  }
 }
 
 TEST(AttitudeEkfTest, DropsNonIncreasingStampsAndSurvivesGaps) {

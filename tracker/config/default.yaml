@@ -49,7 +49,7 @@ pnp:
 attitude:                          # IMU attitude EKF (BMI088 defaults)
   gyro_noise_density: 2.44e-4      # rad/s/sqrt(Hz)
   gyro_bias_random_walk: 2.0e-5    # rad/s^2/sqrt(Hz)
-  gyro_turn_on_bias_std: 0.0174533 # rad/s
+  gyro_turn_on_bias_std: 0.001     # rad/s: what the MCU's boot calibration leaves (raw gyro: 0.0175)
   accel_noise_density: 1.5e-3      # m/s^2/sqrt(Hz)
   accel_extra_std: 0.05            # m/s^2, unmodelled vibration
   gravity: 9.81
