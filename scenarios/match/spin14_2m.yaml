@@ -7,8 +7,8 @@ enemy:
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
 #   hit_rate 1.00 1.00 1.00 1.00 1.00 of 29 shots each (heat refuses 14-21 slots)
-#   aim_error_rms 36.8 59.3 36.1 42.3 38.4 mrad; track_pos_rms 9.6 11.3 10.6 9.8 11.3 mm
-#   detect_recall 0.715-0.720; attitude_rms max 0.212 deg; clock_map_error max 86.6 us
+#   aim_error_rms 36.7 59.3 36.0 42.3 38.2 mrad; track_pos_rms 9.6 11.3 10.6 9.8 11.3 mm
+#   detect_recall 0.715-0.721; attitude_rms max 0.211 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
   hit_rate: ">= 0.90"

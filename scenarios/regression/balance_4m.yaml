@@ -12,7 +12,7 @@ enemy:
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
 #   hit_rate 1.00 1.00 1.00 1.00 1.00 of 10 shots each (oracle 70/70 = 1.00)
 #   aim_error_rms 41.8 42.7 42.1 41.8 41.7 mrad; track_pos_rms 32.2 41.8 31.2 31.9 47.7 mm
-#   detect_recall 0.829-0.836; attitude_rms max 0.212 deg; clock_map_error max 86.6 us
+#   detect_recall 0.829-0.836; attitude_rms max 0.209 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
   hit_rate: ">= 0.90"

@@ -12,7 +12,7 @@ arena:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.68 0.68 0.68 0.75 0.70 of 19/19/19/20/20 shots
+#   hit_rate 0.76 0.74 0.72 0.72 0.70 of 17/19/18/18/20 shots
 #   aim_error_rms 53.1 53.2 53.3 53.1 54.0 mrad; track_pos_rms 32.1 33.3 30.2 28.3 34.3 mm
 #   detect_recall 0.731 0.729 0.729 0.729 0.729; detect_precision 1.000-1.000
 #   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
@@ -20,7 +20,7 @@ arena:
 # sticker print between the bars); hit rate 0.68-0.75 (the old detector: 0.60-0.68).
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.58"
+  hit_rate: ">= 0.60"
   aim_error_rms_mrad: "<= 67.5"
   track_pos_rms_mm: "<= 42.9"
   detect_recall: ">= 0.67"

@@ -16,7 +16,7 @@ link:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 37 shots each
+#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 34/36/37/35/36 shots
 #   aim_error_rms 37.5 37.9 37.3 38.2 38.1 mrad; track_pos_rms 23.1 24.0 23.6 22.7 24.3 mm
 #   detect_recall 0.723 0.725 0.723 0.726 0.723; detect_precision 1.000-1.000
 #   attitude_rms max 0.207 deg; clock_map_error max 422.4 us

@@ -12,9 +12,9 @@ arena:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 18 shots each
+#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 16/18/18/18/17 shots
 #   aim_error_rms 39.2 39.2 38.0 39.5 40.6 mrad; track_pos_rms 27.1 28.3 26.4 25.4 29.0 mm
-#   detect_recall 0.728 0.726 0.726 0.726 0.723; detect_precision 0.674-0.684
+#   detect_recall 0.728 0.726 0.726 0.726 0.723; detect_precision 0.676-0.689
 #   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
 # Precision 0.67-0.68: the detector still takes some floor reflections for plates (the old one
 # took every one, 0.50), but no seed follows a reflection now (seed 4: 0.95, was 0.00). The

@@ -10,13 +10,13 @@ camera:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 0.89 1.00 1.00 of 18 shots each
+#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 16/18/14/14/18 shots
 #   aim_error_rms 39.3 39.3 38.4 40.7 41.4 mrad; track_pos_rms 28.5 26.6 26.0 26.7 28.8 mm
 #   detect_recall 0.723 0.723 0.729 0.725 0.733; detect_precision 1.000-1.000
-#   attitude_rms max 0.208 deg; clock_map_error max 86.6 us
+#   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.78"
+  hit_rate: ">= 0.90"
   aim_error_rms_mrad: "<= 51.8"
   track_pos_rms_mm: "<= 36.0"
   detect_recall: ">= 0.67"

@@ -13,7 +13,7 @@ arena:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.94 1.00 1.00 1.00 1.00 of 18/17/18/17/17 shots
+#   hit_rate 0.94 1.00 1.00 1.00 1.00 of 18/15/15/15/15 shots
 #   aim_error_rms 37.8 39.0 37.9 38.4 40.4 mrad; track_pos_rms 23.2 24.7 23.8 23.2 23.8 mm
 #   detect_recall 0.723 0.723 0.724 0.721 0.721; detect_precision 1.000-1.000
 #   attitude_rms max 0.209 deg; clock_map_error max 86.6 us

@@ -16,7 +16,7 @@ chassis:
 # spin-acceleration state and the calibrated gyro's bias prior (attitude.gyro_turn_on_bias_std
 # 0.001 rad/s; with the raw sensor's 0.0175: hit_rate 0.75 0.58 0.74 0.76 0.62, attitude_rms
 # 6.1-7.0 deg, track_pos_rms 314-333 mm):
-#   hit_rate 1.00 1.00 0.95 0.95 0.95 of 19 shots each
+#   hit_rate 1.00 0.94 0.95 0.95 0.95 of 19/17/19/19/19 shots
 #   aim_error_rms 45.8 45.9 46.1 45.7 45.4 mrad; track_pos_rms 33.0 35.5 32.4 33.4 34.7 mm
 #   detect_recall 0.724-0.727; attitude_rms 1.40 1.42 1.27 1.27 1.27 deg; clock_map_error
 #   max 86.6 us
@@ -29,12 +29,12 @@ chassis:
 # With the raw gyro's prior the attitude filter turned our acceleration (up to 4.9 m/s^2),
 # which the accelerometer reads as tilt, into a gyro bias and was ~6 deg off; the MCU
 # calibrates its gyro at boot, and with a prior to match the tilt stays within 1.4 deg RMS
-# (docs/own-motion.md "Limits"). The tracker is now at 0.97 of the oracle.
+# (docs/own-motion.md "Limits"). The tracker is now at 0.96 of the oracle.
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.84"
   aim_error_rms_mrad: "<= 57.6"
   track_pos_rms_mm: "<= 44.4"
   detect_recall: ">= 0.67"
-  attitude_rms_deg: "<= 2.13"
+  attitude_rms_deg: "<= 2.14"
   clock_map_error_max_us: "<= 130"

@@ -8,13 +8,13 @@ enemy:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 24/24/23/24/25 shots
+#   hit_rate 1.00 1.00 1.00 1.00 0.96 of 21/22/22/22/24 shots
 #   aim_error_rms 31.1 30.7 30.7 30.8 30.9 mrad; track_pos_rms 23.8 24.7 22.2 23.2 27.0 mm
 #   detect_recall 0.728 0.729 0.728 0.726 0.728; detect_precision 1.000-1.000
-#   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
+#   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.90"
+  hit_rate: ">= 0.85"
   aim_error_rms_mrad: "<= 38.9"
   track_pos_rms_mm: "<= 33.8"
   detect_recall: ">= 0.67"

@@ -11,7 +11,7 @@ enemy:
 #   hit_rate 1.00 1.00 1.00 1.00 1.00 of 15/14/14/14/14 shots
 #   aim_error_rms 28.3 28.2 28.3 28.0 28.2 mrad; track_pos_rms 24.6 25.0 22.4 22.2 24.2 mm
 #   detect_recall 0.724 0.724 0.726 0.727 0.726; detect_precision 1.000-1.000
-#   attitude_rms max 0.207 deg; clock_map_error max 86.6 us
+#   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.90"

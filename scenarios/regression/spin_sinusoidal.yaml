@@ -8,13 +8,13 @@ enemy:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.89 0.84 0.84 0.84 0.83 of 19/19/19/19/18 shots
+#   hit_rate 0.94 0.84 0.82 0.89 0.83 of 18/19/17/18/18 shots
 #   aim_error_rms 32.9 33.4 33.4 33.3 33.3 mrad; track_pos_rms 25.3 25.3 24.8 24.5 25.1 mm
 #   detect_recall 0.723 0.728 0.726 0.726 0.729; detect_precision 1.000-1.000
 #   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.73"
+  hit_rate: ">= 0.72"
   aim_error_rms_mrad: "<= 41.8"
   track_pos_rms_mm: "<= 31.7"
   detect_recall: ">= 0.67"

@@ -7,12 +7,12 @@ enemy:
   spin: {kind: sinusoidal, rate: 6.0, amplitude: 4.0, period: 2.0}
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.96 0.96 1.00 0.92 0.92 of 26/25/26/26/25 shots (oracle 145/145 = 1.00, oracle_causal 137/140 = 0.98)
+#   hit_rate 0.96 0.96 1.00 0.96 0.96 of 25/24/25/25/24 shots (oracle 145/145 = 1.00, oracle_causal 131/135 = 0.97)
 #   aim_error_rms 33.7 33.9 33.2 33.5 34.2 mrad; track_pos_rms 25.1 25.3 24.3 23.1 25.0 mm
-#   detect_recall 0.720-0.722; attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+#   detect_recall 0.720-0.722; attitude_rms max 0.207 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.82"
+  hit_rate: ">= 0.85"
   aim_error_rms_mrad: "<= 42.7"
   track_pos_rms_mm: "<= 31.7"
   detect_recall: ">= 0.66"

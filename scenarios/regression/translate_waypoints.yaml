@@ -12,15 +12,15 @@ enemy:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.71 0.67 0.64 0.71 0.72 of 24/24/25/24/25 shots
-#   aim_error_rms 57.1 54.8 55.6 57.1 53.8 mrad; track_pos_rms 70.1 62.2 71.3 70.7 60.6 mm
+#   hit_rate 0.73 0.73 0.73 0.73 0.73 of 22 shots each
+#   aim_error_rms 56.2 56.9 56.8 57.0 55.7 mrad; track_pos_rms 28.7 29.8 30.5 27.5 33.1 mm
 #   detect_recall 0.566 0.566 0.566 0.566 0.566; detect_precision 1.000-1.000
-#   attitude_rms max 0.208 deg; clock_map_error max 86.6 us
+#   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.54"
-  aim_error_rms_mrad: "<= 71.5"
-  track_pos_rms_mm: "<= 89.1"
+  hit_rate: ">= 0.62"
+  aim_error_rms_mrad: "<= 71.4"
+  track_pos_rms_mm: "<= 41.4"
   detect_recall: ">= 0.51"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -84,9 +84,8 @@ class OracleTracker : public TrackerLink {
     const tracker::MovingOriginTarget from_us(target_, t, Eigen::Vector3d::Zero(),
                                               world_.muzzleVelocity());
     diag_.predicted = from_us.armorsAt(t);
-    double yaw_est = 0, pitch_est = 0;
-    tracker::barrelAngles(diag_.q_nb, yaw_est, pitch_est);
-    diag_.aim = aim_.compute(from_us, t, yaw_est, pitch_est);
+    diag_.aim =
+        aim_.compute(from_us, t, tracker::barrelState(diag_.q_nb, world_.imuAngularVelocity()));
     return tracker::makeAimCommand(&*diag_.aim, t, lead_, diag_.q_nb, diag_.state);
   }
 

@@ -328,4 +328,10 @@ Eigen::Vector3d World::pivotVelocity() const {
   return linearVelocity(model_, data_, mjOBJ_BODY, ids_->pivot_body);
 }
 
+Eigen::Vector3d World::imuAngularVelocity() const {
+  mjtNum v[6];  // angular then linear, in the site's own frame
+  mj_objectVelocity(model_, data_, mjOBJ_SITE, ids_->imu_site, v, 1);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
 }  // namespace sim

@@ -90,6 +90,8 @@ class World {
   // moving, the gimbal slewing), and the gimbal pivot's (on the yaw axis: the chassis').
   Eigen::Vector3d muzzleVelocity() const;
   Eigen::Vector3d pivotVelocity() const;
+  // The IMU's (the barrel's) angular velocity, rad/s in the b-frame.
+  Eigen::Vector3d imuAngularVelocity() const;
   // Scripted states at the current time.
   PlanarState enemyState() const { return enemy_motion_.at(time()); }
   PlanarState chassisState() const { return chassis_motion_.at(time()); }

@@ -37,6 +37,27 @@ TEST(AimCommand, GimbalAtHelperGivesTheRequestedBarrelAngles) {
   EXPECT_NEAR(pitch, 0.3, kTol);
 }
 
+// barrelState's rates against finite differences of barrelAngles, for a barrel pitched up and
+// turning about all three b-axes (the chassis' spin reaches it through the gimbal's roll too).
+TEST(AimCommand, BarrelRatesAreTheAnglesDerivatives) {
+  const Eigen::Quaterniond q = gimbalAt(0.7, 0.4);
+  const Eigen::Vector3d omega_b(0.3, -1.2, 2.5);
+  const double dt = 1e-6;
+  const Eigen::Quaterniond later(q * Eigen::AngleAxisd(omega_b.norm() * dt, omega_b.normalized()));
+  double yaw0 = 0, pitch0 = 0, yaw1 = 0, pitch1 = 0;
+  barrelAngles(q, yaw0, pitch0);
+  barrelAngles(later, yaw1, pitch1);
+  const BarrelState b = barrelState(q, omega_b);
+  EXPECT_NEAR(b.yaw, yaw0, kTol);
+  EXPECT_NEAR(b.pitch, pitch0, kTol);
+  EXPECT_NEAR(b.yaw_rate, (yaw1 - yaw0) / dt, 1e-5);
+  EXPECT_NEAR(b.pitch_rate, (pitch1 - pitch0) / dt, 1e-5);
+  // A level barrel turning about b-frame z and y: yaw rate omega_z, pitch rate -omega_y (y left).
+  const BarrelState level = barrelState(gimbalAt(0.0, 0.0), Eigen::Vector3d(0.0, 0.5, 2.0));
+  EXPECT_NEAR(level.yaw_rate, 2.0, kTol);
+  EXPECT_NEAR(level.pitch_rate, -0.5, kTol);
+}
+
 TEST(AimCommand, TrackingCommandIsReferencedToTheDecisionTime) {
   // Decision at t = 1.25 s for t + 20 ms; gimbal at yaw 0.3, pitch 0.1.
   const AimResult aim = aimAt(0.35, 0.12, 0.5, -0.2, true);

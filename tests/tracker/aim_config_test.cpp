@@ -19,6 +19,21 @@ TEST(AimConfig, LatenciesFromTheDefaultFile) {
   EXPECT_DOUBLE_EQ(c.aim.compute_latency, 0.002);
   EXPECT_DOUBLE_EQ(c.aim.command_latency, 0.002);
   EXPECT_DOUBLE_EQ(TrackerConfig{}.aim.compute_latency, 0.002);  // the struct agrees
+  EXPECT_DOUBLE_EQ(c.aim.shot_delay, 0.010);
+  EXPECT_DOUBLE_EQ(TrackerConfig{}.aim.shot_delay, 0.010);
+}
+
+TEST(AimConfig, ShotDelayInMillisecondsAndChecked) {
+  TrackerConfig c;
+  tracker::applyTrackerConfig(YAML::Load("aim: {shot_delay_ms: 25}"), "/cfg/t.yaml", c);
+  EXPECT_DOUBLE_EQ(c.aim.shot_delay, 0.025);
+  try {
+    tracker::applyTrackerConfig(YAML::Load("aim: {shot_delay_ms: -1}"), "/cfg/t.yaml", c);
+    FAIL() << "expected a ConfigError";
+  } catch (const tracker::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("aim.shot_delay_ms"), std::string::npos) << what;
+  }
 }
 
 TEST(AimConfig, ComputeLatencyInMilliseconds) {

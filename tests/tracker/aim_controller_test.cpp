@@ -166,6 +166,63 @@ TEST(AimController, FiresOnlyWhenTheGimbalPointsInsideThePlate) {
   EXPECT_NEAR(off.vertical_error, -0.05, 1e-3);
 }
 
+// The shot leaves compute + command latency + shot_delay (14 ms) after the decision: a barrel
+// slewing at 3 rad/s turns 42 mrad by then, 0.2 m at the plate. It fires only when the barrel
+// is on the plate both now and then.
+TEST(AimController, FiresOnlyWhenTheBarrelIsOnThePlateNowAndWhenTheShotLeaves) {
+  PerfectRobot robot;  // still: the direction the shot needs does not move
+  AimController aim;
+  const AimResult exact = aim.compute(robot, 0.0, 0.0, 0.0);
+  ASSERT_TRUE(exact.valid);
+  const AimParams& p = aim.params();
+  const double to_exit = p.compute_latency + p.command_latency + p.shot_delay;
+  ASSERT_DOUBLE_EQ(to_exit, 0.014);
+  const double offset = 0.2 / exact.distance;  // rad: 0.2 m at the plate
+  auto fireFrom = [&](double yaw, double yaw_rate, double pitch, double pitch_rate) {
+    AimController a;
+    return a.compute(robot, 0.0, {exact.yaw + yaw, exact.pitch + pitch, yaw_rate, pitch_rate});
+  };
+  // Passing through: on the plate now, 0.2 m past it when the shot leaves.
+  const AimResult passing = fireFrom(0.0, offset / to_exit, 0.0, 0.0);
+  EXPECT_FALSE(passing.fire);
+  EXPECT_NEAR(passing.lateral_error, 0.0, 1e-6);
+  EXPECT_NEAR(passing.exit_lateral_error, 0.2, 2e-3);
+  const AimResult passing_down = fireFrom(0.0, 0.0, 0.0, -offset / to_exit);
+  EXPECT_FALSE(passing_down.fire);
+  EXPECT_NEAR(passing_down.exit_vertical_error, -0.2, 2e-3);
+  // Arriving: 0.2 m off now, on the plate when the shot leaves if it does not brake first.
+  const AimResult arriving = fireFrom(offset, -offset / to_exit, 0.0, 0.0);
+  EXPECT_FALSE(arriving.fire);
+  EXPECT_NEAR(arriving.lateral_error, 0.2, 2e-3);
+  EXPECT_NEAR(arriving.exit_lateral_error, 0.0, 1e-3);
+  // Drifting: 2 cm off and 2 cm further by then; both inside the 5 cm window.
+  const AimResult drifting =
+      fireFrom(0.02 / exact.distance, 0.02 / exact.distance / to_exit, 0.0, 0.0);
+  EXPECT_TRUE(drifting.fire);
+  EXPECT_NEAR(drifting.exit_lateral_error, 0.04, 1e-3);
+}
+
+TEST(AimController, ABarrelTurningWithACrossingTargetKeepsFiring) {
+  PerfectRobot crossing;  // 1 m/s across at 5 m: the needed yaw turns 0.2 rad/s
+  crossing.armor_count = 1;
+  crossing.radius = 0.0;
+  crossing.yaw_known = false;
+  crossing.velocity = Eigen::Vector3d(0.0, 1.0, 0.0);
+  AimController aim;
+  const AimResult r = aim.compute(crossing, 0.0, 0.0, 0.0);
+  ASSERT_TRUE(r.valid);
+  const AimParams& p = aim.params();
+  // Turning with it: 4 mm ahead at exit (the solution is for a shot leaving after the two
+  // latencies). Standing still: 0.2 rad/s x 10 ms behind it.
+  const AimResult turning =
+      AimController().compute(crossing, 0.0, {r.yaw, r.pitch, r.yaw_rate_ff, r.pitch_rate_ff});
+  EXPECT_TRUE(turning.fire);
+  EXPECT_NEAR(turning.exit_lateral_error,
+              r.yaw_rate_ff * (p.compute_latency + p.command_latency) * r.distance, 1e-3);
+  const AimResult still = AimController().compute(crossing, 0.0, r.yaw, r.pitch);
+  EXPECT_NEAR(still.exit_lateral_error, -r.yaw_rate_ff * p.shot_delay * r.distance, 1e-3);
+}
+
 TEST(AimController, NoFireAtAPlateTurnedTooFarAway) {
   PerfectRobot balance;
   balance.armor_count = 2;
@@ -242,6 +299,9 @@ TEST(AimController, NoTargetOrUnreachableGivesNoShot) {
 TEST(AimController, RejectsBadParams) {
   AimParams p;
   p.compute_latency = -0.001;
+  EXPECT_THROW(AimController{p}, std::invalid_argument);
+  p = {};
+  p.shot_delay = -0.001;
   EXPECT_THROW(AimController{p}, std::invalid_argument);
   p = {};
   p.max_facing_angle = 2.0;

@@ -29,13 +29,17 @@ struct TruthRobot {
   Eigen::Vector3d start_center{4.0, -1.0, 0.10};  // m, z of armors 0 and 2
   Eigen::Vector3d velocity{0.0, 1.0, 0.0};        // m/s
   double r1 = 0.25, r2 = 0.20, dz = 0.05;         // m
-  double swing_speed = 0.0;           // m/s: extra dodging velocity swing_speed * cos(pi t) along y
-  std::function<double(double)> yaw;  // rad, armor 0's heading at t
+  double swing_speed = 0.0;  // m/s: extra dodging velocity swing_speed * cos(pi t) along y
+  double turn_time = 1e9;    // s: from then on the centre moves at velocity_after
+  Eigen::Vector3d velocity_after = Eigen::Vector3d::Zero();
+  std::function<double(double)> yaw;       // rad, armor 0's heading at t
   std::function<double(double)> yaw_rate;  // rad/s
 
   Eigen::Vector3d center(double t) const {
-    return start_center + velocity * t +
-           Eigen::Vector3d(0, swing_speed * std::sin(kPi * t) / kPi, 0);
+    const Eigen::Vector3d path = t < turn_time
+                                     ? Eigen::Vector3d(velocity * t)
+                                     : velocity * turn_time + velocity_after * (t - turn_time);
+    return start_center + path + Eigen::Vector3d(0, swing_speed * std::sin(kPi * t) / kPi, 0);
   }
   Eigen::Vector3d meanCenter(double t) const {
     return center(t) + Eigen::Vector3d(0, 0, armor_count == 4 ? 0.5 * dz : 0.0);
@@ -232,6 +236,28 @@ TEST(SpinningRobotFilter, FollowsADodgingSpinningRobot) {
   EXPECT_LT(s.center_rms, 0.02);
 }
 
+TEST(SpinningRobotFilter, KeepsTheSpinThroughATurnAtAWaypoint) {
+  // scenarios/regression/match_like's first corner: 1.5 m/s turned through 145 deg at once.
+  TruthRobot robot = constantSpin(7.0);
+  robot.velocity = Eigen::Vector3d(0.62, 1.37, 0.0);
+  robot.turn_time = 1.0;
+  robot.velocity_after = Eigen::Vector3d(-0.86, -1.23, 0.0);
+  SpinningRobotFilterParams spin_only;  // the old reopening: yaw and spin only
+  spin_only.reopen_velocity_std = 0.0;
+  const RunStats reopened = run(robot, 1.3, 0.3, 21);
+  const RunStats restarted = run(robot, 1.3, 0.3, 21, spin_only);
+  print("turn at 1 s, reopened", reopened);
+  print("turn at 1 s, spin only", restarted);
+  // Measured over the 0.3 s after the turn: plate RMS 2.8 cm and spin rate 1.7 rad/s RMS, against
+  // 8.8 cm and 4.4 rad/s for the restart.
+  EXPECT_EQ(reopened.resets, 0);   // the velocity re-fixed in place, radii and spin kept
+  EXPECT_EQ(restarted.resets, 1);  // after max_inconsistent_frames, a fresh start
+  EXPECT_LT(reopened.center_rms, 0.03);
+  EXPECT_LT(reopened.armor_rms, 0.04);
+  EXPECT_LT(reopened.armor_rms, 0.5 * restarted.armor_rms);
+  EXPECT_LT(reopened.yaw_rate_rms, 0.5 * restarted.yaw_rate_rms);
+}
+
 TEST(SpinningRobotFilter, OutpostWithThreeArmors) {
   TruthRobot outpost = constantSpin(0.8 * kPi);
   outpost.armor_count = 3;
@@ -356,6 +382,9 @@ TEST(SpinningRobotFilter, RejectsBadParams) {
   EXPECT_THROW(SpinningRobotFilter{p}, std::invalid_argument);
   p = {};
   p.yaw_jerk_noise = -1.0;
+  EXPECT_THROW(SpinningRobotFilter{p}, std::invalid_argument);
+  p = {};
+  p.reopen_velocity_std = -1.0;
   EXPECT_THROW(SpinningRobotFilter{p}, std::invalid_argument);
 }
 

@@ -127,6 +127,7 @@ spinning_robot:                    # whole-robot model: centre, velocity, yaw, y
   initial_radius_std: 0.08
   initial_dz_std: 0.05
   gate_chi2: 18.47
+  reopen_velocity_std: 1.5         # m/s: after 2 frames without a fused plate (a turn, a stop)
   max_inconsistent_frames: 5
   max_gap: 0.5                     # s
 
@@ -145,6 +146,8 @@ aim:                               # prediction, armor choice, fire control
   compute_latency_ms: 2.0          # frame delivery to command sent: the tracker's own time
                                    # (capture to delivery is measured from each frame's stamps)
   command_latency_ms: 2.0          # command sent to the gimbal acting on it
+  shot_delay_ms: 10.0              # shooter's trigger to muzzle exit (loader and friction
+                                   # wheels): fire is decided for the barrel at that moment
   feedforward_dt: 0.01             # s
   switch_hysteresis: 0.17          # rad: a new armor must face us this much better
   max_facing_angle: 0.785          # rad: no fire at plates turned further away

@@ -21,7 +21,8 @@ double facingAngle(const Eigen::Vector3d& plate_position, double plate_yaw) {
 
 AimController::AimController(const AimParams& p, const BallisticsParams& ballistics)
     : params_(p), ballistics_(ballistics) {
-  require(p.compute_latency >= 0.0 && p.command_latency >= 0.0, "latencies must be >= 0 s");
+  require(p.compute_latency >= 0.0 && p.command_latency >= 0.0 && p.shot_delay >= 0.0,
+          "latencies must be >= 0 s");
   require(p.feedforward_dt > 0.0, "feedforward_dt must be > 0 s");
   require(p.switch_hysteresis >= 0.0, "switch_hysteresis must be >= 0 rad");
   require(p.max_facing_angle > 0.0 && p.max_facing_angle <= kPi / 2,
@@ -90,19 +91,20 @@ AimController::Shot AimController::solveShot(const TargetModel& target, double t
   return shot;
 }
 
-bool AimController::insidePlate(const AimResult& r, ArmorType type) const {
+bool AimController::insideWindow(double lateral, double vertical, double facing_angle,
+                                 ArmorType type) const {
   const bool small = type == ArmorType::Small;
   // A plate turned by the facing angle looks narrower by its cosine.
   const double half_width = 0.5 * (small ? params_.small_plate_width : params_.large_plate_width) *
-                            std::cos(r.facing_angle);
+                            std::cos(facing_angle);
   const double half_height =
       0.5 * (small ? params_.small_plate_height : params_.large_plate_height);
-  return std::abs(r.lateral_error) < half_width - params_.fire_margin &&
-         std::abs(r.vertical_error) < half_height - params_.fire_margin;
+  return std::abs(lateral) < half_width - params_.fire_margin &&
+         std::abs(vertical) < half_height - params_.fire_margin;
 }
 
-AimResult AimController::compute(const TargetModel& target, double t_now, double gimbal_yaw,
-                                 double gimbal_pitch) {
+AimResult AimController::compute(const TargetModel& target, double t_now,
+                                 const BarrelState& barrel) {
   AimResult r;
   const double t_shot = t_now + params_.compute_latency + params_.command_latency;
   const Shot shot = solveShot(target, t_shot, -1, last_shot_.found ? &last_shot_ : nullptr);
@@ -118,7 +120,7 @@ AimResult AimController::compute(const TargetModel& target, double t_now, double
   r.flight_time = sol.flight_time;
   r.impact_time = shot.impact_time;
   r.facing_angle = shot.armor.yaw_known ? facingAngle(shot.armor.position, shot.armor.yaw) : 0.0;
-  r.yaw = gimbal_yaw + wrapToPi(sol.yaw - gimbal_yaw);
+  r.yaw = barrel.yaw + wrapToPi(sol.yaw - barrel.yaw);
   r.pitch = sol.pitch;
 
   // Feed-forward: the same plate, one step later.
@@ -128,12 +130,25 @@ AimResult AimController::compute(const TargetModel& target, double t_now, double
     r.pitch_rate_ff = (next.solution.pitch - sol.pitch) / params_.feedforward_dt;
   }
 
-  // Where the barrel points now misses the required direction by these, at the plate.
+  // The projectile leaves shot_delay after the trigger: a barrel slewing through the plate has
+  // turned past it by then, and the direction the shot needs has moved on with the target.
+  // Both checks must pass: extrapolating a barrel that is still braking onto the plate would
+  // fire too early.
   const Eigen::Vector3d to_plate = r.aim_point - sol.muzzle_position;
+  const double across = std::hypot(to_plate.x(), to_plate.y());
   r.distance = to_plate.norm();
-  r.lateral_error = wrapToPi(gimbal_yaw - sol.yaw) * std::hypot(to_plate.x(), to_plate.y());
-  r.vertical_error = (gimbal_pitch - sol.pitch) * r.distance;
-  r.fire = r.facing_angle <= params_.max_facing_angle && insidePlate(r, target.armorType());
+  r.lateral_error = wrapToPi(barrel.yaw - sol.yaw) * across;
+  r.vertical_error = (barrel.pitch - sol.pitch) * r.distance;
+  const double to_exit = t_shot - t_now + params_.shot_delay;
+  r.exit_lateral_error =
+      r.lateral_error + (barrel.yaw_rate * to_exit - r.yaw_rate_ff * params_.shot_delay) * across;
+  r.exit_vertical_error =
+      r.vertical_error +
+      (barrel.pitch_rate * to_exit - r.pitch_rate_ff * params_.shot_delay) * r.distance;
+  const ArmorType type = target.armorType();
+  r.fire = r.facing_angle <= params_.max_facing_angle &&
+           insideWindow(r.lateral_error, r.vertical_error, r.facing_angle, type) &&
+           insideWindow(r.exit_lateral_error, r.exit_vertical_error, r.facing_angle, type);
   return r;
 }
 

@@ -15,6 +15,7 @@ namespace tracker {
 struct AimParams {
   double compute_latency = 0.002;     // s, frame in hand to command sent (detect, solve, aim)
   double command_latency = 0.002;     // s, command sent to the gimbal/shooter acting on it
+  double shot_delay = 0.010;          // s, shooter's trigger to the projectile leaving the muzzle
   double feedforward_dt = 0.01;       // s, finite-difference step of the feed-forward rates
   double switch_hysteresis = 0.17;    // rad, a new armor must face us this much better
   double max_facing_angle = 0.785;    // rad (45 deg): no fire at plates turned further away
@@ -42,8 +43,17 @@ struct AimResult {
   double impact_time = 0.0;                             // s, tracker time base
   double facing_angle = 0.0;  // rad, plate normal vs direction to us, at impact
   double distance = 0.0;      // m, muzzle to aim point
-  double lateral_error = 0.0,
-         vertical_error = 0.0;  // m, gimbal direction vs required, at the plate
+  // m, at the plate: where the barrel points now misses the direction the shot needs.
+  double lateral_error = 0.0, vertical_error = 0.0;
+  // m, the same when the shot leaves (now + latencies + shot_delay), the barrel turning on at
+  // its present rate and the needed direction at the feed-forward rates.
+  double exit_lateral_error = 0.0, exit_vertical_error = 0.0;
+};
+
+// The barrel's n-frame angles and how fast they change.
+struct BarrelState {
+  double yaw = 0.0, pitch = 0.0;            // rad
+  double yaw_rate = 0.0, pitch_rate = 0.0;  // rad/s
 };
 
 class AimController {
@@ -52,10 +62,15 @@ class AimController {
   explicit AimController(const AimParams& params = {}, const BallisticsParams& ballistics = {});
 
   // t_now: when the frame the target model was updated with is in hand (its delivery, s);
-  // the command leaves compute_latency later. gimbal_yaw / gimbal_pitch: the tracker's
-  // estimate of the gimbal angles (rad, n-frame).
+  // the command leaves compute_latency later. barrel: the tracker's estimate of the gimbal
+  // now. It fires when the barrel is on the plate now and will still be when the shot leaves,
+  // shot_delay after the trigger.
+  AimResult compute(const TargetModel& target, double t_now, const BarrelState& barrel);
+  // The same for a barrel standing still at these angles.
   AimResult compute(const TargetModel& target, double t_now, double gimbal_yaw,
-                    double gimbal_pitch);
+                    double gimbal_pitch) {
+    return compute(target, t_now, BarrelState{gimbal_yaw, gimbal_pitch, 0.0, 0.0});
+  }
   // Forgets the chosen armor (call when the target changes or the estimator re-initialises).
   void reset() {
     last_armor_id_ = -1;
@@ -77,7 +92,8 @@ class AimController {
   Shot solveShot(const TargetModel& target, double t_shot, int armor_id,
                  const Shot* warm_start) const;
   int chooseArmor(const std::vector<PredictedArmor>& armors) const;
-  bool insidePlate(const AimResult& r, ArmorType type) const;
+  // Whether a shot missing the plate centre by these (m) is inside the fire window.
+  bool insideWindow(double lateral, double vertical, double facing_angle, ArmorType type) const;
 
   AimParams params_;
   Ballistics ballistics_;

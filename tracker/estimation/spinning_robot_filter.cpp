@@ -71,7 +71,8 @@ SpinningRobotFilter::SpinningRobotFilter(const SpinningRobotFilterParams& p) : p
           "yaw_jerk_noise and initial_yaw_accel_std must be >= 0");
   require(p.yaw_accel_time_constant > 0.0 && p.max_yaw_accel > 0.0,
           "yaw_accel_time_constant and max_yaw_accel must be > 0");
-  require(p.spin_reopen_frames >= 1, "spin_reopen_frames must be >= 1");
+  require(p.reopen_frames >= 1, "reopen_frames must be >= 1");
+  require(p.reopen_velocity_std >= 0.0, "reopen_velocity_std must be >= 0 m/s");
   require(p.radius_noise >= 0.0 && p.dz_noise >= 0.0, "radius_noise and dz_noise must be >= 0");
   require(p.yaw_measurement_std > 0.0, "yaw_measurement_std must be > 0");
   require(p.initial_velocity_std > 0.0 && p.initial_yaw_rate_std > 0.0 &&
@@ -137,8 +138,8 @@ void SpinningRobotFilter::update(double t, const std::vector<ArmorMeasurement>& 
   } else if (++inconsistent_frames_ >= params_.max_inconsistent_frames) {
     reinitialize();  // the plates keep disagreeing with the model: probably another target
     return;
-  } else if (inconsistent_frames_ == params_.spin_reopen_frames) {
-    reopenSpin();  // perhaps the spin changed abruptly: let the next plates re-fix it
+  } else if (inconsistent_frames_ == params_.reopen_frames) {
+    reopenMotion();  // perhaps the spin or the path changed abruptly: let the next plates re-fix it
   }
   if (!x_.allFinite() || !P_.allFinite()) reinitialize();
 }
@@ -339,9 +340,14 @@ int SpinningRobotFilter::fuse(const std::vector<ArmorMeasurement>& plates) {
   return fused;
 }
 
-void SpinningRobotFilter::reopenSpin() {
+void SpinningRobotFilter::reopenMotion() {
   P_(YAW, YAW) += params_.yaw_measurement_std * params_.yaw_measurement_std;
   P_(YAW_RATE, YAW_RATE) += params_.initial_yaw_rate_std * params_.initial_yaw_rate_std;
+  // A new velocity since the last fused plate has moved the centre by that much more.
+  const double v_var = params_.reopen_velocity_std * params_.reopen_velocity_std;
+  const double since = t_ - last_fused_t_;
+  for (int i : {VX, VY}) P_(i, i) += v_var;
+  for (int i : {CX, CY}) P_(i, i) += v_var * since * since;
 }
 
 void SpinningRobotFilter::trackNis(double nis) {

@@ -58,9 +58,11 @@ struct SpinningRobotFilterParams {
   double initial_radius_std = 0.08;      // m
   double initial_dz_std = 0.05;          // m
   double gate_chi2 = 18.47;              // 4 dof, 99.9 %: plates beyond it are not fused
-  // Frames in a row with no plate inside the gate: after spin_reopen_frames the yaw and spin
-  // uncertainty is widened (a sudden spin change), after max_inconsistent_frames re-init.
-  int spin_reopen_frames = 2;
+  // Frames in a row with no plate inside the gate: after reopen_frames the yaw, spin and
+  // velocity uncertainty is widened (a sudden spin change, a turn or a stop: the radii and the
+  // spin are worth keeping), after max_inconsistent_frames re-init.
+  int reopen_frames = 2;
+  double reopen_velocity_std = 1.5;  // m/s added to the centre's velocity std (0: spin only)
   int max_inconsistent_frames = 5;
   double max_gap = 0.5;  // s without a fused plate -> the estimate is dropped
 };
@@ -124,7 +126,7 @@ class SpinningRobotFilter : public TargetEstimator {
   int fuse(const std::vector<ArmorMeasurement>& measurements);
   void applyBounds();
   void trackNis(double nis);
-  void reopenSpin();
+  void reopenMotion();
   StateVector extrapolated(double t) const;
   double radiusOf(const StateVector& x, int armor_id) const;
   double heightOffsetOf(const StateVector& x, int armor_id) const;

@@ -31,6 +31,19 @@ void barrelAngles(const Eigen::Quaterniond& q_nb, double& yaw, double& pitch) {
   pitch = std::atan2(barrel.z(), std::hypot(barrel.x(), barrel.y()));
 }
 
+BarrelState barrelState(const Eigen::Quaterniond& q_nb, const Eigen::Vector3d& omega_b) {
+  BarrelState b;
+  barrelAngles(q_nb, b.yaw, b.pitch);
+  const Eigen::Vector3d d = q_nb * Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d d_dot = q_nb * omega_b.cross(Eigen::Vector3d::UnitX());
+  const double h = std::hypot(d.x(), d.y());
+  if (h < 1e-9) return b;  // pointing straight up or down: yaw is undefined
+  b.yaw_rate = (d.x() * d_dot.y() - d.y() * d_dot.x()) / (h * h);
+  const double h_dot = (d.x() * d_dot.x() + d.y() * d_dot.y()) / h;
+  b.pitch_rate = (d_dot.z() * h - d.z() * h_dot) / d.squaredNorm();
+  return b;
+}
+
 std::unique_ptr<TargetEstimator> makeEstimator(const TrackerConfig& config) {
   if (config.estimator == EstimatorKind::ArmorCv)
     return std::make_unique<ArmorCvFilter>(config.armor_cv);
@@ -260,12 +273,13 @@ std::optional<AimCommand> Tracker::onFrame(const cv::Mat& bgr, int64_t t_capture
   diag.timing_ms.filter = msSince(stage);
 
   stage = SteadyClock::now();
-  // The fire decision compares the barrel now (the attitude at the newest IMU sample: the
-  // feeder hands over every sample up to the delivery) with the shot that leaves from now.
-  double yaw_now = 0, pitch_now = 0;
-  barrelAngles(attitude_.initialized() ? attitude_.q_nb() : *q_nb, yaw_now, pitch_now);
+  // The fire decision starts from the barrel now (the attitude and rate at the newest IMU
+  // sample: the feeder hands over every sample up to the delivery).
+  const BarrelState barrel = attitude_.initialized()
+                                 ? barrelState(attitude_.q_nb(), attitude_.angularVelocity())
+                                 : barrelState(*q_nb, Eigen::Vector3d::Zero());
   if (estimator_->initialized() && diag.state != TrackState::Lost)
-    diag.aim = aim_.compute(from_us, t_now, yaw_now, pitch_now);
+    diag.aim = aim_.compute(from_us, t_now, barrel);
   const double lead = (t_now - t) + config_.aim.compute_latency + config_.aim.command_latency;
   const AimCommand cmd =
       makeAimCommand(diag.aim ? &*diag.aim : nullptr, t, lead, *q_nb, diag.state);

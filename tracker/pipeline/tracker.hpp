@@ -120,6 +120,8 @@ class Tracker {
 
 // Gimbal (barrel = b-frame x) yaw and pitch in the n-frame for an attitude.
 void barrelAngles(const Eigen::Quaterniond& q_nb, double& yaw, double& pitch);
+// The same with their rates, for a body turning at omega_b (rad/s, b-frame).
+BarrelState barrelState(const Eigen::Quaterniond& q_nb, const Eigen::Vector3d& omega_b);
 
 // The command for an aim decision made at t (IMU clock) for the moment t + lead, with the
 // gimbal attitude q_nb at t; without a valid decision it asks the firmware to hold. Fires

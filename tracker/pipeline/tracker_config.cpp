@@ -124,6 +124,7 @@ void readSpinningRobot(StrictReader& r, SpinningRobotFilterParams& p) {
   r.read("initial_radius_std", p.initial_radius_std, kPositive, "m");
   r.read("initial_dz_std", p.initial_dz_std, kPositive, "m");
   r.read("gate_chi2", p.gate_chi2, kProbabilityChi2);
+  r.read("reopen_velocity_std", p.reopen_velocity_std, kNonNegative, "m/s");
   r.read("max_inconsistent_frames", p.max_inconsistent_frames, 1, 1000);
   r.read("max_gap", p.max_gap, kPositive, "s");
   if (p.min_radius >= p.max_radius) r.fail("max_radius", "expected a value above min_radius");
@@ -152,6 +153,9 @@ void readAim(StrictReader& r, AimParams& a) {
     a.compute_latency = compute_ms * 1e-3;
   if (r.read("command_latency_ms", command_ms, Range::closed(0.0, 1000.0), "ms"))
     a.command_latency = command_ms * 1e-3;
+  double shot_delay_ms = a.shot_delay * 1e3;
+  if (r.read("shot_delay_ms", shot_delay_ms, Range::closed(0.0, 1000.0), "ms"))
+    a.shot_delay = shot_delay_ms * 1e-3;
   r.read("feedforward_dt", a.feedforward_dt, Range::openMin(0.0, 1.0), "s");
   r.read("switch_hysteresis", a.switch_hysteresis, Range::closed(0.0, 3.2), "rad");
   r.read("max_facing_angle", a.max_facing_angle, Range::closed(0.0, 1.58), "rad");
