@@ -237,7 +237,7 @@ TEST(SpinningRobotFilter, FollowsADodgingSpinningRobot) {
 }
 
 TEST(SpinningRobotFilter, KeepsTheSpinThroughATurnAtAWaypoint) {
-  // scenarios/regression/match_like's first corner: 1.5 m/s turned through 145 deg at once.
+  // scenarios/regression/match_like's first corner: 1.5 m/s turned through 169 deg at once.
   TruthRobot robot = constantSpin(7.0);
   robot.velocity = Eigen::Vector3d(0.62, 1.37, 0.0);
   robot.turn_time = 1.0;
