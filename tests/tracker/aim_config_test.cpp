@@ -14,6 +14,18 @@ namespace {
 
 using tracker::TrackerConfig;
 
+// The message of the ConfigError that applying `yaml` raises; "" (and a failure) if none.
+std::string configErrorOf(const char* yaml) {
+  TrackerConfig c;
+  try {
+    tracker::applyTrackerConfig(YAML::Load(yaml), "/cfg/t.yaml", c);
+  } catch (const tracker::ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected a ConfigError for " << yaml;
+  return "";
+}
+
 TEST(AimConfig, LatenciesFromTheDefaultFile) {
   const TrackerConfig c = tracker::loadTrackerConfig(tracker::defaultTrackerConfigPath());
   EXPECT_DOUBLE_EQ(c.aim.compute_latency, 0.002);
@@ -27,13 +39,8 @@ TEST(AimConfig, ShotDelayInMillisecondsAndChecked) {
   TrackerConfig c;
   tracker::applyTrackerConfig(YAML::Load("aim: {shot_delay_ms: 25}"), "/cfg/t.yaml", c);
   EXPECT_DOUBLE_EQ(c.aim.shot_delay, 0.025);
-  try {
-    tracker::applyTrackerConfig(YAML::Load("aim: {shot_delay_ms: -1}"), "/cfg/t.yaml", c);
-    FAIL() << "expected a ConfigError";
-  } catch (const tracker::ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("aim.shot_delay_ms"), std::string::npos) << what;
-  }
+  const std::string what = configErrorOf("aim: {shot_delay_ms: -1}");
+  EXPECT_NE(what.find("aim.shot_delay_ms"), std::string::npos) << what;
 }
 
 TEST(AimConfig, ComputeLatencyInMilliseconds) {
@@ -43,16 +50,10 @@ TEST(AimConfig, ComputeLatencyInMilliseconds) {
 }
 
 TEST(AimConfig, TheOldProcessingLatencyKeyNamesItsReplacement) {
-  TrackerConfig c;
-  try {
-    tracker::applyTrackerConfig(YAML::Load("aim: {processing_latency_ms: 5}"), "/cfg/t.yaml", c);
-    FAIL() << "expected a ConfigError";
-  } catch (const tracker::ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("/cfg/t.yaml"), std::string::npos) << what;
-    EXPECT_NE(what.find("aim.processing_latency_ms"), std::string::npos) << what;
-    EXPECT_NE(what.find("compute_latency_ms"), std::string::npos) << what;
-  }
+  const std::string what = configErrorOf("aim: {processing_latency_ms: 5}");
+  EXPECT_NE(what.find("/cfg/t.yaml"), std::string::npos) << what;
+  EXPECT_NE(what.find("aim.processing_latency_ms"), std::string::npos) << what;
+  EXPECT_NE(what.find("compute_latency_ms"), std::string::npos) << what;
 }
 
 }  // namespace

@@ -143,19 +143,20 @@ void readBallistics(StrictReader& r, BallisticsParams& b) {
   if (b.min_pitch >= b.max_pitch) r.fail("max_pitch", "expected a value above min_pitch");
 }
 
+// A delay configured in milliseconds, [0, 1000], kept in seconds.
+void readDelayMs(StrictReader& r, const char* key, double& seconds) {
+  double ms = seconds * 1e3;
+  if (r.read(key, ms, Range::closed(0.0, 1000.0), "ms")) seconds = ms * 1e-3;
+}
+
 void readAim(StrictReader& r, AimParams& a) {
   if (r.take("processing_latency_ms"))
     r.fail("processing_latency_ms",
            "replaced by compute_latency_ms (frame delivery to command sent): the camera's "
            "latency is now measured from each frame's capture and delivery stamps");
-  double compute_ms = a.compute_latency * 1e3, command_ms = a.command_latency * 1e3;
-  if (r.read("compute_latency_ms", compute_ms, Range::closed(0.0, 1000.0), "ms"))
-    a.compute_latency = compute_ms * 1e-3;
-  if (r.read("command_latency_ms", command_ms, Range::closed(0.0, 1000.0), "ms"))
-    a.command_latency = command_ms * 1e-3;
-  double shot_delay_ms = a.shot_delay * 1e3;
-  if (r.read("shot_delay_ms", shot_delay_ms, Range::closed(0.0, 1000.0), "ms"))
-    a.shot_delay = shot_delay_ms * 1e-3;
+  readDelayMs(r, "compute_latency_ms", a.compute_latency);
+  readDelayMs(r, "command_latency_ms", a.command_latency);
+  readDelayMs(r, "shot_delay_ms", a.shot_delay);
   r.read("feedforward_dt", a.feedforward_dt, Range::openMin(0.0, 1.0), "s");
   r.read("switch_hysteresis", a.switch_hysteresis, Range::closed(0.0, 3.2), "rad");
   r.read("max_facing_angle", a.max_facing_angle, Range::closed(0.0, 1.58), "rad");
