@@ -29,7 +29,7 @@ camera:
   height: 1024
   fovy_deg: 40.0
   fps: 100.0
-  exposure_ms: 2.0
+  exposure_ms: 1.2     # ms; calibrated on real footage with the sensor defaults (docs/realism.md)
   read_noise: 2.0      # DN
   latency_ms: 3.0
 

@@ -121,12 +121,12 @@ constexpr double kFovyMaxDeg = 170.0;
 struct SensorSpec {
   // Emitters (geoms whose material name starts with "emit_"): radiance of an emission-1
   // emitter as a multiple of the lit scene's white at the reference exposure (2 ms, 0 dB).
-  double led_radiance = 8.0;
+  double led_radiance = 11.0;
   // Camera RGB response to the LED's primaries, rows R, G, B out; columns R, G, B in.
-  std::array<double, 9> crosstalk{1.0, 0.10, 0.05, 0.12, 1.0, 0.10, 0.03, 0.15, 1.0};
-  double psf_core_sigma_px = 1.2;  // lens + pixel aperture, Gaussian std
-  double glow_fraction = 0.10;     // share of an emitter's energy in the wide glow
-  double glow_sigma_px = 5.0;      // wide glow (veiling glare), Gaussian std
+  std::array<double, 9> crosstalk{1.0, 0.10, 0.05, 0.04, 1.0, 0.10, 0.06, 0.15, 1.0};
+  double psf_core_sigma_px = 0.8;  // lens + pixel aperture, Gaussian std
+  double glow_fraction = 0.55;     // share of an emitter's energy in the wide glow
+  double glow_sigma_px = 8.0;      // wide glow (veiling glare), Gaussian std
   double defocus_px = 0.0;         // extra blur of the whole image, Gaussian std (0: in focus)
   double vignetting = 0.85;        // relative illumination at the image corner (1: none)
   double full_well_e = 10000.0;    // electrons at saturation

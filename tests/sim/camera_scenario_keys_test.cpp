@@ -14,7 +14,7 @@ Scenario load(const std::string& text) { return scenarioFromYaml(YAML::Load(text
 TEST(CameraScenarioKeys, DefaultsToTheRealisticModel) {
   const Scenario s = load("name: x\n");
   EXPECT_EQ(s.camera.model, CameraSpec::Model::Realistic);
-  EXPECT_DOUBLE_EQ(s.camera.sensor.led_radiance, 8.0);
+  EXPECT_DOUBLE_EQ(s.camera.sensor.led_radiance, 11.0);
   EXPECT_TRUE(s.camera.sensor.bayer);
   EXPECT_EQ(s.camera.sensor.emitter_subframes, 3);
 }

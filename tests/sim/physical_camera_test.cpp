@@ -262,8 +262,8 @@ TEST(CameraModel, SimplePresetIgnoresTheEmitterPassAndRealisticUsesIt) {
   EXPECT_EQ(realistic.emitterSubframeTimes(1.0).size(), 3u);
   const cv::Mat img = realistic.expose({lit}, {emit}, rng);
   const cv::Vec3b core = img.at<cv::Vec3b>(128, 160);
-  EXPECT_EQ(core[2], 255);  // the bar's core saturates red and green, blue comes close
-  EXPECT_EQ(core[1], 255);
+  EXPECT_EQ(core[2], 255);  // the bar's core saturates red; green and blue come close
+  EXPECT_GE(core[1], 240);
   EXPECT_GT(core[0], 150);
   EXPECT_LT(img.at<cv::Vec3b>(20, 20)[2], 30);  // dark away from it
 }
