@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -276,6 +277,32 @@ TEST(ArmorDetector, PairWithAnotherBarBetweenIsRejected) {
   ArmorDetector detector;
   EXPECT_TRUE(detector.detect(img).empty());  // blue pair encloses the red bar
   EXPECT_EQ(detector.lightBars().size(), 3u);
+}
+
+TEST(ArmorDetector, AShortGlowPieceBetweenTheBarsDoesNotBlockThePair) {
+  // The bars' glow on a white sticker can make a short colored piece between them: 16 px
+  // against 40 px bars (below the pair's length ratio) does not block the plate, a bar of
+  // 30 px (one that could pair) does.
+  for (const double middle_length : {16.0, 30.0}) {
+    cv::Mat img = darkTestFrame();
+    synthetic::drawBar2d(img, {560, 480}, {560, 520}, 6, Color::Red);
+    synthetic::drawBar2d(img, {640, 480}, {640, 520}, 6, Color::Red);
+    synthetic::drawBar2d(img, {600, 500 - middle_length / 2}, {600, 500 + middle_length / 2}, 4,
+                         Color::Red);
+    ArmorDetector detector;
+    const auto armors = detector.detect(img);
+    ASSERT_EQ(detector.lightBars().size(), 3u) << middle_length;
+    if (middle_length < 24.0) {
+      ASSERT_EQ(armors.size(), 1u);
+      EXPECT_NEAR(armors[0].keypoints[0].x, 560.0, 1.0);
+      EXPECT_NEAR(armors[0].keypoints[2].x, 640.0, 1.0);
+    } else {
+      // The outer pair encloses a bar it could pair with (inner pairs may be found).
+      EXPECT_TRUE(std::none_of(armors.begin(), armors.end(), [](const auto& a) {
+        return std::abs(a.keypoints[0].x - 560.f) < 2.f && std::abs(a.keypoints[2].x - 640.f) < 2.f;
+      }));
+    }
+  }
 }
 
 TEST(ArmorDetector, RejectsBadInputWithClearErrors) {

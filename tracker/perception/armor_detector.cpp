@@ -26,13 +26,15 @@ std::array<cv::Point2f, 4> keypointsOf(const LightBar& left, const LightBar& rig
   return {left.top, left.bottom, right.bottom, right.top};
 }
 
-// True when another bar's centre lies inside the armor's quadrilateral: a real plate has
-// only its number between its bars.
+// True when another bar at least `min_length_px` long has its centre inside the armor's
+// quadrilateral: a real plate has only its number between its bars, while a pair taken
+// across plates encloses a bar of theirs. Shorter lit pieces inside are the bars' glow on
+// the sticker, not bars.
 bool containsOtherBar(const std::vector<LightBar>& bars, int a, int b,
-                      const std::array<cv::Point2f, 4>& quad) {
+                      const std::array<cv::Point2f, 4>& quad, double min_length_px) {
   const std::vector<cv::Point2f> contour(quad.begin(), quad.end());
   for (int k = 0; k < static_cast<int>(bars.size()); ++k) {
-    if (k == a || k == b) continue;
+    if (k == a || k == b || bars[k].length_px < min_length_px) continue;
     if (cv::pointPolygonTest(contour, bars[k].center, false) >= 0) return true;
   }
   return false;
@@ -69,7 +71,9 @@ bool tryPair(const std::vector<LightBar>& bars, int i, int j, const ArmorPairPar
   candidate.right = i_is_left ? j : i;
   candidate.center_distance_px = distance;
   candidate.armor.keypoints = keypointsOf(left, right);
-  if (containsOtherBar(bars, i, j, candidate.armor.keypoints)) return false;
+  // A bar that could pair with these (the length-ratio test) blocks them.
+  const double pairable_length = p.min_length_ratio * std::min(bi.length_px, bj.length_px);
+  if (containsOtherBar(bars, i, j, candidate.armor.keypoints, pairable_length)) return false;
   candidate.armor.color = bi.color;
   candidate.armor.type = ratio < p.max_small_center_ratio ? ArmorType::Small : ArmorType::Large;
   // Confidence: how far each test is from its limit, averaged.
