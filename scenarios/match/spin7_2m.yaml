@@ -10,14 +10,14 @@ enemy:
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
 #   hit_rate 1.00 1.00 1.00 1.00 1.00 of 29/28/28/29/28 shots (heat refuses 5-11 slots)
-#   aim_error_rms 96.2 86.8 92.6 91.4 92.2 mrad; track_pos_rms 13.0 14.2 13.1 13.0 12.8 mm
-#   detect_recall 0.697-0.710; attitude_rms max 0.210 deg; clock_map_error max 86.6 us
+#   aim_error_rms 95.0 86.8 91.2 90.2 90.9 mrad; track_pos_rms 5.0 6.4 7.7 5.4 7.5 mm
+#   detect_recall 0.706-0.720; attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
   hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 120.3"
-  track_pos_rms_mm: "<= 17.8"
-  detect_recall: ">= 0.64"
+  aim_error_rms_mrad: "<= 118.8"
+  track_pos_rms_mm: "<= 9.7"
+  detect_recall: ">= 0.65"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"
   shots_refused_heat: ">= 2"

@@ -16,19 +16,19 @@ tracker:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.65 0.50 0.56 0.62 0.69 of 17/16/16/16/16 shots
-#   aim_error_rms 59.0 59.3 58.7 58.9 59.1 mrad; track_pos_rms 24.6 24.8 23.1 24.7 24.7 mm
-#   detect_recall 0.725 0.725 0.723 0.723 0.726; detect_precision 1.000-1.000
-#   attitude_rms max 0.209 deg; clock_map_error max 86.7 us
+#   hit_rate 0.65 0.53 0.65 0.56 0.69 of 17/17/17/16/16 shots
+#   aim_error_rms 58.9 59.7 59.6 60.1 59.3 mrad; track_pos_rms 27.3 26.3 24.5 26.6 25.2 mm
+#   detect_recall 0.711 0.708 0.713 0.706 0.713; detect_precision 1.000-1.000
+#   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # With the MCU's chassis velocity (0.02 m/s odometry noise on a still chassis, 2026-12-16):
 #   hit_rate 0.65 0.61 0.56 0.65 0.59 of 17/18/18/17/17 shots; aim_error_rms 55.5 58.3 72.0
 #   59.5 59.8 mrad; track_pos_rms 88.5 80.4 116.5 76.4 84.0 mm (mean hit rate 0.49 against
 #   0.51: the loop's seed-to-seed chaos; without the noise seed 1 is bit-identical to before)
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.40"
-  aim_error_rms_mrad: "<= 74.2"
-  track_pos_rms_mm: "<= 31.1"
-  detect_recall: ">= 0.67"
+  hit_rate: ">= 0.42"
+  aim_error_rms_mrad: "<= 75.2"
+  track_pos_rms_mm: "<= 34.2"
+  detect_recall: ">= 0.65"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -12,19 +12,19 @@ arena:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 16/18/18/18/17 shots
-#   aim_error_rms 39.2 39.2 38.0 39.5 40.6 mrad; track_pos_rms 27.1 28.3 26.4 25.4 29.0 mm
-#   detect_recall 0.728 0.726 0.726 0.726 0.723; detect_precision 0.676-0.689
-#   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 16/18/18/17/17 shots
+#   aim_error_rms 41.1 43.2 40.6 42.3 42.3 mrad; track_pos_rms 19.1 20.1 18.3 19.1 19.1 mm
+#   detect_recall 0.714 0.711 0.712 0.714 0.709; detect_precision 0.887-0.914
+#   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Precision 0.67-0.68: the detector still takes some floor reflections for plates (the old one
 # took every one, 0.50), but no seed follows a reflection now (seed 4: 0.95, was 0.00). The
 # precision bound (worst - 0.05) stays so that more false plates fail.
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 50.9"
-  track_pos_rms_mm: "<= 36.3"
-  detect_recall: ">= 0.67"
-  detect_precision: ">= 0.62"
+  aim_error_rms_mrad: "<= 54.0"
+  track_pos_rms_mm: "<= 25.1"
+  detect_recall: ">= 0.65"
+  detect_precision: ">= 0.83"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

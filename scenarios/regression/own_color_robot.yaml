@@ -13,16 +13,16 @@ arena:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.94 1.00 1.00 1.00 1.00 of 18/15/15/15/15 shots
-#   aim_error_rms 37.8 39.0 37.9 38.4 40.4 mrad; track_pos_rms 23.2 24.7 23.8 23.2 23.8 mm
-#   detect_recall 0.723 0.723 0.724 0.721 0.721; detect_precision 1.000-1.000
-#   attitude_rms max 0.209 deg; clock_map_error max 86.6 us
+#   hit_rate 1.00 1.00 1.00 0.94 0.93 of 17/16/16/17/15 shots
+#   aim_error_rms 40.2 40.6 39.0 40.4 43.8 mrad; track_pos_rms 21.6 20.6 18.7 19.9 22.6 mm
+#   detect_recall 0.707 0.707 0.709 0.709 0.705; detect_precision 1.000-1.000
+#   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Precision 1.000: the own robot's plates are never taken for the enemy's.
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.84"
-  aim_error_rms_mrad: "<= 50.6"
-  track_pos_rms_mm: "<= 31.0"
-  detect_recall: ">= 0.67"
+  hit_rate: ">= 0.83"
+  aim_error_rms_mrad: "<= 54.8"
+  track_pos_rms_mm: "<= 28.3"
+  detect_recall: ">= 0.65"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -8,17 +8,17 @@ enemy:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 18/19/19/18/19 shots
-#   aim_error_rms 8.3 6.0 5.7 6.9 6.5 mrad; track_pos_rms 11.9 13.5 13.3 12.1 13.0 mm
+#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 18/18/19/18/18 shots
+#   aim_error_rms 7.7 6.9 5.9 7.3 6.9 mrad; track_pos_rms 2.6 3.0 2.6 4.2 2.6 mm
 #   detect_recall 1.000 1.000 1.000 1.000 1.000; detect_precision 1.000-1.000
-#   attitude_rms max 0.205 deg; clock_map_error max 86.6 us
+#   attitude_rms max 0.206 deg; clock_map_error max 86.6 us
 # track_pos_rms 12-14 mm (60-68 mm with the realistic camera's bars before the known-pitch
 # plate pose, 2026-12-16).
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 10.4"
-  track_pos_rms_mm: "<= 16.9"
+  aim_error_rms_mrad: "<= 9.7"
+  track_pos_rms_mm: "<= 5.4"
   detect_recall: ">= 0.95"
   attitude_rms_deg: "<= 0.31"
   clock_map_error_max_us: "<= 130"

@@ -39,8 +39,10 @@ struct LightBarParams {
   double color_pixel_fraction = 0.5;
   // A bar is measured on its saturated core (the middle of B, G, R: bright in at least two
   // channels, so the single-color glow around it drops out) when the core's brightest
-  // pixel reaches this fraction of the brightest max(B, G, R); else on max(B, G, R).
-  double saturated_core_ratio = 0.6;
+  // pixel reaches this fraction of the brightest max(B, G, R); else on max(B, G, R). A
+  // clipped max(B, G, R) ends where the clipping ends, which moves with the exposure: 0.4
+  // takes the middle channel of a red bar whose green leaks to half its clipped red.
+  double saturated_core_ratio = 0.4;
   bool refine_subpixel = true;  // false: end points from the rotated rect only
 };
 
