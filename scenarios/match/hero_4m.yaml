@@ -11,15 +11,15 @@ enemy:
   translation: {kind: strafe, axis: [0, 1], amplitude: 0.5, period: 3.0}
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.93 0.93 0.90 0.97 0.97 of 29 shots each
-#   aim_error_rms 44.9 41.6 41.0 44.4 43.9 mrad; track_pos_rms 9.6 10.4 14.3 9.7 11.6 mm
-#   detect_recall 0.812-0.824; attitude_rms max 0.207 deg; clock_map_error max 86.6 us
+#   hit_rate 0.93 0.93 0.93 0.97 0.97 of 29 shots each
+#   aim_error_rms 44.7 41.7 41.0 44.5 43.9 mrad; track_pos_rms 6.6 7.9 11.1 8.1 10.2 mm
+#   detect_recall 0.817-0.825; attitude_rms max 0.207 deg; clock_map_error max 86.6 us
 #   (33ae0cb, before the plate size by class: hit_rate 0.61 0.62 0.59 0.64 0.54)
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.79"
-  aim_error_rms_mrad: "<= 56.2"
-  track_pos_rms_mm: "<= 17.9"
+  hit_rate: ">= 0.83"
+  aim_error_rms_mrad: "<= 56.0"
+  track_pos_rms_mm: "<= 14.0"
   detect_recall: ">= 0.76"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

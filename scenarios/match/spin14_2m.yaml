@@ -8,7 +8,7 @@ enemy:
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
 #   hit_rate 1.00 1.00 1.00 1.00 1.00 of 29 shots each (heat refuses 14-21 slots)
 #   aim_error_rms 37.5 59.5 36.7 42.1 38.9 mrad; track_pos_rms 5.6 6.2 6.8 6.2 7.8 mm
-#   detect_recall 0.720-0.723; attitude_rms max 0.211 deg; clock_map_error max 86.6 us
+#   detect_recall 0.720-0.724; attitude_rms max 0.211 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
   hit_rate: ">= 0.90"

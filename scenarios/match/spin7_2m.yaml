@@ -10,12 +10,12 @@ enemy:
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
 #   hit_rate 1.00 1.00 1.00 1.00 1.00 of 29/28/28/29/28 shots (heat refuses 5-11 slots)
-#   aim_error_rms 95.0 86.8 91.2 90.2 90.9 mrad; track_pos_rms 5.0 6.4 7.7 5.4 7.5 mm
-#   detect_recall 0.706-0.720; attitude_rms max 0.210 deg; clock_map_error max 86.6 us
+#   aim_error_rms 94.7 86.8 91.1 90.2 90.9 mrad; track_pos_rms 5.0 5.6 7.7 5.3 7.5 mm
+#   detect_recall 0.705-0.720; attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
   hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 118.8"
+  aim_error_rms_mrad: "<= 118.5"
   track_pos_rms_mm: "<= 9.7"
   detect_recall: ">= 0.65"
   attitude_rms_deg: "<= 0.32"

@@ -16,16 +16,16 @@ second_enemy:
   translation: {kind: evasive, speed: 1.0, amplitude: 0.4, hold: 0.8}
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.93 1.00 0.86 0.93 1.00 of 29/28/29/29/28 shots (heat refuses 6-13 slots)
-#   aim_error_rms 40.5 44.0 39.0 45.1 36.0 mrad; track_pos_rms 17.9 19.8 19.1 19.7 21.5 mm
-#   detect_recall 0.710-0.722; attitude_rms max 0.208 deg; clock_map_error max 86.6 us
+#   hit_rate 0.90 0.89 0.86 0.93 1.00 of 29/28/29/29/28 shots (heat refuses 6-13 slots)
+#   aim_error_rms 41.0 42.9 39.3 46.0 36.6 mrad; track_pos_rms 11.4 15.1 12.7 13.1 15.9 mm
+#   detect_recall 0.723-0.731; attitude_rms max 0.208 deg; clock_map_error max 86.6 us
 #   target_switches 0 0 0 0 0; hits_second_enemy 0 0 0 0 0
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
   hit_rate: ">= 0.76"
-  aim_error_rms_mrad: "<= 56.4"
-  track_pos_rms_mm: "<= 26.9"
-  detect_recall: ">= 0.65"
+  aim_error_rms_mrad: "<= 57.5"
+  track_pos_rms_mm: "<= 20.0"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"
   shots_refused_heat: ">= 3"

@@ -11,14 +11,14 @@ enemy:
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
 #   hit_rate 1.00 1.00 1.00 1.00 1.00 of 10 shots each (oracle 70/70 = 1.00)
-#   aim_error_rms 44.0 43.9 45.5 45.7 45.0 mrad; track_pos_rms 51.2 37.3 44.6 32.6 39.3 mm
-#   detect_recall 0.825-0.829; attitude_rms max 0.210 deg; clock_map_error max 86.6 us
+#   aim_error_rms 44.5 45.4 45.4 45.4 44.9 mrad; track_pos_rms 21.7 13.0 12.9 11.9 13.8 mm
+#   detect_recall 0.825-0.832; attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
   hit_rate: ">= 0.90"
   shots: ">= 5"
-  aim_error_rms_mrad: "<= 57.2"
-  track_pos_rms_mm: "<= 64.0"
+  aim_error_rms_mrad: "<= 56.8"
+  track_pos_rms_mm: "<= 27.2"
   detect_recall: ">= 0.77"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

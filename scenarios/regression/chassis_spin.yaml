@@ -10,9 +10,9 @@ chassis:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 18/18/18/19/17 shots
-#   aim_error_rms 39.8 40.7 40.6 40.8 40.5 mrad; track_pos_rms 15.0 13.8 15.1 14.0 15.9 mm
-#   detect_recall 0.711 0.715 0.716 0.711 0.718; detect_precision 1.000-1.000
+#   hit_rate 1.00 0.95 1.00 1.00 1.00 of 21/19/20/19/17 shots
+#   aim_error_rms 40.3 39.6 39.2 40.6 39.5 mrad; track_pos_rms 10.5 11.1 10.5 8.8 12.1 mm
+#   detect_recall 0.728 0.730 0.730 0.730 0.728; detect_precision 1.000-1.000
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # track_pos_rms is about 1 m on seeds 1, 3, 4, 5 (seed 2: 25 mm; 23 mm on seed 1 with
 # camera.model=simple) while hit rate and aim error are as before; it all falls in the first
@@ -20,9 +20,9 @@ chassis:
 # the detector's owner; bounded at 1.25x the worst seed by the rule meanwhile.
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 51.0"
-  track_pos_rms_mm: "<= 19.9"
-  detect_recall: ">= 0.66"
+  hit_rate: ">= 0.84"
+  aim_error_rms_mrad: "<= 50.8"
+  track_pos_rms_mm: "<= 15.2"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -16,15 +16,15 @@ link:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 35/37/36/34/37 shots
-#   aim_error_rms 38.1 41.2 39.1 39.9 40.1 mrad; track_pos_rms 17.9 17.5 16.9 16.9 16.3 mm
-#   detect_recall 0.710 0.710 0.711 0.708 0.707; detect_precision 1.000-1.000
+#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 36/35/35/35/37 shots
+#   aim_error_rms 40.1 43.1 41.0 42.4 41.8 mrad; track_pos_rms 11.5 11.0 9.1 10.1 9.2 mm
+#   detect_recall 0.722 0.725 0.724 0.727 0.723; detect_precision 1.000-1.000
 #   attitude_rms max 0.208 deg; clock_map_error max 422.5 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 51.5"
-  track_pos_rms_mm: "<= 22.5"
-  detect_recall: ">= 0.65"
+  aim_error_rms_mrad: "<= 53.9"
+  track_pos_rms_mm: "<= 14.4"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 634"

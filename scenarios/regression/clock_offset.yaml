@@ -13,15 +13,15 @@ camera:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.73 0.67 0.60 0.53 0.50 of 15/15/15/17/16 shots
-#   aim_error_rms 57.7 57.7 58.1 58.3 57.2 mrad; track_pos_rms 27.6 28.1 26.3 26.8 29.1 mm
-#   detect_recall 0.713 0.711 0.709 0.709 0.709; detect_precision 1.000-1.000
+#   hit_rate 0.69 0.67 0.67 0.62 0.56 of 16/15/15/16/16 shots
+#   aim_error_rms 58.4 58.1 57.8 58.2 58.8 mrad; track_pos_rms 22.5 22.1 20.4 21.9 24.5 mm
+#   detect_recall 0.726 0.721 0.725 0.723 0.725; detect_precision 1.000-1.000
 #   attitude_rms max 0.211 deg; clock_map_error max 86.5 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.40"
-  aim_error_rms_mrad: "<= 72.9"
-  track_pos_rms_mm: "<= 36.4"
-  detect_recall: ">= 0.65"
+  hit_rate: ">= 0.46"
+  aim_error_rms_mrad: "<= 73.5"
+  track_pos_rms_mm: "<= 30.7"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

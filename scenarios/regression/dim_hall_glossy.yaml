@@ -12,9 +12,9 @@ arena:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 16/18/18/17/17 shots
-#   aim_error_rms 41.1 43.2 40.6 42.3 42.3 mrad; track_pos_rms 19.1 20.1 18.3 19.1 19.1 mm
-#   detect_recall 0.714 0.711 0.712 0.714 0.709; detect_precision 0.887-0.914
+#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 17/17/17/18/17 shots
+#   aim_error_rms 43.5 43.2 41.6 43.9 44.1 mrad; track_pos_rms 12.6 13.9 12.5 13.3 13.2 mm
+#   detect_recall 0.726 0.728 0.726 0.726 0.723; detect_precision 0.891-0.910
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Precision 0.67-0.68: the detector still takes some floor reflections for plates (the old one
 # took every one, 0.50), but no seed follows a reflection now (seed 4: 0.95, was 0.00). The
@@ -22,9 +22,9 @@ arena:
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 54.0"
-  track_pos_rms_mm: "<= 25.1"
-  detect_recall: ">= 0.65"
-  detect_precision: ">= 0.83"
+  aim_error_rms_mrad: "<= 55.2"
+  track_pos_rms_mm: "<= 17.5"
+  detect_recall: ">= 0.67"
+  detect_precision: ">= 0.84"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

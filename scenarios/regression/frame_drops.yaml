@@ -10,15 +10,15 @@ camera:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 18/17/16/15/17 shots
-#   aim_error_rms 40.7 42.3 40.1 41.9 42.0 mrad; track_pos_rms 19.6 19.3 19.3 19.3 19.3 mm
-#   detect_recall 0.713 0.713 0.715 0.717 0.713; detect_precision 1.000-1.000
+#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 15/17/17/15/17 shots
+#   aim_error_rms 43.2 42.9 42.1 42.3 44.4 mrad; track_pos_rms 13.4 13.1 13.0 14.0 12.8 mm
+#   detect_recall 0.726 0.723 0.730 0.728 0.733; detect_precision 1.000-1.000
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 52.9"
-  track_pos_rms_mm: "<= 24.5"
-  detect_recall: ">= 0.66"
+  aim_error_rms_mrad: "<= 55.6"
+  track_pos_rms_mm: "<= 17.6"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

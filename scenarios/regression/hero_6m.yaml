@@ -9,15 +9,15 @@ enemy:
   spin: {kind: constant, rate: 2.0}
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 22/24/23/24/22 shots
-#   aim_error_rms 17.0 13.9 14.9 14.0 17.2 mrad; track_pos_rms 43.0 30.8 33.4 37.9 41.1 mm
-#   detect_recall 0.851-0.861; attitude_rms max 0.210 deg; clock_map_error max 86.6 us
+#   hit_rate 1.00 1.00 1.00 1.00 0.96 of 24 shots each
+#   aim_error_rms 13.7 14.5 15.6 15.5 15.5 mrad; track_pos_rms 19.2 13.4 10.4 5.5 6.8 mm
+#   detect_recall 0.849-0.861; attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 #   (33ae0cb, before the plate size by class: hit_rate 0.82 0.79 0.94 0.80 0.72, track_pos_rms 441 mm worst)
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 21.5"
-  track_pos_rms_mm: "<= 53.8"
-  detect_recall: ">= 0.80"
+  hit_rate: ">= 0.85"
+  aim_error_rms_mrad: "<= 19.6"
+  track_pos_rms_mm: "<= 24.1"
+  detect_recall: ">= 0.79"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

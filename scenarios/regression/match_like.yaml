@@ -14,14 +14,14 @@ chassis:
   spin: {kind: constant, rate: 3.0}
 
 # Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.64 0.71 0.75 0.76 0.77 of 14/14/16/17/13 shots (oracle 145/145 = 1.00, oracle_causal 95/125 = 0.76)
-#   aim_error_rms 49.2 48.6 49.3 48.4 49.2 mrad; track_pos_rms 47.9 49.4 48.3 45.1 53.2 mm
-#   detect_recall 0.713-0.718; attitude_rms max 0.208 deg; clock_map_error max 86.6 us
+#   hit_rate 0.67 0.73 0.69 0.74 0.79 of 15/15/16/19/14 shots (oracle 145/145 = 1.00, oracle_causal 95/125 = 0.76)
+#   aim_error_rms 49.0 48.3 49.8 48.8 48.5 mrad; track_pos_rms 12.9 14.9 12.6 13.1 13.1 mm
+#   detect_recall 0.726-0.731; attitude_rms max 0.208 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.54"
-  aim_error_rms_mrad: "<= 61.7"
-  track_pos_rms_mm: "<= 66.6"
-  detect_recall: ">= 0.66"
+  hit_rate: ">= 0.56"
+  aim_error_rms_mrad: "<= 62.3"
+  track_pos_rms_mm: "<= 18.7"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -16,9 +16,9 @@ chassis:
 # spin-acceleration state and the calibrated gyro's bias prior (attitude.gyro_turn_on_bias_std
 # 0.001 rad/s; with the raw sensor's 0.0175: hit_rate 0.75 0.58 0.74 0.76 0.62, attitude_rms
 # 6.1-7.0 deg, track_pos_rms 314-333 mm):
-#   hit_rate 1.00 0.94 1.00 1.00 1.00 of 19/18/18/18/18 shots
-#   aim_error_rms 46.3 45.8 46.3 46.0 46.2 mrad; track_pos_rms 28.0 24.6 23.1 23.0 23.1 mm
-#   detect_recall 0.714-0.717; attitude_rms 1.40 1.42 1.27 1.27 1.27 deg; clock_map_error
+#   hit_rate 1.00 0.94 1.00 1.00 1.00 of 19/18/19/18/19 shots
+#   aim_error_rms 46.4 46.6 46.5 46.4 46.6 mrad; track_pos_rms 26.4 22.5 20.6 20.2 21.4 mm
+#   detect_recall 0.724-0.729; attitude_rms 1.40 1.42 1.27 1.27 1.27 deg; clock_map_error
 #   max 86.6 us
 #   on main 6b15374 without the chassis velocity (--set chassis.odometry.rate=0), seeds
 #   1-2: hit_rate 0.53 0.53, track_pos_rms 276 270 mm
@@ -33,8 +33,8 @@ chassis:
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.84"
-  aim_error_rms_mrad: "<= 57.9"
-  track_pos_rms_mm: "<= 35.0"
-  detect_recall: ">= 0.66"
+  aim_error_rms_mrad: "<= 58.4"
+  track_pos_rms_mm: "<= 33.1"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 2.14"
   clock_map_error_max_us: "<= 130"

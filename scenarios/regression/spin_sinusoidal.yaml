@@ -8,15 +8,15 @@ enemy:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.94 0.84 0.89 0.83 0.89 of 18/19/18/18/18 shots
-#   aim_error_rms 33.0 33.2 31.8 32.1 32.5 mrad; track_pos_rms 18.1 17.5 18.3 17.2 17.6 mm
-#   detect_recall 0.704 0.705 0.705 0.705 0.707; detect_precision 1.000-1.000
+#   hit_rate 0.94 0.83 0.89 0.83 0.94 of 18/18/18/18/17 shots
+#   aim_error_rms 33.4 33.1 32.1 32.5 32.9 mrad; track_pos_rms 11.2 10.6 11.4 11.5 11.9 mm
+#   detect_recall 0.726 0.727 0.729 0.726 0.724; detect_precision 1.000-1.000
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.73"
-  aim_error_rms_mrad: "<= 41.5"
-  track_pos_rms_mm: "<= 22.9"
-  detect_recall: ">= 0.65"
+  aim_error_rms_mrad: "<= 41.8"
+  track_pos_rms_mm: "<= 15.0"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

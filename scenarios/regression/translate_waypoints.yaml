@@ -12,15 +12,15 @@ enemy:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.73 0.73 0.73 0.73 0.73 of 22 shots each
-#   aim_error_rms 56.8 55.2 55.9 53.2 53.1 mrad; track_pos_rms 16.4 20.3 20.4 19.2 21.9 mm
+#   hit_rate 0.73 0.73 0.74 0.75 0.73 of 22/22/23/24/22 shots
+#   aim_error_rms 56.9 55.3 55.1 53.8 54.5 mrad; track_pos_rms 8.9 7.3 12.8 9.3 10.4 mm
 #   detect_recall 0.566 0.566 0.566 0.566 0.566; detect_precision 1.000-1.000
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.62"
-  aim_error_rms_mrad: "<= 71.0"
-  track_pos_rms_mm: "<= 27.5"
+  aim_error_rms_mrad: "<= 71.2"
+  track_pos_rms_mm: "<= 16.1"
   detect_recall: ">= 0.51"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"
