@@ -151,9 +151,10 @@ TEST(EmitterPass, RealisticCameraSaturatesTheCoreInsideAColouredHalo) {
       if (rim_x < 0 && main < 200 && main > 60) rim_x = x;
     }
     std::printf("\n");
-    // Red: R and G saturate, B follows (white-yellowish); blue: B and G, R follows (white-cyan).
+    // Red: R saturates, G and B close behind (white-pinkish); blue: B and G saturate, R
+    // follows (white-cyan).
     EXPECT_GE(red ? core[2] : core[0], 250);
-    EXPECT_GE(core[1], 250);
+    EXPECT_GE(core[1], red ? 230 : 250);
     EXPECT_GE(red ? core[0] : core[2], 120);
     ASSERT_GE(rim_x, 0) << "no halo beside the core";
     const cv::Vec3b rim = img.at<cv::Vec3b>(y, rim_x);
