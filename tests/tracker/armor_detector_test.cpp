@@ -305,6 +305,26 @@ TEST(ArmorDetector, AShortGlowPieceBetweenTheBarsDoesNotBlockThePair) {
   }
 }
 
+TEST(ArmorDetector, ABarFarDimmerThanItsPartnerIsNotPaired) {
+  // Unsaturated red bars (no white core) peaking at 240 DN and at 160 or 110 DN: a peak
+  // ratio of 0.67 pairs, 0.46 (a glow piece or a reflection beside a bar) does not.
+  for (const double dim_level : {160.0, 110.0}) {
+    cv::Mat img = darkTestFrame();
+    synthetic::BarStyle bright, dim;
+    bright.white_core = dim.white_core = false;
+    bright.core_level = 240;
+    bright.halo_level = 150;
+    dim.core_level = dim_level;
+    dim.halo_level = 0.6 * dim_level;
+    synthetic::drawBar2d(img, {560, 480}, {560, 520}, 6, Color::Red, bright);
+    synthetic::drawBar2d(img, {640, 480}, {640, 520}, 6, Color::Red, dim);
+    ArmorDetector detector;
+    const auto armors = detector.detect(img);
+    ASSERT_EQ(detector.lightBars().size(), 2u) << dim_level;
+    EXPECT_EQ(armors.size(), dim_level > 140.0 ? 1u : 0u) << dim_level;
+  }
+}
+
 TEST(ArmorDetector, RejectsBadInputWithClearErrors) {
   ArmorDetector detector;
   EXPECT_THROW(detector.detect(cv::Mat()), std::invalid_argument);
@@ -314,6 +334,9 @@ TEST(ArmorDetector, RejectsBadInputWithClearErrors) {
   EXPECT_THROW(ArmorDetector{bad}, std::invalid_argument);
   bad = {};
   bad.light_bar.brightness_threshold = 300;
+  EXPECT_THROW(ArmorDetector{bad}, std::invalid_argument);
+  bad = {};
+  bad.pair.min_peak_ratio = 1.5;
   EXPECT_THROW(ArmorDetector{bad}, std::invalid_argument);
 }
 

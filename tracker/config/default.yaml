@@ -37,6 +37,7 @@ detector:
   saturated_core_ratio: 0.4       # ends on the middle channel once it reaches 0.4 of the brightest
   refine_subpixel: true
   min_length_ratio: 0.6            # shorter / longer bar of a pair
+  min_peak_ratio: 0.6              # dimmer / brighter bar's peak of a pair
   max_angle_diff_deg: 12.0
   max_center_line_deviation_deg: 35.0
   min_small_center_ratio: 1.0      # bar-centre distance / bar length: small armor range

@@ -26,15 +26,23 @@ std::array<cv::Point2f, 4> keypointsOf(const LightBar& left, const LightBar& rig
   return {left.top, left.bottom, right.bottom, right.top};
 }
 
-// True when another bar at least `min_length_px` long has its centre inside the armor's
-// quadrilateral: a real plate has only its number between its bars, while a pair taken
-// across plates encloses a bar of theirs. Shorter lit pieces inside are the bars' glow on
-// the sticker, not bars.
+double peakRatio(const LightBar& a, const LightBar& b) {
+  const int hi = std::max(a.peak_dn, b.peak_dn);
+  return hi > 0 ? static_cast<double>(std::min(a.peak_dn, b.peak_dn)) / hi : 1.0;
+}
+
+// True when another bar that could pair with bar a (p's length and peak tests against the
+// dimmer, shorter of a and b) has its centre inside the armor's quadrilateral: a real plate
+// has only its number between its bars, while a pair taken across plates encloses a bar of
+// theirs. Shorter or dimmer lit pieces inside are the bars' glow on the sticker, not bars.
 bool containsOtherBar(const std::vector<LightBar>& bars, int a, int b,
-                      const std::array<cv::Point2f, 4>& quad, double min_length_px) {
+                      const std::array<cv::Point2f, 4>& quad, const ArmorPairParams& p) {
   const std::vector<cv::Point2f> contour(quad.begin(), quad.end());
+  const double min_length = p.min_length_ratio * std::min(bars[a].length_px, bars[b].length_px);
+  const double min_peak = p.min_peak_ratio * std::min(bars[a].peak_dn, bars[b].peak_dn);
   for (int k = 0; k < static_cast<int>(bars.size()); ++k) {
-    if (k == a || k == b || bars[k].length_px < min_length_px) continue;
+    if (k == a || k == b || bars[k].length_px < min_length || bars[k].peak_dn < min_peak)
+      continue;
     if (cv::pointPolygonTest(contour, bars[k].center, false) >= 0) return true;
   }
   return false;
@@ -48,7 +56,7 @@ bool tryPair(const std::vector<LightBar>& bars, int i, int j, const ArmorPairPar
   if (bi.color != bj.color) return false;
   const double length_ratio =
       std::min(bi.length_px, bj.length_px) / std::max(bi.length_px, bj.length_px);
-  if (length_ratio < p.min_length_ratio) return false;
+  if (length_ratio < p.min_length_ratio || peakRatio(bi, bj) < p.min_peak_ratio) return false;
   const cv::Point2f ai = barAxis(bi), aj = barAxis(bj);
   const double angle_diff = angleBetweenDeg(ai, aj);
   if (angle_diff > p.max_angle_diff_deg) return false;
@@ -71,9 +79,7 @@ bool tryPair(const std::vector<LightBar>& bars, int i, int j, const ArmorPairPar
   candidate.right = i_is_left ? j : i;
   candidate.center_distance_px = distance;
   candidate.armor.keypoints = keypointsOf(left, right);
-  // A bar that could pair with these (the length-ratio test) blocks them.
-  const double pairable_length = p.min_length_ratio * std::min(bi.length_px, bj.length_px);
-  if (containsOtherBar(bars, i, j, candidate.armor.keypoints, pairable_length)) return false;
+  if (containsOtherBar(bars, i, j, candidate.armor.keypoints, p)) return false;
   candidate.armor.color = bi.color;
   candidate.armor.type = ratio < p.max_small_center_ratio ? ArmorType::Small : ArmorType::Large;
   // Confidence: how far each test is from its limit, averaged.
@@ -118,6 +124,8 @@ ArmorDetector::ArmorDetector(DetectorParams params) : params_(params), finder_(p
   const ArmorPairParams& p = params_.pair;
   if (p.min_length_ratio <= 0.0 || p.min_length_ratio >= 1.0)
     throw std::invalid_argument("ArmorPairParams.min_length_ratio must be in (0, 1)");
+  if (p.min_peak_ratio < 0.0 || p.min_peak_ratio > 1.0)
+    throw std::invalid_argument("ArmorPairParams.min_peak_ratio must be in [0, 1]");
   if (!(p.min_small_center_ratio < p.max_small_center_ratio &&
         p.max_small_center_ratio < p.max_large_center_ratio))
     throw std::invalid_argument(

@@ -12,6 +12,9 @@ namespace tracker {
 // Thresholds for pairing two light bars into one armor.
 struct ArmorPairParams {
   double min_length_ratio = 0.6;     // shorter / longer bar
+  // Dimmer / brighter bar peak: the two lights of a plate are alike, a bar's glow on the
+  // sticker (or a floor reflection) is far dimmer than the bar.
+  double min_peak_ratio = 0.6;
   double max_angle_diff_deg = 12.0;  // between the two bar axes
   // Angle of the line joining the bar centres from the perpendicular of the mean bar axis.
   double max_center_line_deviation_deg = 35.0;

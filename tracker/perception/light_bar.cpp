@@ -274,6 +274,7 @@ void joinBarsEndToEnd(std::vector<LightBar>& bars) {
         a.center = 0.5f * (a.top + a.bottom);
         a.length_px = std::hypot(a.bottom.x - a.top.x, a.bottom.y - a.top.y);
         a.width_px = wider;
+        a.peak_dn = std::max(a.peak_dn, b.peak_dn);
         a.tilt_deg = static_cast<float>(tiltDegOf(barAxis(a)));
         bars.erase(bars.begin() + static_cast<long>(i_upper ? j : i));
         joined = true;
@@ -524,7 +525,9 @@ void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& b
     CoarseBar coarse;
     LightBar bar;
     if (!hasBarShape(core, params, coarse)) return false;
-    if (acceptBar(bgr, core, coarse, color_level, params, bar)) bars.push_back(bar);
+    if (!acceptBar(bgr, core, coarse, color_level, params, bar)) return true;
+    bar.peak_dn = peak;
+    bars.push_back(bar);
     return true;
   };
   std::vector<Region> no_core;

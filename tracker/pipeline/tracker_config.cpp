@@ -56,6 +56,7 @@ void readDetector(StrictReader& r, DetectorParams& d) {
   r.read("refine_subpixel", b.refine_subpixel);
   ArmorPairParams& p = d.pair;
   r.read("min_length_ratio", p.min_length_ratio, Range::closed(0.0, 1.0));
+  r.read("min_peak_ratio", p.min_peak_ratio, Range::closed(0.0, 1.0));
   r.read("max_angle_diff_deg", p.max_angle_diff_deg, Range::closed(0.0, 90.0), "deg");
   r.read("max_center_line_deviation_deg", p.max_center_line_deviation_deg, Range::closed(0.0, 90.0),
          "deg");
