@@ -12,17 +12,17 @@ arena:
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
 # Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.76 0.67 0.59 0.78 0.68 of 21/18/17/18/19 shots
-#   aim_error_rms 52.4 58.4 57.6 55.3 54.8 mrad; track_pos_rms 11.5 14.3 66.6 44.2 55.1 mm
-#   detect_recall 0.670 0.664 0.688 0.671 0.673; detect_precision 1.000-1.000
+#   hit_rate 0.79 0.75 0.75 0.75 0.70 of 19/20/20/20/20 shots
+#   aim_error_rms 53.4 53.1 52.5 53.8 54.0 mrad; track_pos_rms 11.0 11.8 11.2 10.5 14.2 mm
+#   detect_recall 0.729 0.733 0.724 0.728 0.731; detect_precision 1.000-1.000
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Recall 0.73, as in the dim hall (the old detector's was 0.38-0.41: it lost plates to the lit
 # sticker print between the bars); hit rate 0.68-0.75 (the old detector: 0.60-0.68).
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.48"
-  aim_error_rms_mrad: "<= 73.1"
-  track_pos_rms_mm: "<= 83.3"
-  detect_recall: ">= 0.61"
+  hit_rate: ">= 0.60"
+  aim_error_rms_mrad: "<= 67.5"
+  track_pos_rms_mm: "<= 17.8"
+  detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

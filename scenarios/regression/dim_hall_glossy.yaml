@@ -16,9 +16,9 @@ arena:
 #   aim_error_rms 43.5 43.2 41.6 43.9 44.1 mrad; track_pos_rms 12.6 13.9 12.5 13.3 13.2 mm
 #   detect_recall 0.726 0.728 0.726 0.726 0.723; detect_precision 0.891-0.910
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
-# Precision 0.67-0.68: the detector still takes some floor reflections for plates (the old one
-# took every one, 0.50), but no seed follows a reflection now (seed 4: 0.95, was 0.00). The
-# precision bound (worst - 0.05) stays so that more false plates fail.
+# Precision 0.89-0.91 with the calibrated camera and the classifier retrained on its frames
+# (0.67-0.68 before, 0.50 with the first detector): some floor reflections still pass as
+# plates, but no seed follows one. The precision bound (worst - 0.05) makes more false plates fail.
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.90"
