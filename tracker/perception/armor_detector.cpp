@@ -41,8 +41,7 @@ bool containsOtherBar(const std::vector<LightBar>& bars, int a, int b,
   const double min_length = p.min_length_ratio * std::min(bars[a].length_px, bars[b].length_px);
   const double min_peak = p.min_peak_ratio * std::min(bars[a].peak_dn, bars[b].peak_dn);
   for (int k = 0; k < static_cast<int>(bars.size()); ++k) {
-    if (k == a || k == b || bars[k].length_px < min_length || bars[k].peak_dn < min_peak)
-      continue;
+    if (k == a || k == b || bars[k].length_px < min_length || bars[k].peak_dn < min_peak) continue;
     if (cv::pointPolygonTest(contour, bars[k].center, false) >= 0) return true;
   }
   return false;

@@ -11,7 +11,7 @@ namespace tracker {
 
 // Thresholds for pairing two light bars into one armor.
 struct ArmorPairParams {
-  double min_length_ratio = 0.6;     // shorter / longer bar
+  double min_length_ratio = 0.6;  // shorter / longer bar
   // Dimmer / brighter bar peak: the two lights of a plate are alike, a bar's glow on the
   // sticker (or a floor reflection) is far dimmer than the bar.
   double min_peak_ratio = 0.6;
