@@ -17,7 +17,9 @@ arena:
 #   detect_recall 0.729 0.733 0.724 0.728 0.731; detect_precision 1.000-1.000
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Recall 0.73, as in the dim hall (the old detector's was 0.38-0.41: it lost plates to the lit
-# sticker print between the bars); hit rate 0.68-0.75 (the old detector: 0.60-0.68).
+# sticker print between the bars); hit rate 0.70-0.79 (the old detector: 0.60-0.68). With the
+# calibrated camera the bars' glow lights the sticker: the pair tests keep those pieces out
+# (docs/detector.md), track error 10-14 mm.
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.60"

@@ -14,10 +14,8 @@ chassis:
 #   aim_error_rms 40.3 39.6 39.2 40.6 39.5 mrad; track_pos_rms 10.5 11.1 10.5 8.8 12.1 mm
 #   detect_recall 0.728 0.730 0.730 0.730 0.728; detect_precision 1.000-1.000
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
-# track_pos_rms is about 1 m on seeds 1, 3, 4, 5 (seed 2: 25 mm; 23 mm on seed 1 with
-# camera.model=simple) while hit rate and aim error are as before; it all falls in the first
-# 0.5 s (seed 1 cut to 0.5 s: 2.58 m, precision 0.973), before the first shot. Reported to
-# the detector's owner; bounded at 1.25x the worst seed by the rule meanwhile.
+# track_pos_rms was about 1 m on seeds 1, 3, 4, 5 before the calibrated camera (main d31c7d5:
+# all in the first 0.5 s, before the first shot); 9-12 mm now.
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.84"

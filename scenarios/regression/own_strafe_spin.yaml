@@ -29,7 +29,7 @@ chassis:
 # With the raw gyro's prior the attitude filter turned our acceleration (up to 4.9 m/s^2),
 # which the accelerometer reads as tilt, into a gyro bias and was ~6 deg off; the MCU
 # calibrates its gyro at boot, and with a prior to match the tilt stays within 1.4 deg RMS
-# (docs/own-motion.md "Limits"). The tracker is now at 0.96 of the oracle.
+# (docs/own-motion.md "Limits"). The tracker is now at 0.99 of the oracle (92/93 on seeds 1-5).
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.84"

@@ -12,8 +12,8 @@ enemy:
 #   aim_error_rms 7.7 6.9 5.9 7.3 6.9 mrad; track_pos_rms 2.6 3.0 2.6 4.2 2.6 mm
 #   detect_recall 1.000 1.000 1.000 1.000 1.000; detect_precision 1.000-1.000
 #   attitude_rms max 0.206 deg; clock_map_error max 86.6 us
-# track_pos_rms 12-14 mm (60-68 mm with the realistic camera's bars before the known-pitch
-# plate pose, 2026-12-16).
+# track_pos_rms 3-4 mm with the calibrated camera (12-14 mm before it; 60-68 mm with the
+# realistic camera's bars before the known-pitch plate pose, 2026-12-16).
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.90"
