@@ -34,7 +34,7 @@ detector:
   max_tilt_deg: 40.0               # bar axis from the image vertical
   min_color_contrast: 0.15
   color_pixel_fraction: 0.5
-  saturated_core_ratio: 0.4       # ends on the middle channel once it reaches 0.4 of the brightest
+  saturated_core_ratio: 0.4        # ends on the middle channel once it reaches 0.4 of the brightest
   refine_subpixel: true
   min_length_ratio: 0.6            # shorter / longer bar of a pair
   min_peak_ratio: 0.6              # dimmer / brighter bar's peak of a pair

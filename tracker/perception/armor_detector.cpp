@@ -31,10 +31,11 @@ double peakRatio(const LightBar& a, const LightBar& b) {
   return hi > 0 ? static_cast<double>(std::min(a.peak_dn, b.peak_dn)) / hi : 1.0;
 }
 
-// True when another bar that could pair with bar a (p's length and peak tests against the
-// dimmer, shorter of a and b) has its centre inside the armor's quadrilateral: a real plate
-// has only its number between its bars, while a pair taken across plates encloses a bar of
-// theirs. Shorter or dimmer lit pieces inside are the bars' glow on the sticker, not bars.
+// True when another bar that could pair (at least p's length and peak ratios of the
+// shorter and dimmer of bars a and b) has its centre inside the armor's quadrilateral: a
+// real plate has only its number between its bars, while a pair taken across plates
+// encloses a bar of theirs. Shorter or dimmer pieces inside are the bars' glow on the
+// sticker, not bars.
 bool containsOtherBar(const std::vector<LightBar>& bars, int a, int b,
                       const std::array<cv::Point2f, 4>& quad, const ArmorPairParams& p) {
   const std::vector<cv::Point2f> contour(quad.begin(), quad.end());
