@@ -267,6 +267,24 @@ TEST(ArmorDetector, WideAndWhiteLightSourcesAreRejected) {
   EXPECT_TRUE(detector.lightBars().empty());
 }
 
+TEST(ArmorDetector, AColoredObjectOnABrightWallIsNoLight) {
+  // Two red strips (R 200, G 60, B 60: vivid, as bright as an unsaturated bar) side by side:
+  // on a dark frame they are a plate's bars, as a low-exposure camera would see them; on a
+  // grey wall of 150 DN they do not outshine what surrounds them, so they are paint, not
+  // lights.
+  for (const double wall_dn : {0.0, 150.0}) {
+    cv::Mat img = darkTestFrame();
+    if (wall_dn > 0.0) img.setTo(cv::Scalar::all(wall_dn));
+    for (double x : {560.0, 640.0})
+      synthetic::fillSupersampled(img, {{{{x - 3, 480}, {x - 3, 520}, {x + 3, 520}, {x + 3, 480}},
+                                         cv::Scalar(60, 60, 200)}});
+    ArmorDetector detector;
+    const auto armors = detector.detect(img);
+    EXPECT_EQ(armors.size(), wall_dn > 0.0 ? 0u : 1u) << wall_dn;
+    EXPECT_EQ(detector.lightBars().size(), wall_dn > 0.0 ? 0u : 2u) << wall_dn;
+  }
+}
+
 TEST(ArmorDetector, PairWithAnotherBarBetweenIsRejected) {
   // Three same-color bars in a row: the outer pair encloses the middle bar. The two inner
   // pairs are legal, and each bar may serve one armor only.

@@ -450,13 +450,20 @@ bool acceptBar(const cv::Mat& bgr, const Region& core, const CoarseBar& coarse, 
   return true;
 }
 
-// The level a light's peak reaches at least: 1.5 margins above the local background, where
-// the edges and glints of merely bright things (shelves, poles in a lit lab) stay below;
-// in a dark frame, the lit threshold.
+// The level a light's peak reaches at least: 1.5 margins above the local brightness
+// (max(B, G, R), not the lit measure: a light outshines whatever surrounds it, grey or not),
+// where the edges, glints and colored fringes of merely bright things (shelves, poles, a red
+// pipe in a lit lab) stay below; in a dark frame, the lit threshold.
 // At least 2: the lit map marks a lit pixel that is no seed with 1.
-int seedLevel(const LightBarParams& params, int background) {
+int seedLevel(const LightBarParams& params, int brightness) {
   return std::clamp(
-      std::max(params.brightness_threshold, background + 3 * params.lit_margin_dn / 2), 2, 255);
+      std::max(params.brightness_threshold, brightness + 3 * params.lit_margin_dn / 2), 2, 255);
+}
+
+// Zeroes `rect` of a CV_8U image (Mat::setTo's set-up costs more than a block's rows).
+void clearRect(cv::Mat& image, const cv::Rect& rect) {
+  for (int y = rect.y; y < rect.y + rect.height; ++y)
+    std::memset(image.ptr<uchar>(y) + rect.x, 0, static_cast<size_t>(rect.width));
 }
 
 // The image pixels of block (bx, by).
@@ -511,13 +518,13 @@ void cutIntoBars(const Values& values, const Region& region, int peak, int backg
 // bar-shaped core whose brightest channel is clipped is a white core inside a saturated glow: it is
 // cut again on the middle channel, and tried whole only when that finds no bar either.
 void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& blob,
-                const LightBarParams& params, const cv::Mat& max_background,
-                const cv::Mat& mid_background_map, std::vector<LightBar>& bars) {
+                const LightBarParams& params, const LocalBackground& local,
+                std::vector<LightBar>& bars) {
   const cv::Point middle = 0.5 * (blob.box.tl() + blob.box.br());
-  const int background = backgroundAt(max_background, middle);
   const int peak = peakOf(core_measure(blob.box), blob);
-  if (peak < seedLevel(params, background)) return;
-  const int mid_background = backgroundAt(mid_background_map, middle);
+  if (peak < seedLevel(params, backgroundAt(local.brightness, middle))) return;
+  const int background = backgroundAt(local.lit, middle);
+  const int mid_background = backgroundAt(local.middle, middle);
   const int lit = std::max(params.brightness_threshold, background + params.lit_margin_dn);
   const int color_level =
       background + static_cast<int>(params.color_pixel_fraction * (lit - background));
@@ -568,48 +575,46 @@ LightBarFinder::LightBarFinder(LightBarParams params) : params_(params) {
     throw std::invalid_argument("LightBarParams: need 0 < min_aspect_ratio <= max_aspect_ratio");
 }
 
-// The local background: the mean of max(B, G, R) per block, sampled on every 8th pixel of
+// The local background of each measure: its mean per block, sampled on every 8th pixel of
 // every 8th row (a bar cannot hide from a mean, but it raises it), then the darkest block
 // of each 3 x 3 neighbourhood, so a block a bar fills still sees the background beside it.
 void LightBarFinder::mapBackground(const cv::Mat& bgr) {
   constexpr int kStride = 8;
   const int bw = (bgr.cols + kBlockPx - 1) / kBlockPx, bh = (bgr.rows + kBlockPx - 1) / kBlockPx;
-  cv::Mat max_sums(bh, bw, CV_32S, cv::Scalar(0)), mid_sums(bh, bw, CV_32S, cv::Scalar(0));
-  cv::Mat counts(bh, bw, CV_32S, cv::Scalar(0));
+  cv::Mat sums(bh, bw, CV_32SC3, cv::Scalar::all(0)), counts(bh, bw, CV_32S, cv::Scalar(0));
   for (int y = kStride / 2; y < bgr.rows; y += kStride) {
     const uchar* p = bgr.ptr<uchar>(y);
-    int* max_sum = max_sums.ptr<int>(y / kBlockPx);
-    int* mid_sum = mid_sums.ptr<int>(y / kBlockPx);
+    cv::Vec3i* sum = sums.ptr<cv::Vec3i>(y / kBlockPx);
     int* count = counts.ptr<int>(y / kBlockPx);
     for (int x = kStride / 2; x < bgr.cols; x += kStride) {
       const uchar* px = p + 3 * x;
-      max_sum[x / kBlockPx] += litMeasure(px);
-      mid_sum[x / kBlockPx] += middleChannel(px);
+      sum[x / kBlockPx] +=
+          cv::Vec3i(litMeasure(px), middleChannel(px), std::max({px[0], px[1], px[2]}));
       ++count[x / kBlockPx];
     }
   }
-  cv::Mat max_means(bh, bw, CV_8U), mid_means(bh, bw, CV_8U);
+  cv::Mat means(bh, bw, CV_8UC3);
   for (int by = 0; by < bh; ++by)
-    for (int bx = 0; bx < bw; ++bx) {
-      const int n = std::max(1, counts.at<int>(by, bx));
-      max_means.at<uchar>(by, bx) = static_cast<uchar>(max_sums.at<int>(by, bx) / n);
-      mid_means.at<uchar>(by, bx) = static_cast<uchar>(mid_sums.at<int>(by, bx) / n);
-    }
-  cv::erode(max_means, background_, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
-  cv::erode(mid_means, mid_background_, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+    for (int bx = 0; bx < bw; ++bx)
+      means.at<cv::Vec3b>(by, bx) =
+          sums.at<cv::Vec3i>(by, bx) / std::max(1, counts.at<int>(by, bx));
+  cv::erode(means, means, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  cv::Mat maps[3];
+  cv::split(means, maps);
+  background_ = {maps[0], maps[1], maps[2]};
 }
 
 // Sets the lit map of a frame of `size` to 0. Only the blocks the last frame left lit are
 // cleared: a dark frame's lit map stays almost all 0 and is not rewritten every frame.
 void LightBarFinder::clearLitMap(cv::Size size) {
-  const int bw = background_.cols, bh = background_.rows;
-  if (binary_.size() != size || written_blocks_.size() != background_.size()) {
+  const int bw = background_.lit.cols, bh = background_.lit.rows;
+  if (binary_.size() != size || written_blocks_.size() != background_.lit.size()) {
     binary_.create(size, CV_8UC1);
     binary_.setTo(0);
   } else {
     for (int by = 0; by < bh; ++by)
       for (int b = 0; b < bw; ++b)
-        if (written_blocks_.at<uchar>(by, b)) binary_(blockRect(b, by, size)).setTo(0);
+        if (written_blocks_.at<uchar>(by, b)) clearRect(binary_, blockRect(b, by, size));
   }
   written_blocks_.create(bh, bw, CV_8UC1);
   written_blocks_.setTo(0);
@@ -617,20 +622,20 @@ void LightBarFinder::clearLitMap(cv::Size size) {
 
 // Lit where the lit measure exceeds the block's threshold (the local background plus the
 // margin, at least brightness_threshold), and only in blocks next to a seed (a pixel only a
-// light can be: at the seed level, vivid), so that the edges and
-// glints of bright things around the frame are not traced at all. A block's bytes are
+// light can be: at the seed level, vivid), so that the edges and glints of bright things
+// around the frame are not traced at all. A block's bytes are
 // max-reduced first (every other row) and only blocks that reach their threshold are done
 // per pixel, so a dark frame costs half a vectorised pass. Returns the bounding
 // box of the lit blocks (empty if none).
 cv::Rect LightBarFinder::binarise(const cv::Mat& bgr) {
-  const int bw = background_.cols, bh = background_.rows;
+  const int bw = background_.lit.cols, bh = background_.lit.rows;
   clearLitMap(bgr.size());
   core_measure_.create(bgr.rows, bgr.cols, CV_8UC1);  // read only inside lit blobs
   cv::Mat has_lit(bh, bw, CV_8UC1, cv::Scalar(0)), has_seed(bh, bw, CV_8UC1, cv::Scalar(0));
   for (int by = 0; by < bh; ++by)
     for (int b = 0; b < bw; ++b) {
       const cv::Rect block = blockRect(b, by, bgr.size());
-      const int background = background_.at<uchar>(by, b);
+      const int background = background_.lit.at<uchar>(by, b);
       const int thr =
           std::min(254, std::max(params_.brightness_threshold, background + params_.lit_margin_dn));
       // Every other row: a light spans at least min_length_px rows, tilted 40 degrees at most.
@@ -639,7 +644,8 @@ cv::Rect LightBarFinder::binarise(const cv::Mat& bgr) {
         lit = maxByte(bgr.ptr<uchar>(y) + 3 * block.x, 3 * block.width) > thr;
       if (!lit) continue;
       has_lit.at<uchar>(by, b) = 1;
-      const uchar seed_level = static_cast<uchar>(seedLevel(params_, background));
+      const uchar seed_level =
+          static_cast<uchar>(seedLevel(params_, background_.brightness.at<uchar>(by, b)));
       bool seed = false;
       for (int y = block.y; y < block.y + block.height; ++y)
         seed = markLitPixels(bgr.ptr<uchar>(y) + 3 * block.x, block.width, static_cast<uchar>(thr),
@@ -655,7 +661,7 @@ cv::Rect LightBarFinder::binarise(const cv::Mat& bgr) {
     for (int b = 0; b < bw; ++b) {
       if (!has_lit.at<uchar>(by, b)) continue;
       if (!near_seed.at<uchar>(by, b)) {
-        binary_(blockRect(b, by, bgr.size())).setTo(0);
+        clearRect(binary_, blockRect(b, by, bgr.size()));
         continue;
       }
       written_blocks_.at<uchar>(by, b) = 1;
@@ -685,8 +691,8 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
   // Nor is a blob whose lit pixels are not, on the whole, red or blue (the colored fringes
   // of white things are both).
   const auto may_be_light = [&](const cv::Rect& box) {
-    const int background = backgroundAt(background_, 0.5 * (box.tl() + box.br()));
-    const uchar level = static_cast<uchar>(seedLevel(params_, background));
+    const int brightness = backgroundAt(background_.brightness, 0.5 * (box.tl() + box.br()));
+    const uchar level = static_cast<uchar>(seedLevel(params_, brightness));
     // The lit map holds each lit pixel's seed measure: one vectorised pass finds a seed.
     bool seed = false;
     for (int y = box.y; y < box.y + box.height && !seed; ++y)
@@ -705,7 +711,7 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
     return std::abs(sum_b - sum_r) >= params_.min_color_contrast * (sum_b + sum_r);
   };
   for (const Region& blob : regionsOf(contours_, params_.min_area_px, may_be_light))
-    barsOfBlob(bgr, core_measure_, blob, params_, background_, mid_background_, bars);
+    barsOfBlob(bgr, core_measure_, blob, params_, background_, bars);
   joinBarsEndToEnd(bars);
   dropDuplicateBars(bars);
   return bars;

@@ -21,7 +21,7 @@ struct LightBarParams {
   int brightness_threshold = 80;  // DN: a lit pixel's lit measure exceeds this at least
   // DN: ... and exceeds the local background (the darkest block mean of the lit measure in
   // the 3 x 3 blocks of 32 px around it) by this much, so a bright wall or a lit floor is not
-  // lit. Seeds stand 1.5 margins above the background.
+  // lit. Seeds stand 1.5 margins above the local max(B, G, R).
   int lit_margin_dn = 60;
   // A blob is cut at background + core_level * (its peak - background) ...
   double core_level = 0.5;
@@ -62,6 +62,14 @@ struct LightBar {
 // Unit vector along a bar, pointing from top to bottom.
 cv::Point2f barAxis(const LightBar& bar);
 
+// The local background of a frame (CV_8U, one pixel per block of 32 x 32 px) of three
+// measures: the lit measure (lit_pixels.hpp), the middle of B, G, R and max(B, G, R).
+struct LocalBackground {
+  cv::Mat lit;
+  cv::Mat middle;
+  cv::Mat brightness;
+};
+
 // Finds the light bars of a BGR (CV_8UC3) frame. Scratch buffers are kept between calls
 // so that a steady stream of same-sized frames does not allocate.
 class LightBarFinder {
@@ -78,10 +86,7 @@ class LightBarFinder {
   cv::Rect binarise(const cv::Mat& bgr);
 
   LightBarParams params_;
-  // CV_8U, one pixel per block: the local background of max(B, G, R) and of the middle
-  // of B, G, R.
-  cv::Mat background_;
-  cv::Mat mid_background_;
+  LocalBackground background_;
   cv::Mat binary_;
   cv::Mat written_blocks_;  // CV_8U, one pixel per block: 1 where binary_ may be nonzero
   cv::Mat core_measure_;    // coreMeasure (lit_pixels.hpp) where a block was lit, else 0
