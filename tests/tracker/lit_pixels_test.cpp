@@ -11,6 +11,7 @@
 
 namespace {
 
+using tracker::blockMaxBytes32;
 using tracker::coreMeasure;
 using tracker::isSeed;
 using tracker::litMeasure;
@@ -51,6 +52,30 @@ TEST(LitPixels, MaxByteOfEveryLength) {
     bytes[static_cast<size_t>(n - 1)] = static_cast<uchar>(100 + n);
     EXPECT_EQ(maxByte(bytes.data(), n), 100 + n) << n;
     bytes[static_cast<size_t>(n - 1)] = 7;
+  }
+}
+
+TEST(LitPixels, BlockMaximaAreMaxByteOverEachBlocksEvenRows) {
+  // Frames with whole and partial blocks; one bright byte per block on an odd row, which
+  // the maxima skip, so they see only the dim random floor and the bytes on even rows.
+  std::mt19937 rng(7);
+  for (const cv::Size size : {cv::Size(1280, 1024), cv::Size(333, 97), cv::Size(20, 5)}) {
+    cv::Mat bgr(size, CV_8UC3);
+    cv::randu(bgr, cv::Scalar::all(0), cv::Scalar::all(200));
+    for (int y = 1; y < size.height; y += 32)
+      for (int x = 0; x < 3 * size.width; x += 96) bgr.ptr<uchar>(y)[x] = 255;
+    cv::Mat maxima;
+    blockMaxBytes32(bgr, maxima);
+    ASSERT_EQ(maxima.size(), cv::Size((size.width + 31) / 32, (size.height + 31) / 32));
+    for (int by = 0; by < maxima.rows; ++by)
+      for (int bx = 0; bx < maxima.cols; ++bx) {
+        const int x0 = 32 * bx, w = std::min(32, size.width - x0);
+        uchar expected = 0;
+        for (int y = 32 * by; y < std::min(size.height, 32 * by + 32); y += 2)
+          expected = std::max(expected, maxByte(bgr.ptr<uchar>(y) + 3 * x0, 3 * w));
+        ASSERT_EQ(maxima.at<uchar>(by, bx), expected) << size << " block " << bx << "," << by;
+        ASSERT_LT(expected, 255);
+      }
   }
 }
 

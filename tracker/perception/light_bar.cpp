@@ -581,27 +581,33 @@ LightBarFinder::LightBarFinder(LightBarParams params) : params_(params) {
 void LightBarFinder::mapBackground(const cv::Mat& bgr) {
   constexpr int kStride = 8;
   const int bw = (bgr.cols + kBlockPx - 1) / kBlockPx, bh = (bgr.rows + kBlockPx - 1) / kBlockPx;
-  cv::Mat sums(bh, bw, CV_32SC3, cv::Scalar::all(0)), counts(bh, bw, CV_32S, cv::Scalar(0));
-  for (int y = kStride / 2; y < bgr.rows; y += kStride) {
-    const uchar* p = bgr.ptr<uchar>(y);
-    cv::Vec3i* sum = sums.ptr<cv::Vec3i>(y / kBlockPx);
-    int* count = counts.ptr<int>(y / kBlockPx);
-    for (int x = kStride / 2; x < bgr.cols; x += kStride) {
-      const uchar* px = p + 3 * x;
-      sum[x / kBlockPx] +=
-          cv::Vec3i(litMeasure(px), middleChannel(px), std::max({px[0], px[1], px[2]}));
-      ++count[x / kBlockPx];
+  cv::Mat means[3] = {cv::Mat(bh, bw, CV_8U), cv::Mat(bh, bw, CV_8U), cv::Mat(bh, bw, CV_8U)};
+  std::vector<int> sums(3 * static_cast<size_t>(bw));
+  for (int by = 0; by < bh; ++by) {
+    std::fill(sums.begin(), sums.end(), 0);
+    const int y_end = std::min(bgr.rows, (by + 1) * kBlockPx);
+    int rows = 0;
+    for (int y = by * kBlockPx + kStride / 2; y < y_end; y += kStride, ++rows) {
+      const uchar* p = bgr.ptr<uchar>(y);
+      for (int x = kStride / 2; x < bgr.cols; x += kStride) {
+        const uchar* px = p + 3 * x;
+        int* sum = &sums[3 * static_cast<size_t>(x / kBlockPx)];
+        sum[0] += litMeasure(px);
+        sum[1] += middleChannel(px);
+        sum[2] += std::max(std::max(px[0], px[1]), px[2]);
+      }
+    }
+    for (int bx = 0; bx < bw; ++bx) {
+      const int columns =
+          (std::min(bgr.cols, (bx + 1) * kBlockPx) - bx * kBlockPx + kStride / 2 - 1) / kStride;
+      const int n = std::max(1, rows * columns);
+      for (int m = 0; m < 3; ++m)
+        means[m].at<uchar>(by, bx) = static_cast<uchar>(sums[3 * static_cast<size_t>(bx) + m] / n);
     }
   }
-  cv::Mat means(bh, bw, CV_8UC3);
-  for (int by = 0; by < bh; ++by)
-    for (int bx = 0; bx < bw; ++bx)
-      means.at<cv::Vec3b>(by, bx) =
-          sums.at<cv::Vec3i>(by, bx) / std::max(1, counts.at<int>(by, bx));
-  cv::erode(means, means, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
-  cv::Mat maps[3];
-  cv::split(means, maps);
-  background_ = {maps[0], maps[1], maps[2]};
+  for (cv::Mat& mean : means)
+    cv::erode(mean, mean, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  background_ = {means[0], means[1], means[2]};
 }
 
 // Sets the lit map of a frame of `size` to 0. Only the blocks the last frame left lit are
@@ -623,13 +629,14 @@ void LightBarFinder::clearLitMap(cv::Size size) {
 // Lit where the lit measure exceeds the block's threshold (the local background plus the
 // margin, at least brightness_threshold), and only in blocks next to a seed (a pixel only a
 // light can be: at the seed level, vivid), so that the edges and glints of bright things
-// around the frame are not traced at all. A block's bytes are
-// max-reduced first (every other row) and only blocks that reach their threshold are done
-// per pixel, so a dark frame costs half a vectorised pass. Returns the bounding
-// box of the lit blocks (empty if none).
+// around the frame are not traced at all. Each block's largest byte (every other row) is
+// found first, in one vectorised pass over the frame, and only blocks where it passes their
+// threshold are done per pixel. Returns the bounding box of the lit blocks (empty if none).
 cv::Rect LightBarFinder::binarise(const cv::Mat& bgr) {
   const int bw = background_.lit.cols, bh = background_.lit.rows;
   clearLitMap(bgr.size());
+  // Every other row: a light spans at least min_length_px rows, tilted 40 degrees at most.
+  blockMaxBytes32(bgr, block_max_);
   core_measure_.create(bgr.rows, bgr.cols, CV_8UC1);  // read only inside lit blobs
   cv::Mat has_lit(bh, bw, CV_8UC1, cv::Scalar(0)), has_seed(bh, bw, CV_8UC1, cv::Scalar(0));
   for (int by = 0; by < bh; ++by)
@@ -638,11 +645,7 @@ cv::Rect LightBarFinder::binarise(const cv::Mat& bgr) {
       const int background = background_.lit.at<uchar>(by, b);
       const int thr =
           std::min(254, std::max(params_.brightness_threshold, background + params_.lit_margin_dn));
-      // Every other row: a light spans at least min_length_px rows, tilted 40 degrees at most.
-      bool lit = false;
-      for (int y = block.y; y < block.y + block.height && !lit; y += 2)
-        lit = maxByte(bgr.ptr<uchar>(y) + 3 * block.x, 3 * block.width) > thr;
-      if (!lit) continue;
+      if (block_max_.at<uchar>(by, b) <= thr) continue;
       has_lit.at<uchar>(by, b) = 1;
       const uchar seed_level =
           static_cast<uchar>(seedLevel(params_, background_.brightness.at<uchar>(by, b)));

@@ -87,6 +87,7 @@ class LightBarFinder {
 
   LightBarParams params_;
   LocalBackground background_;
+  cv::Mat block_max_;  // CV_8U, one pixel per block: its largest byte (blockMaxBytes32)
   cv::Mat binary_;
   cv::Mat written_blocks_;  // CV_8U, one pixel per block: 1 where binary_ may be nonzero
   cv::Mat core_measure_;    // coreMeasure (lit_pixels.hpp) where a block was lit, else 0

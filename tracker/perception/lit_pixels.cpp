@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <opencv2/core/hal/intrin.hpp>
+#include <vector>
 
 namespace tracker {
 
@@ -40,6 +41,48 @@ uchar maxByte(const uchar* bytes, int n) {
 #endif
   for (; i < n; ++i) m = std::max(m, bytes[i]);
   return m;
+}
+
+void blockMaxBytes32(const cv::Mat& bgr, cv::Mat& maxima) {
+  constexpr int kBlockPx = 32, kBlockBytes = 3 * kBlockPx;
+  const int bw = (bgr.cols + kBlockPx - 1) / kBlockPx, bh = (bgr.rows + kBlockPx - 1) / kBlockPx;
+  maxima.create(bh, bw, CV_8UC1);
+  const int row_bytes = 3 * bgr.cols;
+  int whole_blocks = 0;  // their maxima are kept as vectors until the block row ends
+#if CV_SIMD128
+  whole_blocks = bgr.cols / kBlockPx;
+  std::vector<cv::v_uint8x16> acc(static_cast<size_t>(whole_blocks));
+#endif
+  for (int by = 0; by < bh; ++by) {
+    uchar* block_max = maxima.ptr<uchar>(by);
+    std::fill(block_max, block_max + bw, uchar(0));
+#if CV_SIMD128
+    std::fill(acc.begin(), acc.end(), cv::v_setzero_u8());
+#endif
+    const int y_end = std::min(bgr.rows, (by + 1) * kBlockPx);
+    for (int y = by * kBlockPx; y < y_end; y += 2) {
+      const uchar* row = bgr.ptr<uchar>(y);
+      int b = 0;
+#if CV_SIMD128
+      for (const uchar* p = row; b < whole_blocks; ++b, p += kBlockBytes) {
+        const cv::v_uint8x16 m01 = cv::v_max(cv::v_load(p), cv::v_load(p + 16));
+        const cv::v_uint8x16 m23 = cv::v_max(cv::v_load(p + 32), cv::v_load(p + 48));
+        const cv::v_uint8x16 m45 = cv::v_max(cv::v_load(p + 64), cv::v_load(p + 80));
+        acc[static_cast<size_t>(b)] =
+            cv::v_max(acc[static_cast<size_t>(b)], cv::v_max(m01, cv::v_max(m23, m45)));
+      }
+#endif
+      for (; b < bw; ++b) {
+        const int begin = b * kBlockBytes;
+        block_max[b] =
+            std::max(block_max[b], maxByte(row + begin, std::min(kBlockBytes, row_bytes - begin)));
+      }
+    }
+#if CV_SIMD128
+    for (int b = 0; b < whole_blocks; ++b)
+      block_max[b] = static_cast<uchar>(cv::v_reduce_max(acc[static_cast<size_t>(b)]));
+#endif
+  }
 }
 
 bool markLitPixels(const uchar* bgr, int n, uchar threshold, uchar seed_level, uchar* lit,

@@ -43,6 +43,11 @@ uchar seedMeasure(const uchar* bgr);
 // The largest byte of n bytes (n >= 1): an upper bound of every measure of the pixels.
 uchar maxByte(const uchar* bytes, int n);
 
+// The largest byte of each 32 x 32 px block of a BGR frame, over every other row from the
+// block's first (CV_8U, one pixel per block; partial blocks at the right and bottom edges
+// count what they cover): maxByte over each block's rows, in one vectorised pass.
+void blockMaxBytes32(const cv::Mat& bgr, cv::Mat& maxima);
+
 // Marks each of n BGR pixels in `lit`: 0 unless its lit measure exceeds `threshold`, else its
 // seed measure but at least 1 (so a blob's seeds are found on the lit map alone), and writes
 // its core measure to `core`. Returns whether one of them is a seed at seed_level.
