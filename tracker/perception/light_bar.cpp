@@ -598,6 +598,7 @@ void LightBarFinder::mapBackground(const cv::Mat& bgr) {
       }
     }
     for (int bx = 0; bx < bw; ++bx) {
+      // The samples of the block's row: kStride / 2 + k kStride from its left edge, inside.
       const int columns =
           (std::min(bgr.cols, (bx + 1) * kBlockPx) - bx * kBlockPx + kStride / 2 - 1) / kStride;
       const int n = std::max(1, rows * columns);
