@@ -581,7 +581,8 @@ LightBarFinder::LightBarFinder(LightBarParams params) : params_(params) {
 void LightBarFinder::mapBackground(const cv::Mat& bgr) {
   constexpr int kStride = 8;
   const int bw = (bgr.cols + kBlockPx - 1) / kBlockPx, bh = (bgr.rows + kBlockPx - 1) / kBlockPx;
-  cv::Mat means[3] = {cv::Mat(bh, bw, CV_8U), cv::Mat(bh, bw, CV_8U), cv::Mat(bh, bw, CV_8U)};
+  cv::Mat* means[3] = {&background_.lit, &background_.middle, &background_.brightness};
+  for (cv::Mat* mean : means) mean->create(bh, bw, CV_8U);  // the last frame's buffers
   std::vector<int> sums(3 * static_cast<size_t>(bw));
   for (int by = 0; by < bh; ++by) {
     std::fill(sums.begin(), sums.end(), 0);
@@ -603,12 +604,11 @@ void LightBarFinder::mapBackground(const cv::Mat& bgr) {
           (std::min(bgr.cols, (bx + 1) * kBlockPx) - bx * kBlockPx + kStride / 2 - 1) / kStride;
       const int n = std::max(1, rows * columns);
       for (int m = 0; m < 3; ++m)
-        means[m].at<uchar>(by, bx) = static_cast<uchar>(sums[3 * static_cast<size_t>(bx) + m] / n);
+        means[m]->at<uchar>(by, bx) = static_cast<uchar>(sums[3 * static_cast<size_t>(bx) + m] / n);
     }
   }
-  for (cv::Mat& mean : means)
-    cv::erode(mean, mean, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
-  background_ = {means[0], means[1], means[2]};
+  for (cv::Mat* mean : means)
+    cv::erode(*mean, *mean, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
 }
 
 // Sets the lit map of a frame of `size` to 0. Only the blocks the last frame left lit are

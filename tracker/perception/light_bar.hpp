@@ -56,7 +56,7 @@ struct LightBar {
   float tilt_deg = 0.f;  // signed angle of the axis from the image vertical, top to the right > 0
   Color color = Color::Red;
   float color_contrast = 0.f;  // (sum B - sum R) / (sum B + sum R): > 0 blue, < 0 red
-  int peak_dn = 0;             // the brightest lit measure of the blob it was cut from
+  int peak_dn = 0;             // the brightest core measure of the blob it was cut from
 };
 
 // Unit vector along a bar, pointing from top to bottom.
