@@ -1,6 +1,7 @@
 // The light-bar stage's per-pixel test (tracker/perception/lit_pixels.hpp): its values on
 // pixels of known kinds, and the vectorised run marker bit-identical to the per-pixel
-// functions on random runs of every length (vector body and scalar tail).
+// functions on random runs of every length (vector body and scalar tail), and the background
+// map's row samples equal to them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,6 +18,8 @@ using tracker::isSeed;
 using tracker::litMeasure;
 using tracker::markLitPixels;
 using tracker::maxByte;
+using tracker::middleChannel;
+using tracker::sampleRowMeasures;
 using tracker::seedMeasure;
 
 struct Bgr {
@@ -117,6 +120,27 @@ TEST(LitPixels, VectorisedRunsEqualThePerPixelFunctions) {
   EXPECT_GT(lit_pixels, pixels / 10);
   EXPECT_LT(lit_pixels, pixels * 9 / 10);
   EXPECT_GT(seeded_runs, 400);
+}
+
+TEST(LitPixels, RowSamplesAreThePerPixelMeasuresOfEvery8thPixel) {
+  std::mt19937 rng(99);
+  int samples_seen = 0;
+  for (int width = 1; width <= 400; ++width) {
+    std::vector<uchar> row(3 * static_cast<size_t>(width));
+    for (uchar& c : row) c = drawChannel(rng);
+    std::vector<uchar> lit(static_cast<size_t>(width)), middle(lit.size()), brightness(lit.size());
+    const int n =
+        sampleRowMeasures(row.data(), width, lit.data(), middle.data(), brightness.data());
+    ASSERT_EQ(n, width > 4 ? (width - 4 + 7) / 8 : 0) << "width " << width;
+    for (int k = 0; k < n; ++k) {
+      const uchar* p = row.data() + 3 * (4 + 8 * k);
+      ASSERT_EQ(lit[static_cast<size_t>(k)], litMeasure(p)) << "width " << width << " sample " << k;
+      ASSERT_EQ(middle[static_cast<size_t>(k)], middleChannel(p)) << "width " << width;
+      ASSERT_EQ(brightness[static_cast<size_t>(k)], std::max({p[0], p[1], p[2]}));
+    }
+    samples_seen += n;
+  }
+  EXPECT_GT(samples_seen, 9000);  // the vector body (16 samples) ran on most widths
 }
 
 }  // namespace

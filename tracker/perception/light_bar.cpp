@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <functional>
 #include <opencv2/core/hal/intrin.hpp>
@@ -556,6 +557,27 @@ void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& b
   }
 }
 
+// Each pixel of a small CV_8U map becomes the least of its 3 x 3 neighbourhood (the map's
+// edge repeated beyond it): cv::erode with its default kernel, without its set-up, which
+// costs more than the map's few thousand pixels.
+void erode3x3(cv::Mat& map) {
+  cv::Mat across(map.size(), CV_8U);
+  const int w = map.cols, h = map.rows;
+  for (int y = 0; y < h; ++y) {
+    const uchar* in = map.ptr<uchar>(y);
+    uchar* out = across.ptr<uchar>(y);
+    for (int x = 0; x < w; ++x)
+      out[x] = std::min({in[std::max(0, x - 1)], in[x], in[std::min(w - 1, x + 1)]});
+  }
+  for (int y = 0; y < h; ++y) {
+    const uchar* up = across.ptr<uchar>(std::max(0, y - 1));
+    const uchar* row = across.ptr<uchar>(y);
+    const uchar* down = across.ptr<uchar>(std::min(h - 1, y + 1));
+    uchar* out = map.ptr<uchar>(y);
+    for (int x = 0; x < w; ++x) out[x] = std::min({up[x], row[x], down[x]});
+  }
+}
+
 }  // namespace
 
 cv::Point2f barAxis(const LightBar& bar) {
@@ -579,36 +601,37 @@ LightBarFinder::LightBarFinder(LightBarParams params) : params_(params) {
 // every 8th row (a bar cannot hide from a mean, but it raises it), then the darkest block
 // of each 3 x 3 neighbourhood, so a block a bar fills still sees the background beside it.
 void LightBarFinder::mapBackground(const cv::Mat& bgr) {
-  constexpr int kStride = 8;
+  constexpr int kStride = 8, kSamplesPerBlock = kBlockPx / kStride;
   const int bw = (bgr.cols + kBlockPx - 1) / kBlockPx, bh = (bgr.rows + kBlockPx - 1) / kBlockPx;
   cv::Mat* means[3] = {&background_.lit, &background_.middle, &background_.brightness};
   for (cv::Mat* mean : means) mean->create(bh, bw, CV_8U);  // the last frame's buffers
-  std::vector<int> sums(3 * static_cast<size_t>(bw));
+  // One row's samples of each measure, padded to whole blocks, and their sums down the
+  // block's rows (at most 4 x 255).
+  const size_t padded = static_cast<size_t>(bw) * kSamplesPerBlock;
+  std::vector<uchar> measures(3 * padded, 0);
+  std::vector<uint16_t> column_sums(3 * padded);
   for (int by = 0; by < bh; ++by) {
-    std::fill(sums.begin(), sums.end(), 0);
+    std::fill(column_sums.begin(), column_sums.end(), uint16_t{0});
     const int y_end = std::min(bgr.rows, (by + 1) * kBlockPx);
     int rows = 0;
     for (int y = by * kBlockPx + kStride / 2; y < y_end; y += kStride, ++rows) {
-      const uchar* p = bgr.ptr<uchar>(y);
-      for (int x = kStride / 2; x < bgr.cols; x += kStride) {
-        const uchar* px = p + 3 * x;
-        int* sum = &sums[3 * static_cast<size_t>(x / kBlockPx)];
-        sum[0] += litMeasure(px);
-        sum[1] += middleChannel(px);
-        sum[2] += std::max(std::max(px[0], px[1]), px[2]);
-      }
+      sampleRowMeasures(bgr.ptr<uchar>(y), bgr.cols, measures.data(), measures.data() + padded,
+                        measures.data() + 2 * padded);
+      for (size_t k = 0; k < 3 * padded; ++k) column_sums[k] += measures[k];  // vectorised
     }
     for (int bx = 0; bx < bw; ++bx) {
       // The samples of the block's row: kStride / 2 + k kStride from its left edge, inside.
       const int columns =
           (std::min(bgr.cols, (bx + 1) * kBlockPx) - bx * kBlockPx + kStride / 2 - 1) / kStride;
       const int n = std::max(1, rows * columns);
-      for (int m = 0; m < 3; ++m)
-        means[m]->at<uchar>(by, bx) = static_cast<uchar>(sums[3 * static_cast<size_t>(bx) + m] / n);
+      for (int m = 0; m < 3; ++m) {
+        const uint16_t* s =
+            column_sums.data() + m * padded + kSamplesPerBlock * static_cast<size_t>(bx);
+        means[m]->at<uchar>(by, bx) = static_cast<uchar>((s[0] + s[1] + s[2] + s[3]) / n);
+      }
     }
   }
-  for (cv::Mat* mean : means)
-    cv::erode(*mean, *mean, cv::Mat(), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  for (cv::Mat* mean : means) erode3x3(*mean);
 }
 
 // Sets the lit map of a frame of `size` to 0. Only the blocks the last frame left lit are

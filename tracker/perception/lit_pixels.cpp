@@ -85,6 +85,39 @@ void blockMaxBytes32(const cv::Mat& bgr, cv::Mat& maxima) {
   }
 }
 
+int sampleRowMeasures(const uchar* bgr_row, int width, uchar* lit, uchar* middle,
+                      uchar* brightness) {
+  constexpr int kFirst = 4, kStride = 8, kChunk = 16;
+  const int samples = width > kFirst ? (width - kFirst + kStride - 1) / kStride : 0;
+  int k = 0;
+#if CV_SIMD128
+  const cv::v_uint8x16 clipped = cv::v_setall_u8(kClippedDn), zero = cv::v_setzero_u8();
+  for (; k + kChunk <= samples; k += kChunk) {
+    // The samples' channels, gathered into planes.
+    uchar b[kChunk], g[kChunk], r[kChunk];
+    const uchar* p = bgr_row + 3 * (kFirst + kStride * k);
+    for (int i = 0; i < kChunk; ++i, p += 3 * kStride) b[i] = p[0], g[i] = p[1], r[i] = p[2];
+    const cv::v_uint8x16 vb = cv::v_load(b), vg = cv::v_load(g), vr = cv::v_load(r);
+    const cv::v_uint8x16 hi_br = cv::v_max(vb, vr), hi = cv::v_max(hi_br, vg);
+    const cv::v_uint8x16 lo = cv::v_min(cv::v_min(vb, vg), vr);
+    const cv::v_uint8x16 chroma3 = (hi_br - lo) + (hi_br - lo) + (hi_br - lo);  // saturating
+    const cv::v_uint8x16 measure = cv::v_select(hi_br >= clipped, hi_br, cv::v_min(hi_br, chroma3));
+    cv::v_store(lit + k, cv::v_select(lo >= clipped, zero, measure));
+    // The middle of three: the largest of the pairwise minima.
+    cv::v_store(middle + k,
+                cv::v_max(cv::v_max(cv::v_min(vb, vg), cv::v_min(vg, vr)), cv::v_min(vb, vr)));
+    cv::v_store(brightness + k, hi);
+  }
+#endif
+  for (; k < samples; ++k) {
+    const uchar* p = bgr_row + 3 * (kFirst + kStride * k);
+    lit[k] = litMeasure(p);
+    middle[k] = middleChannel(p);
+    brightness[k] = std::max({p[0], p[1], p[2]});
+  }
+  return samples;
+}
+
 bool markLitPixels(const uchar* bgr, int n, uchar threshold, uchar seed_level, uchar* lit,
                    uchar* core) {
   int i = 0;

@@ -13,8 +13,8 @@ namespace tracker {
 
 constexpr uchar kClippedDn = 240;  // at or above: the channel clipped (some pipelines clip at 244)
 
-// The lit measure of one BGR pixel. (Inline, with middleChannel: the background map calls
-// them on every sampled pixel.)
+// The lit measure of one BGR pixel. (Inline, with middleChannel: the vectorised functions
+// below call them on their scalar tails.)
 inline uchar litMeasure(const uchar* p) {
   const uchar hi = std::max(p[0], p[2]), lo = std::min({p[0], p[1], p[2]});
   if (lo >= kClippedDn) return 0;
@@ -39,6 +39,13 @@ bool isSeed(const uchar* bgr, uchar seed_level);
 // The lit measure of a vivid pixel (max(B, R) - min(B, G, R) at least max(B, R) / 3), else 0:
 // a pixel is a seed at level L >= 1 exactly when this is at least L.
 uchar seedMeasure(const uchar* bgr);
+
+// The three measures of the background map (the lit measure, middleChannel and max(B, G, R))
+// of every 8th pixel of a BGR row of `width` pixels, from pixel 4 on: sample k is pixel
+// 4 + 8 k, written to lit[k], middle[k] and brightness[k]. Returns the number of samples.
+// Vectorised; bit-identical to litMeasure and middleChannel.
+int sampleRowMeasures(const uchar* bgr_row, int width, uchar* lit, uchar* middle,
+                      uchar* brightness);
 
 // The largest byte of n bytes (n >= 1): an upper bound of every measure of the pixels.
 uchar maxByte(const uchar* bytes, int n);
