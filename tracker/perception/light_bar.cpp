@@ -74,6 +74,17 @@ float colorContrastOf(const cv::Mat& bgr, const cv::Rect& box, int lit_level) {
 
 // Bilinear sample of a CV_8U patch; points outside read as the nearest border pixel.
 float sampleBilinear(const cv::Mat& grey, float x, float y) {
+  if (x >= 0.f && y >= 0.f && x < static_cast<float>(grey.cols - 1) &&
+      y < static_cast<float>(grey.rows - 1)) {
+    // Inside (the common case): the same arithmetic without the clamps.
+    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+    const float fx = x - x0, fy = y - y0;
+    const uchar* r0 = grey.data + y0 * grey.step[0] + x0;
+    const uchar* r1 = r0 + grey.step[0];
+    const float top = r0[0] + fx * (r0[1] - r0[0]);
+    const float bottom = r1[0] + fx * (r1[1] - r1[0]);
+    return top + fy * (bottom - top);
+  }
   x = std::clamp(x, 0.f, static_cast<float>(grey.cols - 1));
   y = std::clamp(y, 0.f, static_cast<float>(grey.rows - 1));
   const int x0 = std::min(static_cast<int>(x), grey.cols - 2 < 0 ? 0 : grey.cols - 2);
