@@ -4,12 +4,12 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <functional>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "tracker/core/angles.hpp"
+#include "tracker/perception/lit_blobs.hpp"
 #include "tracker/perception/lit_pixels.hpp"
 
 namespace tracker {
@@ -328,41 +328,6 @@ cv::Mat middleChannelOf(const cv::Mat& bgr_patch) {
   return mid;
 }
 
-// `lit` without its isolated pixels (no lit 8-neighbour), in `traced`; what lies beyond
-// `lit` counts as unlit. An isolated pixel's outline is one point, which regionsOf drops; a
-// bright frame has a thousand and more, and tracing them is much of findContours' work.
-void withoutIsolatedPixels(const cv::Mat& lit, cv::Mat& traced) {
-  traced.create(lit.size(), CV_8UC1);
-  const int w = lit.cols;
-  const std::vector<uchar> none(static_cast<size_t>(w), 0);
-  for (int y = 0; y < lit.rows; ++y) {
-    const uchar* up = y > 0 ? lit.ptr<uchar>(y - 1) : none.data();
-    const uchar* row = lit.ptr<uchar>(y);
-    const uchar* down = y + 1 < lit.rows ? lit.ptr<uchar>(y + 1) : none.data();
-    uchar* out = traced.ptr<uchar>(y);
-    const auto at = [w](const uchar* r, int x) { return x >= 0 && x < w ? r[x] : uchar(0); };
-    const auto keep_one = [&](int x) {
-      const uchar around = std::max({at(up, x - 1), up[x], at(up, x + 1), at(row, x - 1),
-                                     at(row, x + 1), at(down, x - 1), down[x], at(down, x + 1)});
-      out[x] = around ? row[x] : 0;
-    };
-    int x = 0;
-    if (w > 0) keep_one(x++);
-#if CV_SIMD128
-    const cv::v_uint8x16 zero = cv::v_setzero_u8();
-    for (; x + 17 <= w; x += 16) {
-      const cv::v_uint8x16 around =
-          cv::v_max(cv::v_max(cv::v_max(cv::v_load(up + x - 1), cv::v_load(up + x)),
-                              cv::v_max(cv::v_load(up + x + 1), cv::v_load(row + x - 1))),
-                    cv::v_max(cv::v_max(cv::v_load(row + x + 1), cv::v_load(down + x - 1)),
-                              cv::v_max(cv::v_load(down + x), cv::v_load(down + x + 1))));
-      cv::v_store(out + x, cv::v_select(around > zero, cv::v_load(row + x), zero));
-    }
-#endif
-    for (; x < w; ++x) keep_one(x);
-  }
-}
-
 // A blob: its outer outline and bounding box (image pixels), a box-sized mask (255 inside,
 // holes filled) and its pixel count.
 struct Region {
@@ -378,11 +343,9 @@ double blobAreaPx(const std::vector<cv::Point>& contour) {
   return cv::contourArea(contour) + 0.5 * cv::arcLength(contour, true) + 1.0;
 }
 
-// The regions of outer contours (image coordinates) of at least min_area pixels whose
-// bounding box passes `keep`; without masks when `with_masks` is false (a bar's core is
-// judged by its outline and box alone).
+// The regions of outer contours (image coordinates) of at least min_area pixels; without
+// masks when `with_masks` is false (a bar's core is judged by its outline and box alone).
 std::vector<Region> regionsOf(const std::vector<std::vector<cv::Point>>& contours, double min_area,
-                              const std::function<bool(const cv::Rect&)>& keep = {},
                               bool with_masks = true) {
   std::vector<Region> regions;
   for (size_t i = 0; i < contours.size(); ++i) {
@@ -391,7 +354,6 @@ std::vector<Region> regionsOf(const std::vector<std::vector<cv::Point>>& contour
     r.area = blobAreaPx(contours[i]);
     if (r.area < min_area) continue;
     r.box = cv::boundingRect(contours[i]);
-    if (keep && !keep(r.box)) continue;
     r.outline = contours[i];
     if (!with_masks) {
       regions.push_back(std::move(r));
@@ -428,7 +390,7 @@ std::vector<Region> coresOf(const cv::Mat& values, const Region& region, int pea
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(framed, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE,
                    region.box.tl() - cv::Point(1, 1));
-  return regionsOf(contours, min_area, {}, with_masks);
+  return regionsOf(contours, min_area, with_masks);
 }
 
 bool hasBarShape(const Region& core, const LightBarParams& params, CoarseBar& coarse) {
@@ -719,13 +681,8 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
   const cv::Rect lit = binarise(bgr);
   std::vector<LightBar> bars;
   if (lit.empty()) return bars;
-  contours_.clear();
-  // Outlines as runs' end points (CHAIN_APPROX_SIMPLE): the same polygons, far fewer points
-  // to fill.
-  withoutIsolatedPixels(binary_(lit), traced_);
-  cv::findContours(traced_, contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE, lit.tl());
   // A blob with no seed in its box (lit_pixels.hpp) is the edge or glint of something
-  // merely bright, never a light: it is not traced further.
+  // merely bright, never a light: it is not traced.
   // Nor is a blob whose lit pixels are not, on the whole, red or blue (the colored fringes
   // of white things are both).
   const auto may_be_light = [&](const cv::Rect& box) {
@@ -748,7 +705,16 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
     }
     return std::abs(sum_b - sum_r) >= params_.min_color_contrast * (sum_b + sum_r);
   };
-  for (const Region& blob : regionsOf(contours_, params_.min_area_px, may_be_light))
+  blobs_.find(binary_, lit);
+  contours_.clear();
+  // Last blob first, as findContours lists them; findContours leaves out a blob in another's
+  // hole, and a blob in a box under min_area_px - 1 pixels is smaller than min_area_px.
+  for (int b = blobs_.count() - 1; b >= 0; --b) {
+    const cv::Rect& box = blobs_.box(b);
+    if (box.area() + 1 < params_.min_area_px || !may_be_light(box) || blobs_.isNested(b)) continue;
+    contours_.push_back(blobs_.outlineOf(b));
+  }
+  for (const Region& blob : regionsOf(contours_, params_.min_area_px))
     barsOfBlob(bgr, core_measure_, blob, params_, background_, bars);
   joinBarsEndToEnd(bars);
   dropDuplicateBars(bars);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tracker/core/types.hpp"
+#include "tracker/perception/lit_blobs.hpp"
 
 namespace tracker {
 
@@ -91,8 +92,8 @@ class LightBarFinder {
   cv::Mat binary_;
   cv::Mat written_blocks_;  // CV_8U, one pixel per block: 1 where binary_ may be nonzero
   cv::Mat core_measure_;    // coreMeasure (lit_pixels.hpp) where a block was lit, else 0
-  cv::Mat traced_;          // the lit map's ROI without isolated pixels: what findContours traces
-  std::vector<std::vector<cv::Point>> contours_;
+  LitBlobs blobs_;
+  std::vector<std::vector<cv::Point>> contours_;  // the outlines of the blobs that may be lights
 };
 
 }  // namespace tracker

@@ -1,0 +1,147 @@
+#include "tracker/perception/lit_blobs.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <opencv2/core/hal/intrin.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace tracker {
+
+void LitBlobs::find(const cv::Mat& lit, const cv::Rect& roi) {
+  roi_ = roi & cv::Rect(0, 0, lit.cols, lit.rows);
+  findRuns(lit, roi_);
+  joinTouchingRuns();
+  collectBlobs();
+  outlines_.assign(boxes_.size(), {});
+}
+
+void LitBlobs::findRuns(const cv::Mat& lit, const cv::Rect& roi) {
+  runs_.clear();
+  row_start_.assign(1, 0);
+  const int end = roi.x + roi.width;
+  for (int y = roi.y; y < roi.y + roi.height; ++y) {
+    const uchar* row = lit.ptr<uchar>(y);
+    int x = roi.x;
+    while (x < end) {
+#if CV_SIMD128
+      // Most of a lit map is 0: skip it 16 pixels at a time.
+      const cv::v_uint8x16 zero = cv::v_setzero_u8();
+      while (x + 16 <= end && !cv::v_check_any(cv::v_load(row + x) > zero)) x += 16;
+#endif
+      while (x < end && !row[x]) ++x;
+      if (x == end) break;
+      const int x0 = x;
+      while (x < end && row[x]) ++x;
+      runs_.push_back({y, x0, x});
+    }
+    row_start_.push_back(static_cast<int>(runs_.size()));
+  }
+}
+
+int LitBlobs::rootOf(int run) {
+  while (parent_[static_cast<size_t>(run)] != run) {
+    int& up = parent_[static_cast<size_t>(run)];
+    up = parent_[static_cast<size_t>(up)];  // path halving
+    run = up;
+  }
+  return run;
+}
+
+// A run touches a run of the row above when their pixels are 8-neighbours: the upper run
+// starts at most one pixel after the lower ends, and ends at most one pixel before it starts.
+void LitBlobs::joinTouchingRuns() {
+  parent_.resize(runs_.size());
+  for (size_t i = 0; i < runs_.size(); ++i) parent_[i] = static_cast<int>(i);
+  for (size_t r = 1; r + 1 < row_start_.size(); ++r) {
+    int above = row_start_[r - 1];
+    const int above_end = row_start_[r];
+    for (int i = row_start_[r]; i < row_start_[r + 1]; ++i) {
+      const Run& run = runs_[static_cast<size_t>(i)];
+      while (above < above_end && runs_[static_cast<size_t>(above)].x1 < run.x0) ++above;
+      for (int j = above; j < above_end && runs_[static_cast<size_t>(j)].x0 <= run.x1; ++j) {
+        const int a = rootOf(i), b = rootOf(j);
+        // The earlier run stays the root: a blob's root is its first run in raster order.
+        if (a != b) parent_[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+      }
+    }
+  }
+}
+
+void LitBlobs::collectBlobs() {
+  boxes_.clear();
+  blob_of_run_.resize(runs_.size());
+  std::vector<int> blob_x1, blob_y1;  // one past each box's right and bottom edge
+  for (size_t i = 0; i < runs_.size(); ++i) {
+    const Run& run = runs_[i];
+    const int root = rootOf(static_cast<int>(i));
+    if (root == static_cast<int>(i)) {
+      blob_of_run_[i] = count();
+      boxes_.emplace_back(run.x0, run.y, 0, 0);
+      blob_x1.push_back(run.x1);
+      blob_y1.push_back(run.y + 1);
+    } else {
+      blob_of_run_[i] = blob_of_run_[static_cast<size_t>(root)];  // the root came first
+    }
+    const size_t b = static_cast<size_t>(blob_of_run_[i]);
+    boxes_[b].x = std::min(boxes_[b].x, run.x0);
+    blob_x1[b] = std::max(blob_x1[b], run.x1);
+    blob_y1[b] = run.y + 1;
+  }
+  for (size_t b = 0; b < boxes_.size(); ++b) {
+    boxes_[b].width = blob_x1[b] - boxes_[b].x;
+    boxes_[b].height = blob_y1[b] - boxes_[b].y;
+  }
+  // The runs of each blob, in raster order (a counting sort by blob).
+  blob_start_.assign(boxes_.size() + 1, 0);
+  for (const int b : blob_of_run_) ++blob_start_[static_cast<size_t>(b) + 1];
+  for (size_t b = 1; b < blob_start_.size(); ++b) blob_start_[b] += blob_start_[b - 1];
+  runs_by_blob_.resize(runs_.size());
+  std::vector<int> next(blob_start_.begin(), blob_start_.end() - 1);
+  for (size_t i = 0; i < runs_.size(); ++i)
+    runs_by_blob_[static_cast<size_t>(next[static_cast<size_t>(blob_of_run_[i])]++)] =
+        static_cast<int>(i);
+}
+
+std::vector<cv::Point> LitBlobs::outlineOf(int blob) const {
+  const cv::Rect& box = boxes_[static_cast<size_t>(blob)];
+  // The blob alone, framed by zeros, so that its outline is the one traced on the whole map.
+  cv::Mat framed(box.height + 2, box.width + 2, CV_8UC1, cv::Scalar(0));
+  for (int k = blob_start_[static_cast<size_t>(blob)]; k < blob_start_[static_cast<size_t>(blob) + 1];
+       ++k) {
+    const Run& run = runs_[static_cast<size_t>(runs_by_blob_[static_cast<size_t>(k)])];
+    std::memset(framed.ptr<uchar>(run.y - box.y + 1) + run.x0 - box.x + 1, 255,
+                static_cast<size_t>(run.x1 - run.x0));
+  }
+  std::vector<std::vector<cv::Point>> outlines;
+  cv::findContours(framed, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE,
+                   box.tl() - cv::Point(1, 1));
+  return outlines.empty() ? std::vector<cv::Point>{} : outlines.front();
+}
+
+// A blob in a hole of another has pixels of that one to its left and to its right on its
+// first row (a ray from inside a hole crosses the enclosing blob both ways), and lies in that
+// one's box; only then is the other's outline traced and asked.
+bool LitBlobs::isNested(int blob) const {
+  const cv::Rect& box = boxes_[static_cast<size_t>(blob)];
+  const size_t row = static_cast<size_t>(box.y - roi_.y);
+  const int first_x =
+      runs_[static_cast<size_t>(runs_by_blob_[static_cast<size_t>(blob_start_[static_cast<size_t>(blob)])])]
+          .x0;
+  const int row_begin = row_start_[row], row_end = row_start_[row + 1];
+  for (int i = row_begin; i < row_end && runs_[static_cast<size_t>(i)].x1 <= first_x; ++i) {
+    const int other = blob_of_run_[static_cast<size_t>(i)];
+    if (other == blob || (boxes_[static_cast<size_t>(other)] & box) != box) continue;
+    bool right_of = false;
+    for (int j = row_end - 1; j > i && !right_of; --j)
+      right_of = blob_of_run_[static_cast<size_t>(j)] == other &&
+                 runs_[static_cast<size_t>(j)].x0 > first_x;
+    if (!right_of) continue;
+    std::vector<cv::Point>& outline = outlines_[static_cast<size_t>(other)];
+    if (outline.empty()) outline = outlineOf(other);
+    if (cv::pointPolygonTest(outline, cv::Point2f(static_cast<float>(first_x), box.y), false) > 0)
+      return true;
+  }
+  return false;
+}
+
+}  // namespace tracker
