@@ -29,10 +29,17 @@ cv::Mat randomLitMap(cv::Size size, std::mt19937& rng) {
   for (int k = 0; k < 60; ++k) {
     const cv::Point p(x(rng), y(rng)), q(x(rng), y(rng));
     switch (rng() % 4) {
-      case 0: lit.at<uchar>(p) = static_cast<uchar>(1 + rng() % 255); break;
-      case 1: cv::line(lit, p, p + (q - p) / 4, cv::Scalar(1 + rng() % 255), 1, cv::LINE_8); break;
-      case 2: cv::circle(lit, p, r(rng), cv::Scalar(200), cv::FILLED); break;
-      default: cv::circle(lit, p, r(rng) + 4, cv::Scalar(90), 1 + static_cast<int>(rng() % 2));
+      case 0:
+        lit.at<uchar>(p) = static_cast<uchar>(1 + rng() % 255);
+        break;
+      case 1:
+        cv::line(lit, p, p + (q - p) / 4, cv::Scalar(1 + rng() % 255), 1, cv::LINE_8);
+        break;
+      case 2:
+        cv::circle(lit, p, r(rng), cv::Scalar(200), cv::FILLED);
+        break;
+      default:
+        cv::circle(lit, p, r(rng) + 4, cv::Scalar(90), 1 + static_cast<int>(rng() % 2));
     }
   }
   return lit;
@@ -49,9 +56,9 @@ TEST(LitBlobs, BlobsAreTheEightConnectedComponents) {
     const int n = cv::connectedComponentsWithStats(lit(roi) != 0, labels, stats, centroids, 8);
     std::vector<cv::Rect> expected, found;
     for (int i = 1; i < n; ++i)
-      expected.emplace_back(stats.at<int>(i, cv::CC_STAT_LEFT) + roi.x,
-                            stats.at<int>(i, cv::CC_STAT_TOP) + roi.y,
-                            stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+      expected.emplace_back(
+          stats.at<int>(i, cv::CC_STAT_LEFT) + roi.x, stats.at<int>(i, cv::CC_STAT_TOP) + roi.y,
+          stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
     for (int b = 0; b < blobs.count(); ++b) found.push_back(blobs.box(b));
     ASSERT_EQ(boxesOf(found), boxesOf(expected)) << "trial " << trial;
     for (int b = 1; b < blobs.count(); ++b)  // raster order of the first pixel
@@ -84,9 +91,9 @@ TEST(LitBlobs, OutlinesOfTheBlobsNotNestedAreFindContoursExternalOnes) {
 
 TEST(LitBlobs, ABlobInARingsHoleIsNestedAndOneBesideItIsNot) {
   cv::Mat lit(60, 80, CV_8UC1, cv::Scalar(0));
-  cv::rectangle(lit, cv::Rect(10, 10, 40, 30), cv::Scalar(100), 2);  // the ring
+  cv::rectangle(lit, cv::Rect(10, 10, 40, 30), cv::Scalar(100), 2);         // the ring
   cv::rectangle(lit, cv::Rect(20, 20, 6, 6), cv::Scalar(200), cv::FILLED);  // in its hole
-  cv::line(lit, {9, 45}, {9, 55}, cv::Scalar(50));  // below-left: outside the ring's box
+  cv::line(lit, {9, 45}, {9, 55}, cv::Scalar(50));    // below-left: outside the ring's box
   cv::line(lit, {60, 20}, {70, 20}, cv::Scalar(50));  // right of the ring
   LitBlobs blobs;
   blobs.find(lit, cv::Rect(0, 0, lit.cols, lit.rows));

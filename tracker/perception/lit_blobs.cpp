@@ -56,9 +56,9 @@ void LitBlobs::joinTouchingRuns() {
     int above = row_start_[r - 1];
     const int above_end = row_start_[r];
     for (int i = row_start_[r]; i < row_start_[r + 1]; ++i) {
-      const Run& run = runs_[static_cast<size_t>(i)];
-      while (above < above_end && runs_[static_cast<size_t>(above)].x1 < run.x0) ++above;
-      for (int j = above; j < above_end && runs_[static_cast<size_t>(j)].x0 <= run.x1; ++j) {
+      const Run& lower = run(i);
+      while (above < above_end && run(above).x1 < lower.x0) ++above;
+      for (int j = above; j < above_end && run(j).x0 <= lower.x1; ++j) {
         const int a = rootOf(i), b = rootOf(j);
         // The earlier run stays the root: a blob's root is its first run in raster order.
         if (a != b) parent_[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
@@ -72,20 +72,20 @@ void LitBlobs::collectBlobs() {
   blob_of_run_.resize(runs_.size());
   std::vector<int> blob_x1, blob_y1;  // one past each box's right and bottom edge
   for (size_t i = 0; i < runs_.size(); ++i) {
-    const Run& run = runs_[i];
+    const Run& r = runs_[i];
     const int root = rootOf(static_cast<int>(i));
     if (root == static_cast<int>(i)) {
       blob_of_run_[i] = count();
-      boxes_.emplace_back(run.x0, run.y, 0, 0);
-      blob_x1.push_back(run.x1);
-      blob_y1.push_back(run.y + 1);
+      boxes_.emplace_back(r.x0, r.y, 0, 0);
+      blob_x1.push_back(r.x1);
+      blob_y1.push_back(r.y + 1);
     } else {
-      blob_of_run_[i] = blob_of_run_[static_cast<size_t>(root)];  // the root came first
+      blob_of_run_[i] = blobOfRun(root);  // the root came first
     }
     const size_t b = static_cast<size_t>(blob_of_run_[i]);
-    boxes_[b].x = std::min(boxes_[b].x, run.x0);
-    blob_x1[b] = std::max(blob_x1[b], run.x1);
-    blob_y1[b] = run.y + 1;
+    boxes_[b].x = std::min(boxes_[b].x, r.x0);
+    blob_x1[b] = std::max(blob_x1[b], r.x1);
+    blob_y1[b] = r.y + 1;
   }
   for (size_t b = 0; b < boxes_.size(); ++b) {
     boxes_[b].width = blob_x1[b] - boxes_[b].x;
@@ -106,11 +106,10 @@ std::vector<cv::Point> LitBlobs::outlineOf(int blob) const {
   const cv::Rect& box = boxes_[static_cast<size_t>(blob)];
   // The blob alone, framed by zeros, so that its outline is the one traced on the whole map.
   cv::Mat framed(box.height + 2, box.width + 2, CV_8UC1, cv::Scalar(0));
-  for (int k = blob_start_[static_cast<size_t>(blob)]; k < blob_start_[static_cast<size_t>(blob) + 1];
-       ++k) {
-    const Run& run = runs_[static_cast<size_t>(runs_by_blob_[static_cast<size_t>(k)])];
-    std::memset(framed.ptr<uchar>(run.y - box.y + 1) + run.x0 - box.x + 1, 255,
-                static_cast<size_t>(run.x1 - run.x0));
+  for (int k = runsBegin(blob); k < runsEnd(blob); ++k) {
+    const Run& r = run(runs_by_blob_[static_cast<size_t>(k)]);
+    std::memset(framed.ptr<uchar>(r.y - box.y + 1) + r.x0 - box.x + 1, 255,
+                static_cast<size_t>(r.x1 - r.x0));
   }
   std::vector<std::vector<cv::Point>> outlines;
   cv::findContours(framed, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE,
@@ -123,23 +122,22 @@ std::vector<cv::Point> LitBlobs::outlineOf(int blob) const {
 // one's box; only then is the other's outline traced and asked.
 bool LitBlobs::isNested(int blob) const {
   const cv::Rect& box = boxes_[static_cast<size_t>(blob)];
+  const cv::Point first(run(runs_by_blob_[static_cast<size_t>(runsBegin(blob))]).x0, box.y);
   const size_t row = static_cast<size_t>(box.y - roi_.y);
-  const int first_x =
-      runs_[static_cast<size_t>(runs_by_blob_[static_cast<size_t>(blob_start_[static_cast<size_t>(blob)])])]
-          .x0;
   const int row_begin = row_start_[row], row_end = row_start_[row + 1];
-  for (int i = row_begin; i < row_end && runs_[static_cast<size_t>(i)].x1 <= first_x; ++i) {
-    const int other = blob_of_run_[static_cast<size_t>(i)];
-    if (other == blob || (boxes_[static_cast<size_t>(other)] & box) != box) continue;
-    bool right_of = false;
-    for (int j = row_end - 1; j > i && !right_of; --j)
-      right_of = blob_of_run_[static_cast<size_t>(j)] == other &&
-                 runs_[static_cast<size_t>(j)].x0 > first_x;
-    if (!right_of) continue;
+  const auto has_run_right_of_first = [&](int other) {
+    for (int j = row_end - 1; j >= row_begin && run(j).x0 > first.x; --j)
+      if (blobOfRun(j) == other) return true;
+    return false;
+  };
+  for (int i = row_begin; i < row_end && run(i).x1 <= first.x; ++i) {
+    const int other = blobOfRun(i);
+    if (other == blob || (boxes_[static_cast<size_t>(other)] & box) != box ||
+        !has_run_right_of_first(other))
+      continue;
     std::vector<cv::Point>& outline = outlines_[static_cast<size_t>(other)];
     if (outline.empty()) outline = outlineOf(other);
-    if (cv::pointPolygonTest(outline, cv::Point2f(static_cast<float>(first_x), box.y), false) > 0)
-      return true;
+    if (cv::pointPolygonTest(outline, cv::Point2f(first), false) > 0) return true;
   }
   return false;
 }

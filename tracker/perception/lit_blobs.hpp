@@ -34,13 +34,18 @@ class LitBlobs {
   void joinTouchingRuns();
   void collectBlobs();
   int rootOf(int run);
+  const Run& run(int i) const { return runs_[static_cast<size_t>(i)]; }
+  int blobOfRun(int i) const { return blob_of_run_[static_cast<size_t>(i)]; }
+  // The runs of a blob are runs_by_blob_[blob_start_[blob] .. blob_start_[blob + 1] - 1].
+  int runsBegin(int blob) const { return blob_start_[static_cast<size_t>(blob)]; }
+  int runsEnd(int blob) const { return blob_start_[static_cast<size_t>(blob) + 1]; }
 
-  std::vector<Run> runs_;        // in raster order
-  std::vector<int> row_start_;   // runs of ROI row r: row_start_[r] .. row_start_[r + 1] - 1
-  std::vector<int> parent_;      // union-find over runs; a root is its blob's first run
+  std::vector<Run> runs_;       // in raster order
+  std::vector<int> row_start_;  // runs of ROI row r: row_start_[r] .. row_start_[r + 1] - 1
+  std::vector<int> parent_;     // union-find over runs; a root is its blob's first run
   std::vector<int> blob_of_run_;
-  std::vector<int> runs_by_blob_;  // run indices, blob by blob
-  std::vector<int> blob_start_;    // blob b's runs: runs_by_blob_[blob_start_[b] .. [b + 1])
+  std::vector<int> runs_by_blob_;  // run indices, blob by blob, each blob's in raster order
+  std::vector<int> blob_start_;
   std::vector<cv::Rect> boxes_;
   // Outlines traced by isNested, kept for the other blobs it asks about (empty: not yet).
   mutable std::vector<std::vector<cv::Point>> outlines_;
