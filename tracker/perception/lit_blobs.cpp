@@ -102,7 +102,9 @@ void LitBlobs::collectBlobs() {
         static_cast<int>(i);
 }
 
-std::vector<cv::Point> LitBlobs::outlineOf(int blob) const {
+const std::vector<cv::Point>& LitBlobs::outlineOf(int blob) const {
+  std::vector<cv::Point>& outline = outlines_[static_cast<size_t>(blob)];
+  if (!outline.empty()) return outline;
   const cv::Rect& box = boxes_[static_cast<size_t>(blob)];
   // The blob alone, framed by zeros, so that its outline is the one traced on the whole map.
   cv::Mat framed(box.height + 2, box.width + 2, CV_8UC1, cv::Scalar(0));
@@ -114,12 +116,13 @@ std::vector<cv::Point> LitBlobs::outlineOf(int blob) const {
   std::vector<std::vector<cv::Point>> outlines;
   cv::findContours(framed, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE,
                    box.tl() - cv::Point(1, 1));
-  return outlines.empty() ? std::vector<cv::Point>{} : outlines.front();
+  if (!outlines.empty()) outline = std::move(outlines.front());
+  return outline;
 }
 
 // A blob in a hole of another has pixels of that one to its left and to its right on its
 // first row (a ray from inside a hole crosses the enclosing blob both ways), and lies in that
-// one's box; only then is the other's outline traced and asked.
+// one's box; only then is the other's outline traced (and kept) and asked.
 bool LitBlobs::isNested(int blob) const {
   const cv::Rect& box = boxes_[static_cast<size_t>(blob)];
   const cv::Point first(run(runs_by_blob_[static_cast<size_t>(runsBegin(blob))]).x0, box.y);
@@ -135,9 +138,7 @@ bool LitBlobs::isNested(int blob) const {
     if (other == blob || (boxes_[static_cast<size_t>(other)] & box) != box ||
         !has_run_right_of_first(other))
       continue;
-    std::vector<cv::Point>& outline = outlines_[static_cast<size_t>(other)];
-    if (outline.empty()) outline = outlineOf(other);
-    if (cv::pointPolygonTest(outline, cv::Point2f(first), false) > 0) return true;
+    if (cv::pointPolygonTest(outlineOf(other), cv::Point2f(first), false) > 0) return true;
   }
   return false;
 }

@@ -20,8 +20,8 @@ class LitBlobs {
   const cv::Rect& box(int blob) const { return boxes_[static_cast<size_t>(blob)]; }
 
   // The outer outline of a blob (image coordinates) as findContours (RETR_EXTERNAL,
-  // CHAIN_APPROX_SIMPLE) traces it on the whole map.
-  std::vector<cv::Point> outlineOf(int blob) const;
+  // CHAIN_APPROX_SIMPLE) traces it on the whole map; traced once, on the first ask.
+  const std::vector<cv::Point>& outlineOf(int blob) const;
 
   // Whether the blob lies in a hole of another (findContours' RETR_EXTERNAL leaves it out).
   bool isNested(int blob) const;
@@ -47,7 +47,7 @@ class LitBlobs {
   std::vector<int> runs_by_blob_;  // run indices, blob by blob, each blob's in raster order
   std::vector<int> blob_start_;
   std::vector<cv::Rect> boxes_;
-  // Outlines traced by isNested, kept for the other blobs it asks about (empty: not yet).
+  // Outlines traced so far (empty: not yet).
   mutable std::vector<std::vector<cv::Point>> outlines_;
   cv::Rect roi_;
 };

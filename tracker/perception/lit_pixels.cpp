@@ -13,6 +13,27 @@ uchar coreOf(uchar hi, uchar lo) {
   return static_cast<uchar>(std::min(static_cast<int>(hi), 3 * (hi - lo)));
 }
 
+#if CV_SIMD128
+// The measures of 16 pixels, as coreMeasure and litMeasure define them.
+struct Measures16 {
+  cv::v_uint8x16 hi;       // max(B, R)
+  cv::v_uint8x16 chroma3;  // 3 (max(B, R) - min(B, G, R)), saturating
+  cv::v_uint8x16 core;     // coreMeasure
+  cv::v_uint8x16 lit;      // litMeasure
+};
+
+Measures16 measures16(const cv::v_uint8x16& b, const cv::v_uint8x16& g, const cv::v_uint8x16& r) {
+  const cv::v_uint8x16 clipped = cv::v_setall_u8(kClippedDn);
+  const cv::v_uint8x16 lo = cv::v_min(cv::v_min(b, g), r);
+  Measures16 m;
+  m.hi = cv::v_max(b, r);
+  m.chroma3 = (m.hi - lo) + (m.hi - lo) + (m.hi - lo);
+  m.core = cv::v_select(m.hi >= clipped, m.hi, cv::v_min(m.hi, m.chroma3));
+  m.lit = cv::v_select(lo >= clipped, cv::v_setzero_u8(), m.core);
+  return m;
+}
+#endif
+
 }  // namespace
 
 uchar coreMeasure(const uchar* p) {
@@ -91,22 +112,17 @@ int sampleRowMeasures(const uchar* bgr_row, int width, uchar* lit, uchar* middle
   const int samples = width > kFirst ? (width - kFirst + kStride - 1) / kStride : 0;
   int k = 0;
 #if CV_SIMD128
-  const cv::v_uint8x16 clipped = cv::v_setall_u8(kClippedDn), zero = cv::v_setzero_u8();
   for (; k + kChunk <= samples; k += kChunk) {
     // The samples' channels, gathered into planes.
     uchar b[kChunk], g[kChunk], r[kChunk];
     const uchar* p = bgr_row + 3 * (kFirst + kStride * k);
     for (int i = 0; i < kChunk; ++i, p += 3 * kStride) b[i] = p[0], g[i] = p[1], r[i] = p[2];
     const cv::v_uint8x16 vb = cv::v_load(b), vg = cv::v_load(g), vr = cv::v_load(r);
-    const cv::v_uint8x16 hi_br = cv::v_max(vb, vr), hi = cv::v_max(hi_br, vg);
-    const cv::v_uint8x16 lo = cv::v_min(cv::v_min(vb, vg), vr);
-    const cv::v_uint8x16 chroma3 = (hi_br - lo) + (hi_br - lo) + (hi_br - lo);  // saturating
-    const cv::v_uint8x16 measure = cv::v_select(hi_br >= clipped, hi_br, cv::v_min(hi_br, chroma3));
-    cv::v_store(lit + k, cv::v_select(lo >= clipped, zero, measure));
+    cv::v_store(lit + k, measures16(vb, vg, vr).lit);
     // The middle of three: the largest of the pairwise minima.
     cv::v_store(middle + k,
                 cv::v_max(cv::v_max(cv::v_min(vb, vg), cv::v_min(vg, vr)), cv::v_min(vb, vr)));
-    cv::v_store(brightness + k, hi);
+    cv::v_store(brightness + k, cv::v_max(cv::v_max(vb, vr), vg));
   }
 #endif
   for (; k < samples; ++k) {
@@ -123,22 +139,18 @@ bool markLitPixels(const uchar* bgr, int n, uchar threshold, uchar seed_level, u
   int i = 0;
   bool seed = false;
 #if CV_SIMD128
-  const cv::v_uint8x16 clipped = cv::v_setall_u8(kClippedDn), zero = cv::v_setzero_u8();
+  const cv::v_uint8x16 zero = cv::v_setzero_u8(), one = cv::v_setall_u8(1);
   const cv::v_uint8x16 thr = cv::v_setall_u8(threshold), seed_thr = cv::v_setall_u8(seed_level);
-  const cv::v_uint8x16 one = cv::v_setall_u8(1);
   cv::v_uint8x16 any_seed = zero;
   for (; i + 16 <= n; i += 16) {
     cv::v_uint8x16 b, g, r;
     cv::v_load_deinterleave(bgr + 3 * i, b, g, r);
-    const cv::v_uint8x16 hi = cv::v_max(b, r);
-    const cv::v_uint8x16 lo = cv::v_min(cv::v_min(b, g), r);
-    const cv::v_uint8x16 chroma3 = (hi - lo) + (hi - lo) + (hi - lo);  // saturating
-    const cv::v_uint8x16 c = cv::v_select(hi >= clipped, hi, cv::v_min(hi, chroma3));
-    const cv::v_uint8x16 m = cv::v_select(lo >= clipped, zero, c);
-    const cv::v_uint8x16 vivid_m = cv::v_select(chroma3 >= hi, m, zero);  // seed measure
-    cv::v_store(lit + i, cv::v_select(m > thr, cv::v_max(vivid_m, one), zero));
-    cv::v_store(core + i, c);
-    any_seed = any_seed | ((m >= seed_thr) & (chroma3 >= hi));
+    const Measures16 m = measures16(b, g, r);
+    const cv::v_uint8x16 vivid = m.chroma3 >= m.hi;
+    const cv::v_uint8x16 seed_measure = cv::v_select(vivid, m.lit, zero);
+    cv::v_store(lit + i, cv::v_select(m.lit > thr, cv::v_max(seed_measure, one), zero));
+    cv::v_store(core + i, m.core);
+    any_seed = any_seed | ((m.lit >= seed_thr) & vivid);
   }
   seed = cv::v_check_any(any_seed);
 #endif
