@@ -21,7 +21,7 @@ aimloop_tracker_stage(protocol SOURCES crc.cpp frame_codec.cpp messages.cpp cloc
 aimloop_tracker_stage(core SOURCES types.cpp strict_yaml.cpp checked_number.cpp
   DEPS ${OpenCV_LIBS} Eigen3::Eigen yaml-cpp fmt::fmt)
 aimloop_tracker_stage(perception
-  SOURCES lit_pixels.cpp lit_blobs.cpp light_bar.cpp armor_detector.cpp number_classifier.cpp pnp_solver.cpp
+  SOURCES lit_pixels.cpp lit_blobs.cpp outer_outline.cpp light_bar.cpp armor_detector.cpp number_classifier.cpp pnp_solver.cpp
     known_pitch_pose.cpp plate_size_memory.cpp
   DEPS tracker_core)
 aimloop_tracker_stage(estimation

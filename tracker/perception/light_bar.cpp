@@ -369,6 +369,21 @@ std::vector<Region> regionsOf(const std::vector<std::vector<cv::Point>>& contour
   return regions;
 }
 
+// The outer outlines findContours (RETR_EXTERNAL) finds on a map, in its order (the last blob
+// first; none in another's hole), moved by `offset`, of the blobs whose box may hold min_area
+// pixels (a blob in a box under min_area - 1 pixels is smaller) and that `keep` keeps, asked
+// before the costlier nesting test.
+template <class Keep>
+void outerOutlinesOf(const LitBlobs& blobs, double min_area, cv::Point offset, const Keep& keep,
+                     std::vector<std::vector<cv::Point>>& outlines) {
+  for (int b = blobs.count() - 1; b >= 0; --b) {
+    const cv::Rect& box = blobs.box(b);
+    if (box.area() + 1 < min_area || !keep(box) || blobs.isNested(b)) continue;
+    outlines.push_back(blobs.outlineOf(b));
+    for (cv::Point& p : outlines.back()) p += offset;
+  }
+}
+
 // The highest value of a region; `values` covers the region's box.
 int peakOf(const cv::Mat& values, const Region& region) {
   double peak = 0.0;
@@ -379,18 +394,22 @@ int peakOf(const cv::Mat& values, const Region& region) {
 // The cores of a region: its pixels whose value is above background + level * (peak -
 // background), the peak being the region's own; `values` covers the region's box. Cut at
 // its own height, a blob loses its glow and the dimmer wall, floor or sticker it touches.
+// `cores` labels them (its buffers reused from call to call).
 std::vector<Region> coresOf(const cv::Mat& values, const Region& region, int peak, int background,
-                            double level, double min_area, bool with_masks) {
+                            double level, double min_area, bool with_masks, LitBlobs& cores) {
   const int cut = background + static_cast<int>(level * std::max(0, peak - background));
-  // A one-pixel frame of zeros, so that no core touches the border of what is traced.
-  cv::Mat framed(region.box.height + 2, region.box.width + 2, CV_8UC1, cv::Scalar(0));
-  cv::Mat above = framed(cv::Rect(1, 1, region.box.width, region.box.height));
-  cv::threshold(values, above, cut, 255, cv::THRESH_BINARY);
-  above &= region.mask;
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(framed, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE,
-                   region.box.tl() - cv::Point(1, 1));
-  return regionsOf(contours, min_area, with_masks);
+  cv::Mat above(region.box.size(), CV_8UC1);
+  for (int y = 0; y < above.rows; ++y) {
+    const uchar* v = values.ptr<uchar>(y);
+    const uchar* inside = region.mask.ptr<uchar>(y);
+    uchar* out = above.ptr<uchar>(y);
+    for (int x = 0; x < above.cols; ++x) out[x] = v[x] > cut && inside[x] ? 255 : 0;
+  }
+  cores.find(above, cv::Rect(0, 0, above.cols, above.rows));
+  std::vector<std::vector<cv::Point>> outlines;
+  outerOutlinesOf(
+      cores, min_area, region.box.tl(), [](const cv::Rect&) { return true; }, outlines);
+  return regionsOf(outlines, min_area, with_masks);
 }
 
 bool hasBarShape(const Region& core, const LightBarParams& params, CoarseBar& coarse) {
@@ -469,15 +488,15 @@ struct Values {
 // core_tip_level).
 template <class TryBar>
 void cutIntoBars(const Values& values, const Region& region, int peak, int background,
-                 const LightBarParams& params, const TryBar& try_bar,
-                 std::vector<Region>* no_core) {
+                 const LightBarParams& params, const TryBar& try_bar, std::vector<Region>* no_core,
+                 LitBlobs& cores) {
   const double min_area = params.min_area_px;
   for (const Region& piece : coresOf(values.in(region.box), region, peak, background,
-                                     params.core_level, min_area, true)) {
+                                     params.core_level, min_area, true, cores)) {
     const int piece_peak = peakOf(values.in(piece.box), piece);
     bool found = false;
     for (const Region& core : coresOf(values.in(piece.box), piece, piece_peak, background,
-                                      params.core_tip_level, min_area, false))
+                                      params.core_tip_level, min_area, false, cores))
       found = try_bar(core) || found;
     if (found) continue;
     if (no_core)
@@ -492,7 +511,7 @@ void cutIntoBars(const Values& values, const Region& region, int peak, int backg
 // bar-shaped core whose brightest channel is clipped is a white core inside a saturated glow: it is
 // cut again on the middle channel, and tried whole only when that finds no bar either.
 void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& blob,
-                const LightBarParams& params, const LocalBackground& local,
+                const LightBarParams& params, const LocalBackground& local, LitBlobs& cores,
                 std::vector<LightBar>& bars) {
   const cv::Point middle = 0.5 * (blob.box.tl() + blob.box.br());
   const int peak = peakOf(core_measure(blob.box), blob);
@@ -513,7 +532,7 @@ void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& b
   };
   std::vector<Region> no_core;
   const Values core_values{core_measure, {0, 0}};
-  cutIntoBars(core_values, blob, peak, background, params, try_bar, &no_core);
+  cutIntoBars(core_values, blob, peak, background, params, try_bar, &no_core, cores);
   for (const Region& piece : no_core) {
     bool found = false;
     if (peakOf(core_values.in(piece.box), piece) >= kClippedDn) {
@@ -524,7 +543,7 @@ void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& b
       };
       const Values mid{middleChannelOf(bgr(piece.box)), piece.box.tl()};
       cutIntoBars(mid, piece, peakOf(mid.in(piece.box), piece), mid_background, params, try_mid,
-                  nullptr);
+                  nullptr, cores);
     }
     if (!found) try_bar(piece);
   }
@@ -707,15 +726,9 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
   };
   blobs_.find(binary_, lit);
   contours_.clear();
-  // Last blob first, as findContours lists them; findContours leaves out a blob in another's
-  // hole, and a blob in a box under min_area_px - 1 pixels is smaller than min_area_px.
-  for (int b = blobs_.count() - 1; b >= 0; --b) {
-    const cv::Rect& box = blobs_.box(b);
-    if (box.area() + 1 < params_.min_area_px || !may_be_light(box) || blobs_.isNested(b)) continue;
-    contours_.push_back(blobs_.outlineOf(b));
-  }
+  outerOutlinesOf(blobs_, params_.min_area_px, {0, 0}, may_be_light, contours_);
   for (const Region& blob : regionsOf(contours_, params_.min_area_px))
-    barsOfBlob(bgr, core_measure_, blob, params_, background_, bars);
+    barsOfBlob(bgr, core_measure_, blob, params_, background_, cores_, bars);
   joinBarsEndToEnd(bars);
   dropDuplicateBars(bars);
   return bars;

@@ -93,6 +93,7 @@ class LightBarFinder {
   cv::Mat written_blocks_;  // CV_8U, one pixel per block: 1 where binary_ may be nonzero
   cv::Mat core_measure_;    // coreMeasure (lit_pixels.hpp) where a block was lit, else 0
   LitBlobs blobs_;
+  LitBlobs cores_;  // the cores of one blob's pieces, cut at their own height
   std::vector<std::vector<cv::Point>> contours_;  // the outlines of the blobs that may be lights
 };
 

@@ -5,6 +5,8 @@
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "tracker/perception/outer_outline.hpp"
+
 namespace tracker {
 
 void LitBlobs::find(const cv::Mat& lit, const cv::Rect& roi) {
@@ -102,6 +104,11 @@ void LitBlobs::collectBlobs() {
         static_cast<int>(i);
 }
 
+cv::Point LitBlobs::firstPixel(int blob) const {
+  return {run(runs_by_blob_[static_cast<size_t>(runsBegin(blob))]).x0,
+          boxes_[static_cast<size_t>(blob)].y};
+}
+
 const std::vector<cv::Point>& LitBlobs::outlineOf(int blob) const {
   std::vector<cv::Point>& outline = outlines_[static_cast<size_t>(blob)];
   if (!outline.empty()) return outline;
@@ -113,10 +120,8 @@ const std::vector<cv::Point>& LitBlobs::outlineOf(int blob) const {
     std::memset(framed.ptr<uchar>(r.y - box.y + 1) + r.x0 - box.x + 1, 255,
                 static_cast<size_t>(r.x1 - r.x0));
   }
-  std::vector<std::vector<cv::Point>> outlines;
-  cv::findContours(framed, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE,
-                   box.tl() - cv::Point(1, 1));
-  if (!outlines.empty()) outline = std::move(outlines.front());
+  outline = outerOutline(framed, firstPixel(blob) - box.tl() + cv::Point(1, 1),
+                         box.tl() - cv::Point(1, 1));
   return outline;
 }
 
@@ -125,7 +130,7 @@ const std::vector<cv::Point>& LitBlobs::outlineOf(int blob) const {
 // one's box; only then is the other's outline traced (and kept) and asked.
 bool LitBlobs::isNested(int blob) const {
   const cv::Rect& box = boxes_[static_cast<size_t>(blob)];
-  const cv::Point first(run(runs_by_blob_[static_cast<size_t>(runsBegin(blob))]).x0, box.y);
+  const cv::Point first = firstPixel(blob);
   const size_t row = static_cast<size_t>(box.y - roi_.y);
   const int row_begin = row_start_[row], row_end = row_start_[row + 1];
   const auto has_run_right_of_first = [&](int other) {

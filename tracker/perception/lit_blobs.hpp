@@ -39,6 +39,7 @@ class LitBlobs {
   // The runs of a blob are runs_by_blob_[blob_start_[blob] .. blob_start_[blob + 1] - 1].
   int runsBegin(int blob) const { return blob_start_[static_cast<size_t>(blob)]; }
   int runsEnd(int blob) const { return blob_start_[static_cast<size_t>(blob) + 1]; }
+  cv::Point firstPixel(int blob) const;  // in raster order
 
   std::vector<Run> runs_;       // in raster order
   std::vector<int> row_start_;  // runs of ROI row r: row_start_[r] .. row_start_[r + 1] - 1
