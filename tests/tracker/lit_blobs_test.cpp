@@ -1,6 +1,7 @@
 // The lit map's blobs from runs (tracker/perception/lit_blobs.hpp): the same components as
 // OpenCV's 8-connected labelling, and the outer outlines of those not nested in another's
-// hole exactly what findContours (RETR_EXTERNAL) traces on the whole map, in its order.
+// hole exactly what findContours (RETR_EXTERNAL) traces on the whole map, in its order, and
+// their filled masks what drawContours fills inside those outlines.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -87,6 +88,27 @@ TEST(LitBlobs, OutlinesOfTheBlobsNotNestedAreFindContoursExternalOnes) {
     ASSERT_EQ(found, expected) << "trial " << trial;
   }
   EXPECT_GT(nested, 10);  // the rings do hold blobs, so the nesting test is exercised
+}
+
+TEST(LitBlobs, FilledMasksAreWhatDrawContoursFillsInsideTheOutline) {
+  std::mt19937 rng(17);
+  int with_holes = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const cv::Mat lit = randomLitMap({150, 110}, rng);
+    LitBlobs blobs;
+    blobs.find(lit, cv::Rect(0, 0, lit.cols, lit.rows));
+    for (int b = 0; b < blobs.count(); ++b) {
+      const cv::Rect& box = blobs.box(b);
+      cv::Mat expected(box.size(), CV_8UC1, cv::Scalar(0));
+      const std::vector<std::vector<cv::Point>> outline{blobs.outlineOf(b)};
+      cv::drawContours(expected, outline, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(),
+                       0, -box.tl());
+      const cv::Mat found = blobs.filledMaskOf(b);
+      ASSERT_EQ(cv::countNonZero(found != expected), 0) << "trial " << trial << ", blob " << b;
+      with_holes += cv::countNonZero(found) > cv::countNonZero(lit(box) != 0) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(with_holes, 10);  // rings and pinholes: the holes are filled
 }
 
 TEST(LitBlobs, ABlobInARingsHoleIsNestedAndOneBesideItIsNot) {

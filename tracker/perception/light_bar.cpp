@@ -343,45 +343,30 @@ double blobAreaPx(const std::vector<cv::Point>& contour) {
   return cv::contourArea(contour) + 0.5 * cv::arcLength(contour, true) + 1.0;
 }
 
-// The regions of outer contours (image coordinates) of at least min_area pixels; without
-// masks when `with_masks` is false (a bar's core is judged by its outline and box alone).
-std::vector<Region> regionsOf(const std::vector<std::vector<cv::Point>>& contours, double min_area,
-                              bool with_masks = true) {
-  std::vector<Region> regions;
-  for (size_t i = 0; i < contours.size(); ++i) {
-    if (contours[i].size() < 3) continue;
-    Region r;
-    r.area = blobAreaPx(contours[i]);
-    if (r.area < min_area) continue;
-    r.box = cv::boundingRect(contours[i]);
-    r.outline = contours[i];
-    if (!with_masks) {
-      regions.push_back(std::move(r));
-      continue;
-    }
-    r.mask = cv::Mat::zeros(r.box.size(), CV_8UC1);
-    // drawContours sets up every contour it is given, not just the one drawn: give it one.
-    const std::vector<std::vector<cv::Point>> one{r.outline};
-    cv::drawContours(r.mask, one, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), 0,
-                     -r.box.tl());
-    regions.push_back(std::move(r));
-  }
-  return regions;
-}
-
-// The outer outlines findContours (RETR_EXTERNAL) finds on a map, in its order (the last blob
-// first; none in another's hole), moved by `offset`, of the blobs whose box may hold min_area
-// pixels (a blob in a box under min_area - 1 pixels is smaller) and that `keep` keeps, asked
-// before the costlier nesting test.
+// The regions of the blobs whose outer outlines findContours (RETR_EXTERNAL) finds, in its
+// order (the last blob first; none in another's hole), moved by `offset`: those whose box may
+// hold min_area pixels (a box under min_area - 1 pixels cannot), that `keep` keeps (asked
+// before the costlier nesting test) and that do hold min_area pixels. Without masks when
+// `with_masks` is false (a bar's core is judged by its outline and box alone).
 template <class Keep>
-void outerOutlinesOf(const LitBlobs& blobs, double min_area, cv::Point offset, const Keep& keep,
-                     std::vector<std::vector<cv::Point>>& outlines) {
+std::vector<Region> regionsOf(const LitBlobs& blobs, double min_area, cv::Point offset,
+                              const Keep& keep, bool with_masks) {
+  std::vector<Region> regions;
   for (int b = blobs.count() - 1; b >= 0; --b) {
     const cv::Rect& box = blobs.box(b);
     if (box.area() + 1 < min_area || !keep(box) || blobs.isNested(b)) continue;
-    outlines.push_back(blobs.outlineOf(b));
-    for (cv::Point& p : outlines.back()) p += offset;
+    const std::vector<cv::Point>& outline = blobs.outlineOf(b);
+    if (outline.size() < 3) continue;
+    Region r;
+    r.area = blobAreaPx(outline);
+    if (r.area < min_area) continue;
+    r.box = box + offset;
+    r.outline = outline;
+    for (cv::Point& p : r.outline) p += offset;
+    if (with_masks) r.mask = blobs.filledMaskOf(b);
+    regions.push_back(std::move(r));
   }
+  return regions;
 }
 
 // The highest value of a region; `values` covers the region's box.
@@ -406,10 +391,8 @@ std::vector<Region> coresOf(const cv::Mat& values, const Region& region, int pea
     for (int x = 0; x < above.cols; ++x) out[x] = v[x] > cut && inside[x] ? 255 : 0;
   }
   cores.find(above, cv::Rect(0, 0, above.cols, above.rows));
-  std::vector<std::vector<cv::Point>> outlines;
-  outerOutlinesOf(
-      cores, min_area, region.box.tl(), [](const cv::Rect&) { return true; }, outlines);
-  return regionsOf(outlines, min_area, with_masks);
+  return regionsOf(
+      cores, min_area, region.box.tl(), [](const cv::Rect&) { return true; }, with_masks);
 }
 
 bool hasBarShape(const Region& core, const LightBarParams& params, CoarseBar& coarse) {
@@ -725,9 +708,7 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
     return std::abs(sum_b - sum_r) >= params_.min_color_contrast * (sum_b + sum_r);
   };
   blobs_.find(binary_, lit);
-  contours_.clear();
-  outerOutlinesOf(blobs_, params_.min_area_px, {0, 0}, may_be_light, contours_);
-  for (const Region& blob : regionsOf(contours_, params_.min_area_px))
+  for (const Region& blob : regionsOf(blobs_, params_.min_area_px, {0, 0}, may_be_light, true))
     barsOfBlob(bgr, core_measure_, blob, params_, background_, cores_, bars);
   joinBarsEndToEnd(bars);
   dropDuplicateBars(bars);

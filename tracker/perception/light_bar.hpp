@@ -94,7 +94,6 @@ class LightBarFinder {
   cv::Mat core_measure_;    // coreMeasure (lit_pixels.hpp) where a block was lit, else 0
   LitBlobs blobs_;
   LitBlobs cores_;  // the cores of one blob's pieces, cut at their own height
-  std::vector<std::vector<cv::Point>> contours_;  // the outlines of the blobs that may be lights
 };
 
 }  // namespace tracker

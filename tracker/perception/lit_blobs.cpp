@@ -148,4 +148,55 @@ bool LitBlobs::isNested(int blob) const {
   return false;
 }
 
+// The gaps between the blob's runs, row by row, are its holes unless they are 4-connected
+// (the background of an 8-connected blob) to the box's edge; a gap meets those of the row
+// above whose columns overlap its own (union-find, the edge carried to each root).
+cv::Mat LitBlobs::filledMaskOf(int blob) const {
+  const cv::Rect& box = boxes_[static_cast<size_t>(blob)];
+  struct Gap {
+    int x0, x1;  // box columns x0 .. x1 - 1
+    size_t parent;
+    bool outside;
+  };
+  std::vector<Gap> gaps;
+  std::vector<size_t> row_gaps{0};  // gaps of box row y: row_gaps[y] .. row_gaps[y + 1] - 1
+  const auto root = [&gaps](size_t g) {
+    while (gaps[g].parent != g) g = gaps[g].parent = gaps[gaps[g].parent].parent;
+    return g;
+  };
+  size_t k = static_cast<size_t>(runsBegin(blob));
+  const size_t k_end = static_cast<size_t>(runsEnd(blob));
+  for (int y = 0; y < box.height; ++y) {
+    int x = 0;
+    const auto add_gap = [&](int x1) {
+      const bool edge = x == 0 || x1 == box.width || y == 0 || y == box.height - 1;
+      if (x1 > x) gaps.push_back({x, x1, gaps.size(), edge});
+    };
+    // Every row of the box holds a run of the blob (it is connected), in column order.
+    for (; k < k_end && run(runs_by_blob_[k]).y == box.y + y; ++k) {
+      add_gap(run(runs_by_blob_[k]).x0 - box.x);
+      x = run(runs_by_blob_[k]).x1 - box.x;
+    }
+    add_gap(box.width);
+    row_gaps.push_back(gaps.size());
+    const size_t above_end = row_gaps[row_gaps.size() - 2];
+    size_t above = row_gaps.size() > 2 ? row_gaps[row_gaps.size() - 3] : above_end;
+    for (size_t i = above_end; i < gaps.size(); ++i) {
+      while (above < above_end && gaps[above].x1 <= gaps[i].x0) ++above;
+      for (size_t j = above; j < above_end && gaps[j].x0 < gaps[i].x1; ++j) {
+        const size_t a = root(i), b = root(j);
+        gaps[a].parent = b;
+        gaps[b].outside = gaps[b].outside || gaps[a].outside;
+      }
+    }
+  }
+  cv::Mat mask(box.size(), CV_8UC1, cv::Scalar(255));
+  for (int y = 0; y < box.height; ++y)
+    for (size_t g = row_gaps[static_cast<size_t>(y)]; g < row_gaps[static_cast<size_t>(y) + 1]; ++g)
+      if (gaps[root(g)].outside)
+        std::memset(mask.ptr<uchar>(y) + gaps[g].x0, 0,
+                    static_cast<size_t>(gaps[g].x1 - gaps[g].x0));
+  return mask;
+}
+
 }  // namespace tracker

@@ -26,6 +26,10 @@ class LitBlobs {
   // Whether the blob lies in a hole of another (findContours' RETR_EXTERNAL leaves it out).
   bool isNested(int blob) const;
 
+  // A mask of the blob's box: 255 on the blob and in its holes (what drawContours fills
+  // inside its outer outline), 0 elsewhere.
+  cv::Mat filledMaskOf(int blob) const;
+
  private:
   struct Run {
     int y, x0, x1;  // pixels x0 .. x1 - 1 of row y
