@@ -122,6 +122,42 @@ TEST(LitPixels, VectorisedRunsEqualThePerPixelFunctions) {
   EXPECT_GT(seeded_runs, 400);
 }
 
+TEST(LitPixels, ColorSumsAreThoseOfThePerPixelTest) {
+  std::mt19937 rng(2024);
+  int white = 0, counted = 0, pixels = 0;
+  for (int run = 0; run < 3000; ++run) {
+    const int n = 1 + run % 70;
+    std::vector<uchar> bgr(3 * static_cast<size_t>(n)), lit(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      uchar* p = bgr.data() + 3 * i;
+      for (int c = 0; c < 3; ++c) p[c] = drawChannel(rng);
+      if (rng() % 3 == 0)  // B and R near each other: white cores and the pixels beside them
+        p[2] = static_cast<uchar>(std::clamp(p[0] + static_cast<int>(rng() % 121) - 60, 0, 255));
+      lit[static_cast<size_t>(i)] = rng() % 4 == 0 ? 0 : static_cast<uchar>(1 + rng() % 255);
+    }
+    const bool by_map = run % 2 == 0;
+    const uchar level = static_cast<uchar>(rng() % 256);
+    tracker::ColorSums sums;
+    tracker::addColorSums(bgr.data(), n, by_map ? lit.data() : nullptr, level, sums);
+    uint64_t b = 0, r = 0;
+    for (int i = 0; i < n; ++i) {
+      const uchar* p = bgr.data() + 3 * i;
+      const bool is_lit =
+          by_map ? lit[static_cast<size_t>(i)] != 0 : std::max({p[0], p[1], p[2]}) >= level;
+      white += tracker::isWhiteCore(p);
+      if (!is_lit || tracker::isWhiteCore(p)) continue;
+      b += p[0];
+      r += p[2];
+      ++counted;
+    }
+    ASSERT_EQ(sums.b, b) << "run " << run;
+    ASSERT_EQ(sums.r, r) << "run " << run;
+    pixels += n;
+  }
+  EXPECT_GT(white, pixels / 50);  // white cores are drawn, so leaving them out is tested
+  EXPECT_GT(counted, pixels / 5);
+}
+
 TEST(LitPixels, RowSamplesAreThePerPixelMeasuresOfEvery8thPixel) {
   std::mt19937 rng(99);
   int samples_seen = 0;

@@ -47,27 +47,17 @@ double tiltDegOf(cv::Point2f axis_down) {
   return std::atan2(-axis_down.x, axis_down.y) * kRadToDeg;
 }
 
-// B and R within 20 % of each other and clipped: a white core, which carries no color.
-bool isWhiteCore(const uchar* p) {
-  const uchar hi = std::max(p[0], p[2]), lo = std::min(p[0], p[2]);
-  return hi >= kClippedDn && 5 * lo >= 4 * hi;
-}
-
-// Sums R and B over the lit pixels of a box around a bar (its rim and halo included), but
-// not over clipped whitish ones (B and R within 20 % of each other): a white core carries
+// The color contrast (B - R) / (B + R) of the lit pixels of a box around a bar (its rim and
+// halo included), but not of its clipped whitish ones (isWhiteCore): a white core carries
 // no color.
 float colorContrastOf(const cv::Mat& bgr, const cv::Rect& box, int lit_level) {
   const cv::Rect roi = box & cv::Rect(0, 0, bgr.cols, bgr.rows);
-  double sum_b = 0.0, sum_r = 0.0;
-  for (int y = roi.y; y < roi.y + roi.height; ++y) {
-    const uchar* p = bgr.ptr<uchar>(y) + 3 * roi.x;
-    for (int x = 0; x < roi.width; ++x, p += 3) {
-      if (std::max({p[0], p[1], p[2]}) < lit_level) continue;
-      if (isWhiteCore(p)) continue;
-      sum_b += p[0];
-      sum_r += p[2];
-    }
-  }
+  if (lit_level > 255) return 0.f;  // no pixel is lit
+  const uchar level = static_cast<uchar>(std::max(0, lit_level));
+  ColorSums sums;
+  for (int y = roi.y; y < roi.y + roi.height; ++y)
+    addColorSums(bgr.ptr<uchar>(y) + 3 * roi.x, roi.width, nullptr, level, sums);
+  const double sum_b = static_cast<double>(sums.b), sum_r = static_cast<double>(sums.r);
   const double total = sum_b + sum_r;
   return total > 0.0 ? static_cast<float>((sum_b - sum_r) / total) : 0.f;
 }
@@ -695,16 +685,11 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
     for (int y = box.y; y < box.y + box.height && !seed; ++y)
       seed = maxByte(binary_.ptr<uchar>(y) + box.x, box.width) >= level;
     if (!seed) return false;
-    double sum_b = 0.0, sum_r = 0.0;
-    for (int y = box.y; y < box.y + box.height; ++y) {
-      const uchar* p = bgr.ptr<uchar>(y) + 3 * box.x;
-      const uchar* is_lit = binary_.ptr<uchar>(y) + box.x;
-      for (int x = 0; x < box.width; ++x, p += 3) {
-        if (!is_lit[x] || isWhiteCore(p)) continue;
-        sum_b += p[0];
-        sum_r += p[2];
-      }
-    }
+    ColorSums sums;
+    for (int y = box.y; y < box.y + box.height; ++y)
+      addColorSums(bgr.ptr<uchar>(y) + 3 * box.x, box.width, binary_.ptr<uchar>(y) + box.x, 0,
+                   sums);
+    const double sum_b = static_cast<double>(sums.b), sum_r = static_cast<double>(sums.r);
     return std::abs(sum_b - sum_r) >= params_.min_color_contrast * (sum_b + sum_r);
   };
   blobs_.find(binary_, lit);

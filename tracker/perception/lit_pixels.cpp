@@ -162,4 +162,33 @@ bool markLitPixels(const uchar* bgr, int n, uchar threshold, uchar seed_level, u
   return seed;
 }
 
+void addColorSums(const uchar* bgr, int n, const uchar* lit, uchar level, ColorSums& sums) {
+  int i = 0;
+#if CV_SIMD128
+  const cv::v_uint8x16 zero = cv::v_setzero_u8(), clipped = cv::v_setall_u8(kClippedDn);
+  const cv::v_uint8x16 level16 = cv::v_setall_u8(level);
+  for (; i + 16 <= n; i += 16) {
+    cv::v_uint8x16 b, g, r;
+    cv::v_load_deinterleave(bgr + 3 * i, b, g, r);
+    const cv::v_uint8x16 lit_now =
+        lit ? cv::v_load(lit + i) > zero : cv::v_max(cv::v_max(b, g), r) >= level16;
+    // 5 lo >= 4 hi is 4 (hi - lo) <= lo; the sum saturates at 255 only where lo < 255 (lo is
+    // 255 only where hi - lo is 0), so the test stays exact.
+    const cv::v_uint8x16 hi = cv::v_max(b, r), lo = cv::v_min(b, r);
+    const cv::v_uint8x16 twice = (hi - lo) + (hi - lo);
+    const cv::v_uint8x16 white = (hi >= clipped) & ((twice + twice) <= lo);
+    const cv::v_uint8x16 counts = lit_now & ~white;
+    sums.b += cv::v_reduce_sum(b & counts);
+    sums.r += cv::v_reduce_sum(r & counts);
+  }
+#endif
+  for (; i < n; ++i) {
+    const uchar* p = bgr + 3 * i;
+    const bool lit_now = lit ? lit[i] != 0 : std::max({p[0], p[1], p[2]}) >= level;
+    if (!lit_now || isWhiteCore(p)) continue;
+    sums.b += p[0];
+    sums.r += p[2];
+  }
+}
+
 }  // namespace tracker

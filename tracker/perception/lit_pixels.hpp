@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <opencv2/core.hpp>
 
 namespace tracker {
@@ -19,6 +20,12 @@ inline uchar litMeasure(const uchar* p) {
   const uchar hi = std::max(p[0], p[2]), lo = std::min({p[0], p[1], p[2]});
   if (lo >= kClippedDn) return 0;
   return hi >= kClippedDn ? hi : static_cast<uchar>(std::min(static_cast<int>(hi), 3 * (hi - lo)));
+}
+
+// B and R within 20 % of each other and clipped: a white core, which carries no color.
+inline bool isWhiteCore(const uchar* p) {
+  const uchar hi = std::max(p[0], p[2]), lo = std::min(p[0], p[2]);
+  return hi >= kClippedDn && 5 * lo >= 4 * hi;
 }
 
 // The measure a lit blob is cut on: the lit measure, but a pixel clipped in all channels
@@ -61,5 +68,15 @@ void blockMaxBytes32(const cv::Mat& bgr, cv::Mat& maxima);
 // Bit-identical to litMeasure, seedMeasure, coreMeasure and isSeed.
 bool markLitPixels(const uchar* bgr, int n, uchar threshold, uchar seed_level, uchar* lit,
                    uchar* core);
+
+// Sums of B and of R over the pixels that carry a blob's color.
+struct ColorSums {
+  uint64_t b = 0, r = 0;
+};
+
+// Adds to `sums` the B and R of those of n BGR pixels that are no white core and are lit:
+// lit[i] nonzero where `lit` is given, else max(B, G, R) at least `level`. Vectorised; the
+// same sums as isWhiteCore and the scalar test give.
+void addColorSums(const uchar* bgr, int n, const uchar* lit, uchar level, ColorSums& sums);
 
 }  // namespace tracker
