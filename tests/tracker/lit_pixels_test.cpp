@@ -158,6 +158,32 @@ TEST(LitPixels, ColorSumsAreThoseOfThePerPixelTest) {
   EXPECT_GT(counted, pixels / 5);
 }
 
+TEST(LitPixels, MaskedCutAndPeakAreThePerPixelOnes) {
+  std::mt19937 rng(31);
+  int above = 0, pixels = 0;
+  for (int run = 0; run < 2000; ++run) {
+    const int n = 1 + run % 70;
+    std::vector<uchar> values(static_cast<size_t>(n)), mask(values.size()), out(values.size());
+    for (size_t i = 0; i < values.size(); ++i) {
+      values[i] = drawChannel(rng);
+      mask[i] = rng() % 3 == 0 ? 0 : 255;
+    }
+    const uchar level = drawChannel(rng);
+    tracker::markAtLeastInMask(values.data(), mask.data(), n, level, out.data());
+    uchar peak = 0;
+    for (size_t i = 0; i < values.size(); ++i) {
+      const bool is_above = values[i] >= level && mask[i] != 0;
+      ASSERT_EQ(out[i], is_above ? 255 : 0) << "run " << run << " pixel " << i;
+      if (mask[i]) peak = std::max(peak, values[i]);
+      above += is_above;
+    }
+    ASSERT_EQ(tracker::maxInMask(values.data(), mask.data(), n), peak) << "run " << run;
+    pixels += n;
+  }
+  EXPECT_GT(above, pixels / 10);
+  EXPECT_LT(above, pixels * 9 / 10);
+}
+
 TEST(LitPixels, RowSamplesAreThePerPixelMeasuresOfEvery8thPixel) {
   std::mt19937 rng(99);
   int samples_seen = 0;

@@ -361,9 +361,10 @@ std::vector<Region> regionsOf(const LitBlobs& blobs, double min_area, cv::Point 
 
 // The highest value of a region; `values` covers the region's box.
 int peakOf(const cv::Mat& values, const Region& region) {
-  double peak = 0.0;
-  cv::minMaxLoc(values, nullptr, &peak, nullptr, nullptr, region.mask);
-  return static_cast<int>(peak);
+  uchar peak = 0;
+  for (int y = 0; y < values.rows; ++y)
+    peak = std::max(peak, maxInMask(values.ptr<uchar>(y), region.mask.ptr<uchar>(y), values.cols));
+  return peak;
 }
 
 // The cores of a region: its pixels whose value is above background + level * (peak -
@@ -373,13 +374,13 @@ int peakOf(const cv::Mat& values, const Region& region) {
 std::vector<Region> coresOf(const cv::Mat& values, const Region& region, int peak, int background,
                             double level, double min_area, bool with_masks, LitBlobs& cores) {
   const int cut = background + static_cast<int>(level * std::max(0, peak - background));
+  if (cut >= 255) return {};  // nothing is above
+  // Above the cut (at least cut_dn) and inside the region's mask (0 or 255).
+  const uchar cut_dn = static_cast<uchar>(std::max(0, cut + 1));
   cv::Mat above(region.box.size(), CV_8UC1);
-  for (int y = 0; y < above.rows; ++y) {
-    const uchar* v = values.ptr<uchar>(y);
-    const uchar* inside = region.mask.ptr<uchar>(y);
-    uchar* out = above.ptr<uchar>(y);
-    for (int x = 0; x < above.cols; ++x) out[x] = v[x] > cut && inside[x] ? 255 : 0;
-  }
+  for (int y = 0; y < above.rows; ++y)
+    markAtLeastInMask(values.ptr<uchar>(y), region.mask.ptr<uchar>(y), above.cols, cut_dn,
+                      above.ptr<uchar>(y));
   cores.find(above, cv::Rect(0, 0, above.cols, above.rows));
   return regionsOf(
       cores, min_area, region.box.tl(), [](const cv::Rect&) { return true; }, with_masks);

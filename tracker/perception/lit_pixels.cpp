@@ -162,6 +162,28 @@ bool markLitPixels(const uchar* bgr, int n, uchar threshold, uchar seed_level, u
   return seed;
 }
 
+void markAtLeastInMask(const uchar* values, const uchar* mask, int n, uchar level, uchar* out) {
+  int i = 0;
+#if CV_SIMD128
+  const cv::v_uint8x16 level16 = cv::v_setall_u8(level);
+  for (; i + 16 <= n; i += 16)
+    cv::v_store(out + i, (cv::v_load(values + i) >= level16) & cv::v_load(mask + i));
+#endif
+  for (; i < n; ++i) out[i] = (values[i] >= level ? 255 : 0) & mask[i];
+}
+
+uchar maxInMask(const uchar* values, const uchar* mask, int n) {
+  int i = 0;
+  uchar m = 0;
+#if CV_SIMD128
+  cv::v_uint8x16 acc = cv::v_setzero_u8();
+  for (; i + 16 <= n; i += 16) acc = cv::v_max(acc, cv::v_load(values + i) & cv::v_load(mask + i));
+  m = static_cast<uchar>(cv::v_reduce_max(acc));
+#endif
+  for (; i < n; ++i) m = std::max(m, static_cast<uchar>(values[i] & mask[i]));
+  return m;
+}
+
 void addColorSums(const uchar* bgr, int n, const uchar* lit, uchar level, ColorSums& sums) {
   int i = 0;
 #if CV_SIMD128

@@ -69,6 +69,13 @@ void blockMaxBytes32(const cv::Mat& bgr, cv::Mat& maxima);
 bool markLitPixels(const uchar* bgr, int n, uchar threshold, uchar seed_level, uchar* lit,
                    uchar* core);
 
+// out[i] = 255 where values[i] >= level and mask[i] (0 or 255) is set, else 0, for n pixels:
+// the pixels of a region above its cut. Vectorised.
+void markAtLeastInMask(const uchar* values, const uchar* mask, int n, uchar level, uchar* out);
+
+// The largest of n values where mask[i] (0 or 255) is set; 0 if none is. Vectorised.
+uchar maxInMask(const uchar* values, const uchar* mask, int n);
+
 // Sums of B and of R over the pixels that carry a blob's color.
 struct ColorSums {
   uint64_t b = 0, r = 0;
