@@ -158,6 +158,22 @@ TEST(LitPixels, ColorSumsAreThoseOfThePerPixelTest) {
   EXPECT_GT(counted, pixels / 5);
 }
 
+TEST(LitPixels, BrightestAndMiddleChannelsAreThePerPixelOnes) {
+  std::mt19937 rng(77);
+  for (int run = 0; run < 2000; ++run) {
+    const int n = 1 + run % 70;
+    std::vector<uchar> bgr(3 * static_cast<size_t>(n));
+    for (uchar& c : bgr) c = drawChannel(rng);
+    std::vector<uchar> brightest(static_cast<size_t>(n)), middle(brightest.size());
+    tracker::brightestAndMiddleChannels(bgr.data(), n, brightest.data(), middle.data());
+    for (int i = 0; i < n; ++i) {
+      const uchar* p = bgr.data() + 3 * i;
+      ASSERT_EQ(brightest[static_cast<size_t>(i)], std::max({p[0], p[1], p[2]})) << "run " << run;
+      ASSERT_EQ(middle[static_cast<size_t>(i)], middleChannel(p)) << "run " << run;
+    }
+  }
+}
+
 TEST(LitPixels, MaskedCutAndPeakAreThePerPixelOnes) {
   std::mt19937 rng(31);
   int above = 0, pixels = 0;

@@ -114,16 +114,11 @@ BarPatch intensityPatchAround(const cv::Mat& bgr, const CoarseBar& bar, float ma
   patch.mid_ch.create(roi.size(), CV_8UC1);
   patch.max_ch.create(roi.size(), CV_8UC1);
   for (int y = 0; y < roi.height; ++y) {
-    const uchar* p = bgr.ptr<uchar>(roi.y + y) + 3 * roi.x;
     uchar* mid = patch.mid_ch.ptr<uchar>(y);
     uchar* hi = patch.max_ch.ptr<uchar>(y);
-    for (int x = 0; x < roi.width; ++x, p += 3) {
-      const uchar lo = std::min({p[0], p[1], p[2]});
-      hi[x] = std::max({p[0], p[1], p[2]});
-      mid[x] = static_cast<uchar>(p[0] + p[1] + p[2] - lo - hi[x]);
-      patch.brightest_mid = std::max<int>(patch.brightest_mid, mid[x]);
-      patch.brightest_max = std::max<int>(patch.brightest_max, hi[x]);
-    }
+    brightestAndMiddleChannels(bgr.ptr<uchar>(roi.y + y) + 3 * roi.x, roi.width, hi, mid);
+    patch.brightest_mid = std::max<int>(patch.brightest_mid, maxByte(mid, roi.width));
+    patch.brightest_max = std::max<int>(patch.brightest_max, maxByte(hi, roi.width));
   }
   return patch;
 }

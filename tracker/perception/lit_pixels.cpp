@@ -52,6 +52,24 @@ uchar seedMeasure(const uchar* p) {
   return 3 * (hi - lo) >= hi ? litMeasure(p) : 0;
 }
 
+void brightestAndMiddleChannels(const uchar* bgr, int n, uchar* brightest, uchar* middle) {
+  int i = 0;
+#if CV_SIMD128
+  for (; i + 16 <= n; i += 16) {
+    cv::v_uint8x16 b, g, r;
+    cv::v_load_deinterleave(bgr + 3 * i, b, g, r);
+    cv::v_store(brightest + i, cv::v_max(cv::v_max(b, g), r));
+    // The median of three: the larger of min(B, G) and the smaller of max(B, G) and R.
+    cv::v_store(middle + i, cv::v_max(cv::v_min(b, g), cv::v_min(cv::v_max(b, g), r)));
+  }
+#endif
+  for (; i < n; ++i) {
+    const uchar* p = bgr + 3 * i;
+    brightest[i] = std::max({p[0], p[1], p[2]});
+    middle[i] = middleChannel(p);
+  }
+}
+
 uchar maxByte(const uchar* bytes, int n) {
   int i = 0;
   uchar m = 0;

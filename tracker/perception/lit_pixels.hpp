@@ -54,6 +54,10 @@ uchar seedMeasure(const uchar* bgr);
 int sampleRowMeasures(const uchar* bgr_row, int width, uchar* lit, uchar* middle,
                       uchar* brightness);
 
+// max(B, G, R) and middleChannel of each of n BGR pixels, to brightest[i] and middle[i].
+// Vectorised; bit-identical to the per-pixel functions.
+void brightestAndMiddleChannels(const uchar* bgr, int n, uchar* brightest, uchar* middle);
+
 // The largest byte of n bytes (n >= 1): an upper bound of every measure of the pixels.
 uchar maxByte(const uchar* bytes, int n);
 
