@@ -88,6 +88,51 @@ float sampleBilinear(const cv::Mat& grey, float x, float y) {
   return top + fy * (bottom - top);
 }
 
+// The sum of the bilinear samples at on_axis + k n for k = -across .. across, added in that
+// order: four samples at a time where all four lie inside, with the scalar arithmetic.
+float sumAcross(const cv::Mat& grey, cv::Point2f on_axis, cv::Point2f n, int across) {
+  float sum = 0.f;
+  int k = -across;
+#if CV_SIMD128
+  const cv::v_float32x4 zero = cv::v_setzero_f32();
+  const cv::v_float32x4 x_end = cv::v_setall_f32(static_cast<float>(grey.cols - 1));
+  const cv::v_float32x4 y_end = cv::v_setall_f32(static_cast<float>(grey.rows - 1));
+  const size_t step = grey.step[0];
+  for (; k + 3 <= across; k += 4) {
+    const cv::v_float32x4 kf(static_cast<float>(k), static_cast<float>(k + 1),
+                             static_cast<float>(k + 2), static_cast<float>(k + 3));
+    const cv::v_float32x4 x = cv::v_setall_f32(on_axis.x) + kf * cv::v_setall_f32(n.x);
+    const cv::v_float32x4 y = cv::v_setall_f32(on_axis.y) + kf * cv::v_setall_f32(n.y);
+    float xs[4], ys[4], samples[4];
+    if (!cv::v_check_all((x >= zero) & (y >= zero) & (x < x_end) & (y < y_end))) {
+      cv::v_store(xs, x);
+      cv::v_store(ys, y);
+      for (int j = 0; j < 4; ++j) sum += sampleBilinear(grey, xs[j], ys[j]);
+      continue;
+    }
+    const cv::v_int32x4 x0 = cv::v_trunc(x), y0 = cv::v_trunc(y);
+    int xi[4], yi[4];
+    cv::v_store(xi, x0);
+    cv::v_store(yi, y0);
+    float c00[4], c01[4], c10[4], c11[4];
+    for (int j = 0; j < 4; ++j) {
+      const uchar* r0 = grey.data + static_cast<size_t>(yi[j]) * step + xi[j];
+      c00[j] = r0[0], c01[j] = r0[1], c10[j] = r0[step], c11[j] = r0[step + 1];
+    }
+    const cv::v_float32x4 fx = x - cv::v_cvt_f32(x0), fy = y - cv::v_cvt_f32(y0);
+    const cv::v_float32x4 top = cv::v_load(c00) + fx * (cv::v_load(c01) - cv::v_load(c00));
+    const cv::v_float32x4 bottom = cv::v_load(c10) + fx * (cv::v_load(c11) - cv::v_load(c10));
+    cv::v_store(samples, top + fy * (bottom - top));
+    for (const float sample : samples) sum += sample;
+  }
+#endif
+  for (; k <= across; ++k) {
+    const cv::Point2f p = on_axis + static_cast<float>(k) * n;
+    sum += sampleBilinear(grey, p.x, p.y);
+  }
+  return sum;
+}
+
 // Intensity ROI around a bar: the bar plus `margin` beyond its ends and `half_width` across,
 // as max(B, G, R) (the whole lit envelope) and as the middle channel (what is bright in at
 // least two channels: the saturated core of a bar, not its single-color glow).
@@ -198,13 +243,7 @@ bool refineEnds(const cv::Mat& grey, cv::Point2f origin, const CoarseBar& bar, f
   const int across = static_cast<int>(std::ceil(half_width));
   std::vector<float> profile(samples);
   for (int i = 0; i < samples; ++i) {
-    const cv::Point2f on_axis = c + (-half_len + i * kStep) * bar.axis;
-    float sum = 0.f;
-    for (int k = -across; k <= across; ++k) {
-      const cv::Point2f p = on_axis + static_cast<float>(k) * n;
-      sum += sampleBilinear(grey, p.x, p.y);
-    }
-    profile[i] = sum;
+    profile[i] = sumAcross(grey, c + (-half_len + i * kStep) * bar.axis, n, across);
   }
   // Rising slope at the top end, falling slope (sign flipped) at the bottom end.
   std::vector<float> rise(samples, 0.f), fall(samples, 0.f);
