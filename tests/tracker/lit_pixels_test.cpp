@@ -94,26 +94,36 @@ TEST(LitPixels, VectorisedRunsEqualThePerPixelFunctions) {
   int pixels = 0, lit_pixels = 0, seeded_runs = 0;
   for (int run = 0; run < 4000; ++run) {
     const int n = 1 + run % 70;  // vector body and every tail length
-    std::vector<uchar> bgr(3 * static_cast<size_t>(n));
+    const int rows = 1 + run % 3;
+    // Rows further apart than their pixels, as a block's rows in a frame are.
+    const size_t bgr_step = 3 * static_cast<size_t>(n) + 5, out_step = static_cast<size_t>(n) + 3;
+    std::vector<uchar> bgr(bgr_step * static_cast<size_t>(rows));
     for (uchar& c : bgr) c = drawChannel(rng);
     const uchar threshold = static_cast<uchar>(rng() % 255);
     const uchar seed_level = static_cast<uchar>(rng() % 256);
-    std::vector<uchar> lit(static_cast<size_t>(n)), core(static_cast<size_t>(n));
-    const bool seed = markLitPixels(bgr.data(), n, threshold, seed_level, lit.data(), core.data());
+    std::vector<uchar> lit(out_step * static_cast<size_t>(rows), 77), core(lit.size(), 77);
+    const bool seed = markLitPixels(bgr.data(), bgr_step, n, rows, threshold, seed_level,
+                                    lit.data(), core.data(), out_step);
     bool any_seed = false;
-    for (int i = 0; i < n; ++i) {
-      const uchar* p = bgr.data() + 3 * i;
-      const uchar expected_lit = litMeasure(p) > threshold ? std::max<uchar>(1, seedMeasure(p)) : 0;
-      ASSERT_EQ(lit[static_cast<size_t>(i)], expected_lit) << "run " << run << " pixel " << i;
-      ASSERT_EQ(core[static_cast<size_t>(i)], coreMeasure(p)) << "run " << run << " pixel " << i;
-      any_seed = any_seed || isSeed(p, seed_level);
-      if (seed_level >= 1) {
-        ASSERT_EQ(isSeed(p, seed_level), seedMeasure(p) >= seed_level);
+    for (int row = 0; row < rows; ++row)
+      for (int i = 0; i < n; ++i) {
+        const uchar* p = bgr.data() + static_cast<size_t>(row) * bgr_step + 3 * i;
+        const size_t at = static_cast<size_t>(row) * out_step + static_cast<size_t>(i);
+        const uchar expected_lit =
+            litMeasure(p) > threshold ? std::max<uchar>(1, seedMeasure(p)) : 0;
+        ASSERT_EQ(lit[at], expected_lit) << "run " << run << " row " << row << " pixel " << i;
+        ASSERT_EQ(core[at], coreMeasure(p)) << "run " << run << " row " << row << " pixel " << i;
+        any_seed = any_seed || isSeed(p, seed_level);
+        if (seed_level >= 1) {
+          ASSERT_EQ(isSeed(p, seed_level), seedMeasure(p) >= seed_level);
+        }
+        lit_pixels += expected_lit != 0;
       }
-      lit_pixels += expected_lit != 0;
-    }
+    for (int row = 0; row < rows; ++row)  // the bytes between rows are left alone
+      for (size_t at = static_cast<size_t>(n); at < out_step; ++at)
+        ASSERT_EQ(lit[static_cast<size_t>(row) * out_step + at], 77) << "run " << run;
     ASSERT_EQ(seed, any_seed) << "run " << run;
-    pixels += n;
+    pixels += n * rows;
     seeded_runs += seed;
   }
   // The draw reaches both outcomes often, so the comparison means something.
@@ -126,33 +136,37 @@ TEST(LitPixels, ColorSumsAreThoseOfThePerPixelTest) {
   std::mt19937 rng(2024);
   int white = 0, counted = 0, pixels = 0;
   for (int run = 0; run < 3000; ++run) {
-    const int n = 1 + run % 70;
-    std::vector<uchar> bgr(3 * static_cast<size_t>(n)), lit(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      uchar* p = bgr.data() + 3 * i;
+    const int n = 1 + run % 70, rows = 1 + run % 3;
+    const size_t bgr_step = 3 * static_cast<size_t>(n) + 6, lit_step = static_cast<size_t>(n) + 1;
+    std::vector<uchar> bgr(bgr_step * static_cast<size_t>(rows));
+    std::vector<uchar> lit(lit_step * static_cast<size_t>(rows));
+    for (size_t k = 0; k < bgr.size(); k += 3) {
+      uchar* p = bgr.data() + k;
       for (int c = 0; c < 3; ++c) p[c] = drawChannel(rng);
       if (rng() % 3 == 0)  // B and R near each other: white cores and the pixels beside them
         p[2] = static_cast<uchar>(std::clamp(p[0] + static_cast<int>(rng() % 121) - 60, 0, 255));
-      lit[static_cast<size_t>(i)] = rng() % 4 == 0 ? 0 : static_cast<uchar>(1 + rng() % 255);
     }
+    for (uchar& l : lit) l = rng() % 4 == 0 ? 0 : static_cast<uchar>(1 + rng() % 255);
     const bool by_map = run % 2 == 0;
     const uchar level = static_cast<uchar>(rng() % 256);
     tracker::ColorSums sums;
-    tracker::addColorSums(bgr.data(), n, by_map ? lit.data() : nullptr, level, sums);
+    tracker::addColorSums(bgr.data(), bgr_step, n, rows, by_map ? lit.data() : nullptr, lit_step,
+                          level, sums);
     uint64_t b = 0, r = 0;
-    for (int i = 0; i < n; ++i) {
-      const uchar* p = bgr.data() + 3 * i;
-      const bool is_lit =
-          by_map ? lit[static_cast<size_t>(i)] != 0 : std::max({p[0], p[1], p[2]}) >= level;
-      white += tracker::isWhiteCore(p);
-      if (!is_lit || tracker::isWhiteCore(p)) continue;
-      b += p[0];
-      r += p[2];
-      ++counted;
-    }
+    for (int row = 0; row < rows; ++row)
+      for (int i = 0; i < n; ++i) {
+        const uchar* p = bgr.data() + static_cast<size_t>(row) * bgr_step + 3 * i;
+        const bool is_lit = by_map ? lit[static_cast<size_t>(row) * lit_step + i] != 0
+                                   : std::max({p[0], p[1], p[2]}) >= level;
+        white += tracker::isWhiteCore(p);
+        if (!is_lit || tracker::isWhiteCore(p)) continue;
+        b += p[0];
+        r += p[2];
+        ++counted;
+      }
     ASSERT_EQ(sums.b, b) << "run " << run;
     ASSERT_EQ(sums.r, r) << "run " << run;
-    pixels += n;
+    pixels += n * rows;
   }
   EXPECT_GT(white, pixels / 50);  // white cores are drawn, so leaving them out is tested
   EXPECT_GT(counted, pixels / 5);
@@ -178,23 +192,27 @@ TEST(LitPixels, MaskedCutAndPeakAreThePerPixelOnes) {
   std::mt19937 rng(31);
   int above = 0, pixels = 0;
   for (int run = 0; run < 2000; ++run) {
-    const int n = 1 + run % 70;
-    std::vector<uchar> values(static_cast<size_t>(n)), mask(values.size()), out(values.size());
-    for (size_t i = 0; i < values.size(); ++i) {
-      values[i] = drawChannel(rng);
-      mask[i] = rng() % 3 == 0 ? 0 : 255;
-    }
+    const int cols = 1 + run % 70, rows = 1 + run % 4;
+    // The values are part of a wider image, as a region's box is of the frame.
+    cv::Mat frame(rows, cols + 3, CV_8UC1), mask(rows, cols, CV_8UC1), out(rows, cols, CV_8UC1);
+    for (int y = 0; y < rows; ++y)
+      for (int x = 0; x < cols + 3; ++x) frame.at<uchar>(y, x) = drawChannel(rng);
+    for (int y = 0; y < rows; ++y)
+      for (int x = 0; x < cols; ++x) mask.at<uchar>(y, x) = rng() % 3 == 0 ? 0 : 255;
+    const cv::Mat values = frame(cv::Rect(2, 0, cols, rows));
     const uchar level = drawChannel(rng);
-    tracker::markAtLeastInMask(values.data(), mask.data(), n, level, out.data());
+    tracker::markAtLeastInMask(values, mask, level, out);
     uchar peak = 0;
-    for (size_t i = 0; i < values.size(); ++i) {
-      const bool is_above = values[i] >= level && mask[i] != 0;
-      ASSERT_EQ(out[i], is_above ? 255 : 0) << "run " << run << " pixel " << i;
-      if (mask[i]) peak = std::max(peak, values[i]);
-      above += is_above;
-    }
-    ASSERT_EQ(tracker::maxInMask(values.data(), mask.data(), n), peak) << "run " << run;
-    pixels += n;
+    for (int y = 0; y < rows; ++y)
+      for (int x = 0; x < cols; ++x) {
+        const uchar v = values.at<uchar>(y, x);
+        const bool is_above = v >= level && mask.at<uchar>(y, x) != 0;
+        ASSERT_EQ(out.at<uchar>(y, x), is_above ? 255 : 0) << "run " << run;
+        if (mask.at<uchar>(y, x)) peak = std::max(peak, v);
+        above += is_above;
+      }
+    ASSERT_EQ(tracker::maxInMask(values, mask), peak) << "run " << run;
+    pixels += rows * cols;
   }
   EXPECT_GT(above, pixels / 10);
   EXPECT_LT(above, pixels * 9 / 10);

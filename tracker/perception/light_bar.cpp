@@ -55,8 +55,8 @@ float colorContrastOf(const cv::Mat& bgr, const cv::Rect& box, int lit_level) {
   if (lit_level > 255) return 0.f;  // no pixel is lit
   const uchar level = static_cast<uchar>(std::max(0, lit_level));
   ColorSums sums;
-  for (int y = roi.y; y < roi.y + roi.height; ++y)
-    addColorSums(bgr.ptr<uchar>(y) + 3 * roi.x, roi.width, nullptr, level, sums);
+  addColorSums(bgr.ptr<uchar>(roi.y) + 3 * roi.x, bgr.step[0], roi.width, roi.height, nullptr, 0,
+               level, sums);
   const double sum_b = static_cast<double>(sums.b), sum_r = static_cast<double>(sums.r);
   const double total = sum_b + sum_r;
   return total > 0.0 ? static_cast<float>((sum_b - sum_r) / total) : 0.f;
@@ -114,14 +114,15 @@ float sumAcross(const cv::Mat& grey, cv::Point2f on_axis, cv::Point2f n, int acr
     int xi[4], yi[4];
     cv::v_store(xi, x0);
     cv::v_store(yi, y0);
-    float c00[4], c01[4], c10[4], c11[4];
+    int c00[4], c01[4], c10[4], c11[4];  // converted to float four at a time, exactly
     for (int j = 0; j < 4; ++j) {
       const uchar* r0 = grey.data + static_cast<size_t>(yi[j]) * step + xi[j];
       c00[j] = r0[0], c01[j] = r0[1], c10[j] = r0[step], c11[j] = r0[step + 1];
     }
+    const auto corner = [](const int* c) { return cv::v_cvt_f32(cv::v_load(c)); };
     const cv::v_float32x4 fx = x - cv::v_cvt_f32(x0), fy = y - cv::v_cvt_f32(y0);
-    const cv::v_float32x4 top = cv::v_load(c00) + fx * (cv::v_load(c01) - cv::v_load(c00));
-    const cv::v_float32x4 bottom = cv::v_load(c10) + fx * (cv::v_load(c11) - cv::v_load(c10));
+    const cv::v_float32x4 top = corner(c00) + fx * (corner(c01) - corner(c00));
+    const cv::v_float32x4 bottom = corner(c10) + fx * (corner(c11) - corner(c10));
     cv::v_store(samples, top + fy * (bottom - top));
     for (const float sample : samples) sum += sample;
   }
@@ -394,12 +395,7 @@ std::vector<Region> regionsOf(const LitBlobs& blobs, double min_area, cv::Point 
 }
 
 // The highest value of a region; `values` covers the region's box.
-int peakOf(const cv::Mat& values, const Region& region) {
-  uchar peak = 0;
-  for (int y = 0; y < values.rows; ++y)
-    peak = std::max(peak, maxInMask(values.ptr<uchar>(y), region.mask.ptr<uchar>(y), values.cols));
-  return peak;
-}
+int peakOf(const cv::Mat& values, const Region& region) { return maxInMask(values, region.mask); }
 
 // The cores of a region: its pixels whose value is above background + level * (peak -
 // background), the peak being the region's own; `values` covers the region's box. Cut at
@@ -412,9 +408,7 @@ std::vector<Region> coresOf(const cv::Mat& values, const Region& region, int pea
   // Above the cut (at least cut_dn) and inside the region's mask (0 or 255).
   const uchar cut_dn = static_cast<uchar>(std::max(0, cut + 1));
   cv::Mat above(region.box.size(), CV_8UC1);
-  for (int y = 0; y < above.rows; ++y)
-    markAtLeastInMask(values.ptr<uchar>(y), region.mask.ptr<uchar>(y), above.cols, cut_dn,
-                      above.ptr<uchar>(y));
+  markAtLeastInMask(values, region.mask, cut_dn, above);
   cores.find(above, cv::Rect(0, 0, above.cols, above.rows));
   return regionsOf(
       cores, min_area, region.box.tl(), [](const cv::Rect&) { return true; }, with_masks);
@@ -673,12 +667,11 @@ cv::Rect LightBarFinder::binarise(const cv::Mat& bgr) {
       has_lit.at<uchar>(by, b) = 1;
       const uchar seed_level =
           static_cast<uchar>(seedLevel(params_, background_.brightness.at<uchar>(by, b)));
-      bool seed = false;
-      for (int y = block.y; y < block.y + block.height; ++y)
-        seed = markLitPixels(bgr.ptr<uchar>(y) + 3 * block.x, block.width, static_cast<uchar>(thr),
-                             seed_level, binary_.ptr<uchar>(y) + block.x,
-                             core_measure_.ptr<uchar>(y) + block.x) ||
-               seed;
+      // binary_ and core_measure_ are alike: one byte a pixel, one frame wide.
+      const bool seed = markLitPixels(bgr.ptr<uchar>(block.y) + 3 * block.x, bgr.step[0],
+                                      block.width, block.height, static_cast<uchar>(thr),
+                                      seed_level, binary_.ptr<uchar>(block.y) + block.x,
+                                      core_measure_.ptr<uchar>(block.y) + block.x, binary_.step[0]);
       has_seed.at<uchar>(by, b) = seed;
     }
   cv::Mat near_seed;
@@ -721,9 +714,8 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
       seed = maxByte(binary_.ptr<uchar>(y) + box.x, box.width) >= level;
     if (!seed) return false;
     ColorSums sums;
-    for (int y = box.y; y < box.y + box.height; ++y)
-      addColorSums(bgr.ptr<uchar>(y) + 3 * box.x, box.width, binary_.ptr<uchar>(y) + box.x, 0,
-                   sums);
+    addColorSums(bgr.ptr<uchar>(box.y) + 3 * box.x, bgr.step[0], box.width, box.height,
+                 binary_.ptr<uchar>(box.y) + box.x, binary_.step[0], 0, sums);
     const double sum_b = static_cast<double>(sums.b), sum_r = static_cast<double>(sums.r);
     return std::abs(sum_b - sum_r) >= params_.min_color_contrast * (sum_b + sum_r);
   };

@@ -113,8 +113,11 @@ const std::vector<cv::Point>& LitBlobs::outlineOf(int blob) const {
   std::vector<cv::Point>& outline = outlines_[static_cast<size_t>(blob)];
   if (!outline.empty()) return outline;
   const cv::Rect& box = boxes_[static_cast<size_t>(blob)];
-  // The blob alone, framed by zeros, so that its outline is the one traced on the whole map.
-  cv::Mat framed(box.height + 2, box.width + 2, CV_8UC1, cv::Scalar(0));
+  // The blob alone, framed by zeros, so that its outline is the one traced on the whole map
+  // (in a buffer kept from blob to blob: allocating and filling a Mat cost more than a
+  // small blob's trace).
+  framed_.assign(static_cast<size_t>(box.height + 2) * static_cast<size_t>(box.width + 2), 0);
+  cv::Mat framed(box.height + 2, box.width + 2, CV_8UC1, framed_.data());
   for (int k = runsBegin(blob); k < runsEnd(blob); ++k) {
     const Run& r = run(runs_by_blob_[static_cast<size_t>(k)]);
     std::memset(framed.ptr<uchar>(r.y - box.y + 1) + r.x0 - box.x + 1, 255,
@@ -153,6 +156,18 @@ bool LitBlobs::isNested(int blob) const {
 // above whose columns overlap its own (union-find, the edge carried to each root).
 cv::Mat LitBlobs::filledMaskOf(int blob) const {
   const cv::Rect& box = boxes_[static_cast<size_t>(blob)];
+  if (runsEnd(blob) - runsBegin(blob) == box.height) {
+    // One run a row (every row holds one): no gap lies between two runs, so there is no hole.
+    cv::Mat mask(box.size(), CV_8UC1);
+    for (int k = runsBegin(blob); k < runsEnd(blob); ++k) {
+      const Run& r = run(runs_by_blob_[static_cast<size_t>(k)]);
+      uchar* row = mask.ptr<uchar>(r.y - box.y);
+      std::memset(row, 0, static_cast<size_t>(r.x0 - box.x));
+      std::memset(row + r.x0 - box.x, 255, static_cast<size_t>(r.x1 - r.x0));
+      std::memset(row + r.x1 - box.x, 0, static_cast<size_t>(box.x + box.width - r.x1));
+    }
+    return mask;
+  }
   struct Gap {
     int x0, x1;  // box columns x0 .. x1 - 1
     size_t parent;

@@ -54,6 +54,7 @@ class LitBlobs {
   std::vector<cv::Rect> boxes_;
   // Outlines traced so far (empty: not yet).
   mutable std::vector<std::vector<cv::Point>> outlines_;
+  mutable std::vector<uchar> framed_;  // outlineOf's framed copy of a blob
   cv::Rect roi_;
 };
 

@@ -152,82 +152,111 @@ int sampleRowMeasures(const uchar* bgr_row, int width, uchar* lit, uchar* middle
   return samples;
 }
 
-bool markLitPixels(const uchar* bgr, int n, uchar threshold, uchar seed_level, uchar* lit,
-                   uchar* core) {
-  int i = 0;
+bool markLitPixels(const uchar* bgr, size_t bgr_step, int n, int rows, uchar threshold,
+                   uchar seed_level, uchar* lit, uchar* core, size_t out_step) {
   bool seed = false;
 #if CV_SIMD128
   const cv::v_uint8x16 zero = cv::v_setzero_u8(), one = cv::v_setall_u8(1);
   const cv::v_uint8x16 thr = cv::v_setall_u8(threshold), seed_thr = cv::v_setall_u8(seed_level);
   cv::v_uint8x16 any_seed = zero;
-  for (; i + 16 <= n; i += 16) {
-    cv::v_uint8x16 b, g, r;
-    cv::v_load_deinterleave(bgr + 3 * i, b, g, r);
-    const Measures16 m = measures16(b, g, r);
-    const cv::v_uint8x16 vivid = m.chroma3 >= m.hi;
-    const cv::v_uint8x16 seed_measure = cv::v_select(vivid, m.lit, zero);
-    cv::v_store(lit + i, cv::v_select(m.lit > thr, cv::v_max(seed_measure, one), zero));
-    cv::v_store(core + i, m.core);
-    any_seed = any_seed | ((m.lit >= seed_thr) & vivid);
-  }
-  seed = cv::v_check_any(any_seed);
 #endif
-  for (; i < n; ++i) {
-    lit[i] = litMeasure(bgr + 3 * i) > threshold ? std::max<uchar>(1, seedMeasure(bgr + 3 * i)) : 0;
-    core[i] = coreMeasure(bgr + 3 * i);
-    seed = seed || isSeed(bgr + 3 * i, seed_level);
+  for (int row = 0; row < rows; ++row, bgr += bgr_step, lit += out_step, core += out_step) {
+    int i = 0;
+#if CV_SIMD128
+    for (; i + 16 <= n; i += 16) {
+      cv::v_uint8x16 b, g, r;
+      cv::v_load_deinterleave(bgr + 3 * i, b, g, r);
+      const Measures16 m = measures16(b, g, r);
+      const cv::v_uint8x16 vivid = m.chroma3 >= m.hi;
+      const cv::v_uint8x16 seed_measure = cv::v_select(vivid, m.lit, zero);
+      cv::v_store(lit + i, cv::v_select(m.lit > thr, cv::v_max(seed_measure, one), zero));
+      cv::v_store(core + i, m.core);
+      any_seed = any_seed | ((m.lit >= seed_thr) & vivid);
+    }
+#endif
+    for (; i < n; ++i) {
+      const uchar* p = bgr + 3 * i;
+      lit[i] = litMeasure(p) > threshold ? std::max<uchar>(1, seedMeasure(p)) : 0;
+      core[i] = coreMeasure(p);
+      seed = seed || isSeed(p, seed_level);
+    }
   }
+#if CV_SIMD128
+  seed = seed || cv::v_check_any(any_seed);
+#endif
   return seed;
 }
 
-void markAtLeastInMask(const uchar* values, const uchar* mask, int n, uchar level, uchar* out) {
-  int i = 0;
+void markAtLeastInMask(const cv::Mat& values, const cv::Mat& mask, uchar level, cv::Mat& out) {
+  const int n = values.cols;
 #if CV_SIMD128
   const cv::v_uint8x16 level16 = cv::v_setall_u8(level);
-  for (; i + 16 <= n; i += 16)
-    cv::v_store(out + i, (cv::v_load(values + i) >= level16) & cv::v_load(mask + i));
 #endif
-  for (; i < n; ++i) out[i] = (values[i] >= level ? 255 : 0) & mask[i];
+  for (int y = 0; y < values.rows; ++y) {
+    const uchar* v = values.ptr<uchar>(y);
+    const uchar* m = mask.ptr<uchar>(y);
+    uchar* o = out.ptr<uchar>(y);
+    int i = 0;
+#if CV_SIMD128
+    for (; i + 16 <= n; i += 16)
+      cv::v_store(o + i, (cv::v_load(v + i) >= level16) & cv::v_load(m + i));
+#endif
+    for (; i < n; ++i) o[i] = (v[i] >= level ? 255 : 0) & m[i];
+  }
 }
 
-uchar maxInMask(const uchar* values, const uchar* mask, int n) {
-  int i = 0;
-  uchar m = 0;
+uchar maxInMask(const cv::Mat& values, const cv::Mat& mask) {
+  const int n = values.cols;
+  uchar peak = 0;
 #if CV_SIMD128
   cv::v_uint8x16 acc = cv::v_setzero_u8();
-  for (; i + 16 <= n; i += 16) acc = cv::v_max(acc, cv::v_load(values + i) & cv::v_load(mask + i));
-  m = static_cast<uchar>(cv::v_reduce_max(acc));
 #endif
-  for (; i < n; ++i) m = std::max(m, static_cast<uchar>(values[i] & mask[i]));
-  return m;
+  for (int y = 0; y < values.rows; ++y) {
+    const uchar* v = values.ptr<uchar>(y);
+    const uchar* m = mask.ptr<uchar>(y);
+    int i = 0;
+#if CV_SIMD128
+    for (; i + 16 <= n; i += 16) acc = cv::v_max(acc, cv::v_load(v + i) & cv::v_load(m + i));
+#endif
+    for (; i < n; ++i) peak = std::max(peak, static_cast<uchar>(v[i] & m[i]));
+  }
+#if CV_SIMD128
+  peak = std::max(peak, static_cast<uchar>(cv::v_reduce_max(acc)));
+#endif
+  return peak;
 }
 
-void addColorSums(const uchar* bgr, int n, const uchar* lit, uchar level, ColorSums& sums) {
-  int i = 0;
+void addColorSums(const uchar* bgr, size_t bgr_step, int n, int rows, const uchar* lit,
+                  size_t lit_step, uchar level, ColorSums& sums) {
 #if CV_SIMD128
   const cv::v_uint8x16 zero = cv::v_setzero_u8(), clipped = cv::v_setall_u8(kClippedDn);
   const cv::v_uint8x16 level16 = cv::v_setall_u8(level);
-  for (; i + 16 <= n; i += 16) {
-    cv::v_uint8x16 b, g, r;
-    cv::v_load_deinterleave(bgr + 3 * i, b, g, r);
-    const cv::v_uint8x16 lit_now =
-        lit ? cv::v_load(lit + i) > zero : cv::v_max(cv::v_max(b, g), r) >= level16;
-    // 5 lo >= 4 hi is 4 (hi - lo) <= lo; the sum saturates at 255 only where lo < 255 (lo is
-    // 255 only where hi - lo is 0), so the test stays exact.
-    const cv::v_uint8x16 hi = cv::v_max(b, r), lo = cv::v_min(b, r);
-    const cv::v_uint8x16 twice = (hi - lo) + (hi - lo);
-    const cv::v_uint8x16 white = (hi >= clipped) & ((twice + twice) <= lo);
-    const cv::v_uint8x16 counts = lit_now & ~white;
-    sums.b += cv::v_reduce_sum(b & counts);
-    sums.r += cv::v_reduce_sum(r & counts);
-  }
 #endif
-  for (; i < n; ++i) {
-    const uchar* p = bgr + 3 * i;
-    const bool lit_now = lit ? lit[i] != 0 : std::max({p[0], p[1], p[2]}) >= level;
-    if (!lit_now || isWhiteCore(p)) continue;
-    sums.b += p[0];
-    sums.r += p[2];
+  for (int row = 0; row < rows; ++row, bgr += bgr_step, lit = lit ? lit + lit_step : nullptr) {
+    int i = 0;
+#if CV_SIMD128
+    for (; i + 16 <= n; i += 16) {
+      cv::v_uint8x16 b, g, r;
+      cv::v_load_deinterleave(bgr + 3 * i, b, g, r);
+      const cv::v_uint8x16 lit_now =
+          lit ? cv::v_load(lit + i) > zero : cv::v_max(cv::v_max(b, g), r) >= level16;
+      // 5 lo >= 4 hi is 4 (hi - lo) <= lo; the sum saturates at 255 only where lo < 255 (lo is
+      // 255 only where hi - lo is 0), so the test stays exact.
+      const cv::v_uint8x16 hi = cv::v_max(b, r), lo = cv::v_min(b, r);
+      const cv::v_uint8x16 twice = (hi - lo) + (hi - lo);
+      const cv::v_uint8x16 white = (hi >= clipped) & ((twice + twice) <= lo);
+      const cv::v_uint8x16 counts = lit_now & ~white;
+      sums.b += cv::v_reduce_sum(b & counts);
+      sums.r += cv::v_reduce_sum(r & counts);
+    }
+#endif
+    for (; i < n; ++i) {
+      const uchar* p = bgr + 3 * i;
+      const bool lit_now = lit ? lit[i] != 0 : std::max({p[0], p[1], p[2]}) >= level;
+      if (!lit_now || isWhiteCore(p)) continue;
+      sums.b += p[0];
+      sums.r += p[2];
+    }
   }
 }
 

@@ -68,17 +68,21 @@ void blockMaxBytes32(const cv::Mat& bgr, cv::Mat& maxima);
 
 // Marks each of n BGR pixels in `lit`: 0 unless its lit measure exceeds `threshold`, else its
 // seed measure but at least 1 (so a blob's seeds are found on the lit map alone), and writes
-// its core measure to `core`. Returns whether one of them is a seed at seed_level.
-// Bit-identical to litMeasure, seedMeasure, coreMeasure and isSeed.
-bool markLitPixels(const uchar* bgr, int n, uchar threshold, uchar seed_level, uchar* lit,
-                   uchar* core);
+// its core measure to `core`; for `rows` rows, `bgr_step` bytes apart in `bgr` and `out_step`
+// in `lit` and `core` (a whole block in one call: per-row calls cost as much as their work).
+// Returns whether one of the pixels is a seed at seed_level. Bit-identical to litMeasure,
+// seedMeasure, coreMeasure and isSeed.
+bool markLitPixels(const uchar* bgr, size_t bgr_step, int n, int rows, uchar threshold,
+                   uchar seed_level, uchar* lit, uchar* core, size_t out_step);
 
-// out[i] = 255 where values[i] >= level and mask[i] (0 or 255) is set, else 0, for n pixels:
-// the pixels of a region above its cut. Vectorised.
-void markAtLeastInMask(const uchar* values, const uchar* mask, int n, uchar level, uchar* out);
+// `out` (CV_8U, the size of `values`) 255 where `values` (CV_8U) is at least `level` and
+// `mask` (CV_8U, 0 or 255, the same size) is set, else 0: the pixels of a region above its
+// cut. Vectorised.
+void markAtLeastInMask(const cv::Mat& values, const cv::Mat& mask, uchar level, cv::Mat& out);
 
-// The largest of n values where mask[i] (0 or 255) is set; 0 if none is. Vectorised.
-uchar maxInMask(const uchar* values, const uchar* mask, int n);
+// The largest of `values` (CV_8U) where `mask` (CV_8U, 0 or 255, the same size) is set; 0 if
+// it is nowhere. Vectorised.
+uchar maxInMask(const cv::Mat& values, const cv::Mat& mask);
 
 // Sums of B and of R over the pixels that carry a blob's color.
 struct ColorSums {
@@ -86,8 +90,10 @@ struct ColorSums {
 };
 
 // Adds to `sums` the B and R of those of n BGR pixels that are no white core and are lit:
-// lit[i] nonzero where `lit` is given, else max(B, G, R) at least `level`. Vectorised; the
-// same sums as isWhiteCore and the scalar test give.
-void addColorSums(const uchar* bgr, int n, const uchar* lit, uchar level, ColorSums& sums);
+// lit[i] nonzero where `lit` is given, else max(B, G, R) at least `level`; for `rows` rows,
+// `bgr_step` bytes apart in `bgr` and `lit_step` in `lit`. Vectorised; the same sums as
+// isWhiteCore and the scalar test give.
+void addColorSums(const uchar* bgr, size_t bgr_step, int n, int rows, const uchar* lit,
+                  size_t lit_step, uchar level, ColorSums& sums);
 
 }  // namespace tracker
