@@ -175,16 +175,38 @@ TEST(LitPixels, ColorSumsAreThoseOfThePerPixelTest) {
 TEST(LitPixels, BrightestAndMiddleChannelsAreThePerPixelOnes) {
   std::mt19937 rng(77);
   for (int run = 0; run < 2000; ++run) {
-    const int n = 1 + run % 70;
-    std::vector<uchar> bgr(3 * static_cast<size_t>(n));
-    for (uchar& c : bgr) c = drawChannel(rng);
-    std::vector<uchar> brightest(static_cast<size_t>(n)), middle(brightest.size());
-    tracker::brightestAndMiddleChannels(bgr.data(), n, brightest.data(), middle.data());
-    for (int i = 0; i < n; ++i) {
-      const uchar* p = bgr.data() + 3 * i;
-      ASSERT_EQ(brightest[static_cast<size_t>(i)], std::max({p[0], p[1], p[2]})) << "run " << run;
-      ASSERT_EQ(middle[static_cast<size_t>(i)], middleChannel(p)) << "run " << run;
-    }
+    const int cols = 1 + run % 70, rows = 1 + run % 3;
+    cv::Mat frame(rows, cols + 2, CV_8UC3);  // the patch is part of a wider frame
+    for (int y = 0; y < rows; ++y)
+      for (int x = 0; x < 3 * (cols + 2); ++x) frame.ptr<uchar>(y)[x] = drawChannel(rng);
+    const cv::Mat bgr = frame(cv::Rect(1, 0, cols, rows));
+    cv::Mat brightest(rows, cols, CV_8UC1), middle(rows, cols, CV_8UC1);
+    const tracker::ChannelPeaks peaks = tracker::brightestAndMiddleChannels(bgr, brightest, middle);
+    int peak_brightest = 0, peak_middle = 0;
+    for (int y = 0; y < rows; ++y)
+      for (int x = 0; x < cols; ++x) {
+        const uchar* p = bgr.ptr<uchar>(y) + 3 * x;
+        ASSERT_EQ(brightest.at<uchar>(y, x), std::max({p[0], p[1], p[2]})) << "run " << run;
+        ASSERT_EQ(middle.at<uchar>(y, x), middleChannel(p)) << "run " << run;
+        peak_brightest = std::max<int>(peak_brightest, brightest.at<uchar>(y, x));
+        peak_middle = std::max<int>(peak_middle, middle.at<uchar>(y, x));
+      }
+    ASSERT_EQ(peaks.brightest, peak_brightest) << "run " << run;
+    ASSERT_EQ(peaks.middle, peak_middle) << "run " << run;
+  }
+}
+
+TEST(LitPixels, AnyAtLeastFindsALevelAnywhere) {
+  std::mt19937 rng(5);
+  for (int run = 0; run < 2000; ++run) {
+    const int cols = 1 + run % 70, rows = 1 + run % 4;
+    cv::Mat image(rows, cols, CV_8UC1);
+    for (int y = 0; y < rows; ++y)
+      for (int x = 0; x < cols; ++x) image.at<uchar>(y, x) = static_cast<uchar>(rng() % 200);
+    const uchar level = static_cast<uchar>(150 + rng() % 60);
+    double peak = 0.0;
+    cv::minMaxLoc(image, nullptr, &peak);
+    ASSERT_EQ(tracker::anyAtLeast(image, level), peak >= level) << "run " << run;
   }
 }
 

@@ -159,13 +159,9 @@ BarPatch intensityPatchAround(const cv::Mat& bgr, const CoarseBar& bar, float ma
   if (roi.width < 2 || roi.height < 2) return patch;
   patch.mid_ch.create(roi.size(), CV_8UC1);
   patch.max_ch.create(roi.size(), CV_8UC1);
-  for (int y = 0; y < roi.height; ++y) {
-    uchar* mid = patch.mid_ch.ptr<uchar>(y);
-    uchar* hi = patch.max_ch.ptr<uchar>(y);
-    brightestAndMiddleChannels(bgr.ptr<uchar>(roi.y + y) + 3 * roi.x, roi.width, hi, mid);
-    patch.brightest_mid = std::max<int>(patch.brightest_mid, maxByte(mid, roi.width));
-    patch.brightest_max = std::max<int>(patch.brightest_max, maxByte(hi, roi.width));
-  }
+  const ChannelPeaks peaks = brightestAndMiddleChannels(bgr(roi), patch.max_ch, patch.mid_ch);
+  patch.brightest_max = peaks.brightest;
+  patch.brightest_mid = peaks.middle;
   return patch;
 }
 
@@ -709,10 +705,7 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
     const int brightness = backgroundAt(background_.brightness, 0.5 * (box.tl() + box.br()));
     const uchar level = static_cast<uchar>(seedLevel(params_, brightness));
     // The lit map holds each lit pixel's seed measure: one vectorised pass finds a seed.
-    bool seed = false;
-    for (int y = box.y; y < box.y + box.height && !seed; ++y)
-      seed = maxByte(binary_.ptr<uchar>(y) + box.x, box.width) >= level;
-    if (!seed) return false;
+    if (!anyAtLeast(binary_(box), level)) return false;
     ColorSums sums;
     addColorSums(bgr.ptr<uchar>(box.y) + 3 * box.x, bgr.step[0], box.width, box.height,
                  binary_.ptr<uchar>(box.y) + box.x, binary_.step[0], 0, sums);

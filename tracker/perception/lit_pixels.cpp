@@ -52,22 +52,42 @@ uchar seedMeasure(const uchar* p) {
   return 3 * (hi - lo) >= hi ? litMeasure(p) : 0;
 }
 
-void brightestAndMiddleChannels(const uchar* bgr, int n, uchar* brightest, uchar* middle) {
-  int i = 0;
+ChannelPeaks brightestAndMiddleChannels(const cv::Mat& bgr, cv::Mat& brightest, cv::Mat& middle) {
+  const int n = bgr.cols;
+  uchar peak_brightest = 0, peak_middle = 0;
 #if CV_SIMD128
-  for (; i + 16 <= n; i += 16) {
-    cv::v_uint8x16 b, g, r;
-    cv::v_load_deinterleave(bgr + 3 * i, b, g, r);
-    cv::v_store(brightest + i, cv::v_max(cv::v_max(b, g), r));
-    // The median of three: the larger of min(B, G) and the smaller of max(B, G) and R.
-    cv::v_store(middle + i, cv::v_max(cv::v_min(b, g), cv::v_min(cv::v_max(b, g), r)));
-  }
+  cv::v_uint8x16 acc_brightest = cv::v_setzero_u8(), acc_middle = cv::v_setzero_u8();
 #endif
-  for (; i < n; ++i) {
-    const uchar* p = bgr + 3 * i;
-    brightest[i] = std::max({p[0], p[1], p[2]});
-    middle[i] = middleChannel(p);
+  for (int y = 0; y < bgr.rows; ++y) {
+    const uchar* p = bgr.ptr<uchar>(y);
+    uchar* hi = brightest.ptr<uchar>(y);
+    uchar* mid = middle.ptr<uchar>(y);
+    int i = 0;
+#if CV_SIMD128
+    for (; i + 16 <= n; i += 16) {
+      cv::v_uint8x16 b, g, r;
+      cv::v_load_deinterleave(p + 3 * i, b, g, r);
+      const cv::v_uint8x16 hi16 = cv::v_max(cv::v_max(b, g), r);
+      // The median of three: the larger of min(B, G) and the smaller of max(B, G) and R.
+      const cv::v_uint8x16 mid16 = cv::v_max(cv::v_min(b, g), cv::v_min(cv::v_max(b, g), r));
+      cv::v_store(hi + i, hi16);
+      cv::v_store(mid + i, mid16);
+      acc_brightest = cv::v_max(acc_brightest, hi16);
+      acc_middle = cv::v_max(acc_middle, mid16);
+    }
+#endif
+    for (; i < n; ++i) {
+      hi[i] = std::max({p[3 * i], p[3 * i + 1], p[3 * i + 2]});
+      mid[i] = middleChannel(p + 3 * i);
+      peak_brightest = std::max(peak_brightest, hi[i]);
+      peak_middle = std::max(peak_middle, mid[i]);
+    }
   }
+#if CV_SIMD128
+  peak_brightest = std::max(peak_brightest, static_cast<uchar>(cv::v_reduce_max(acc_brightest)));
+  peak_middle = std::max(peak_middle, static_cast<uchar>(cv::v_reduce_max(acc_middle)));
+#endif
+  return {peak_brightest, peak_middle};
 }
 
 uchar maxByte(const uchar* bytes, int n) {
@@ -80,6 +100,25 @@ uchar maxByte(const uchar* bytes, int n) {
 #endif
   for (; i < n; ++i) m = std::max(m, bytes[i]);
   return m;
+}
+
+bool anyAtLeast(const cv::Mat& image, uchar level) {
+  const int n = image.cols;
+#if CV_SIMD128
+  const cv::v_uint8x16 level16 = cv::v_setall_u8(level);
+#endif
+  for (int y = 0; y < image.rows; ++y) {
+    const uchar* row = image.ptr<uchar>(y);
+    int i = 0;
+#if CV_SIMD128
+    cv::v_uint8x16 any = cv::v_setzero_u8();
+    for (; i + 16 <= n; i += 16) any = any | (cv::v_load(row + i) >= level16);
+    if (cv::v_check_any(any)) return true;
+#endif
+    for (; i < n; ++i)
+      if (row[i] >= level) return true;
+  }
+  return false;
 }
 
 void blockMaxBytes32(const cv::Mat& bgr, cv::Mat& maxima) {

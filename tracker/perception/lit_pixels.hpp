@@ -54,12 +54,20 @@ uchar seedMeasure(const uchar* bgr);
 int sampleRowMeasures(const uchar* bgr_row, int width, uchar* lit, uchar* middle,
                       uchar* brightness);
 
-// max(B, G, R) and middleChannel of each of n BGR pixels, to brightest[i] and middle[i].
-// Vectorised; bit-identical to the per-pixel functions.
-void brightestAndMiddleChannels(const uchar* bgr, int n, uchar* brightest, uchar* middle);
+// The largest of each of the two channels brightestAndMiddleChannels writes.
+struct ChannelPeaks {
+  int brightest = 0, middle = 0;
+};
+
+// max(B, G, R) and middleChannel of each pixel of `bgr` (CV_8UC3), to `brightest` and `middle`
+// (CV_8U, its size). Vectorised; bit-identical to the per-pixel functions.
+ChannelPeaks brightestAndMiddleChannels(const cv::Mat& bgr, cv::Mat& brightest, cv::Mat& middle);
 
 // The largest byte of n bytes (n >= 1): an upper bound of every measure of the pixels.
 uchar maxByte(const uchar* bytes, int n);
+
+// Whether a byte of `image` (CV_8U) is at least `level`; stops at the first row that has one.
+bool anyAtLeast(const cv::Mat& image, uchar level);
 
 // The largest byte of each 32 x 32 px block of a BGR frame, over every other row from the
 // block's first (CV_8U, one pixel per block; partial blocks at the right and bottom edges
