@@ -1,4 +1,5 @@
-// Which pixels of a frame are lit: the per-pixel test of the light-bar stage, vectorised.
+// Which pixels of a frame are lit: the per-pixel test of the light-bar stage, and its other
+// per-pixel passes (a blob's seeds and color, a region's cut and peak), vectorised.
 // Armor lights are red or blue, and colored or clipped: the measure is max(B, R), but at
 // most 3 (max(B, R) - min(B, G, R)) unless clipped, so that grey things bright enough to pass
 // on brightness alone (stickers, walls, shelves) and green ones are not lit; and 0 where all
