@@ -150,7 +150,8 @@ TEST(LitPixels, ColorSumsAreThoseOfThePerPixelTest) {
     const bool by_map = run % 2 == 0;
     const uchar level = static_cast<uchar>(rng() % 256);
     tracker::ColorSums sums;
-    tracker::addColorSums(bgr.data(), bgr_step, n, rows, by_map ? lit.data() : nullptr, lit_step,
+    tracker::addColorSums(cv::Mat(rows, n, CV_8UC3, bgr.data(), bgr_step),
+                          by_map ? cv::Mat(rows, n, CV_8UC1, lit.data(), lit_step) : cv::Mat(),
                           level, sums);
     uint64_t b = 0, r = 0;
     for (int row = 0; row < rows; ++row)

@@ -55,8 +55,7 @@ float colorContrastOf(const cv::Mat& bgr, const cv::Rect& box, int lit_level) {
   if (lit_level > 255) return 0.f;  // no pixel is lit
   const uchar level = static_cast<uchar>(std::max(0, lit_level));
   ColorSums sums;
-  addColorSums(bgr.ptr<uchar>(roi.y) + 3 * roi.x, bgr.step[0], roi.width, roi.height, nullptr, 0,
-               level, sums);
+  addColorSums(bgr(roi), cv::Mat(), level, sums);
   const double sum_b = static_cast<double>(sums.b), sum_r = static_cast<double>(sums.r);
   const double total = sum_b + sum_r;
   return total > 0.0 ? static_cast<float>((sum_b - sum_r) / total) : 0.f;
@@ -705,10 +704,10 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
     const int brightness = backgroundAt(background_.brightness, 0.5 * (box.tl() + box.br()));
     const uchar level = static_cast<uchar>(seedLevel(params_, brightness));
     // The lit map holds each lit pixel's seed measure: one vectorised pass finds a seed.
-    if (!anyAtLeast(binary_(box), level)) return false;
+    const cv::Mat lit_box = binary_(box);
+    if (!anyAtLeast(lit_box, level)) return false;
     ColorSums sums;
-    addColorSums(bgr.ptr<uchar>(box.y) + 3 * box.x, bgr.step[0], box.width, box.height,
-                 binary_.ptr<uchar>(box.y) + box.x, binary_.step[0], 0, sums);
+    addColorSums(bgr(box), lit_box, 0, sums);
     const double sum_b = static_cast<double>(sums.b), sum_r = static_cast<double>(sums.r);
     return std::abs(sum_b - sum_r) >= params_.min_color_contrast * (sum_b + sum_r);
   };

@@ -32,6 +32,12 @@ Measures16 measures16(const cv::v_uint8x16& b, const cv::v_uint8x16& g, const cv
   m.lit = cv::v_select(lo >= clipped, cv::v_setzero_u8(), m.core);
   return m;
 }
+
+// The middle of B, G, R of 16 pixels (middleChannel): the larger of min(B, G) and the smaller
+// of max(B, G) and R.
+cv::v_uint8x16 middle16(const cv::v_uint8x16& b, const cv::v_uint8x16& g, const cv::v_uint8x16& r) {
+  return cv::v_max(cv::v_min(b, g), cv::v_min(cv::v_max(b, g), r));
+}
 #endif
 
 }  // namespace
@@ -68,8 +74,7 @@ ChannelPeaks brightestAndMiddleChannels(const cv::Mat& bgr, cv::Mat& brightest, 
       cv::v_uint8x16 b, g, r;
       cv::v_load_deinterleave(p + 3 * i, b, g, r);
       const cv::v_uint8x16 hi16 = cv::v_max(cv::v_max(b, g), r);
-      // The median of three: the larger of min(B, G) and the smaller of max(B, G) and R.
-      const cv::v_uint8x16 mid16 = cv::v_max(cv::v_min(b, g), cv::v_min(cv::v_max(b, g), r));
+      const cv::v_uint8x16 mid16 = middle16(b, g, r);
       cv::v_store(hi + i, hi16);
       cv::v_store(mid + i, mid16);
       acc_brightest = cv::v_max(acc_brightest, hi16);
@@ -176,9 +181,7 @@ int sampleRowMeasures(const uchar* bgr_row, int width, uchar* lit, uchar* middle
     for (int i = 0; i < kChunk; ++i, p += 3 * kStride) b[i] = p[0], g[i] = p[1], r[i] = p[2];
     const cv::v_uint8x16 vb = cv::v_load(b), vg = cv::v_load(g), vr = cv::v_load(r);
     cv::v_store(lit + k, measures16(vb, vg, vr).lit);
-    // The middle of three: the largest of the pairwise minima.
-    cv::v_store(middle + k,
-                cv::v_max(cv::v_max(cv::v_min(vb, vg), cv::v_min(vg, vr)), cv::v_min(vb, vr)));
+    cv::v_store(middle + k, middle16(vb, vg, vr));
     cv::v_store(brightness + k, cv::v_max(cv::v_max(vb, vr), vg));
   }
 #endif
@@ -265,20 +268,23 @@ uchar maxInMask(const cv::Mat& values, const cv::Mat& mask) {
   return peak;
 }
 
-void addColorSums(const uchar* bgr, size_t bgr_step, int n, int rows, const uchar* lit,
-                  size_t lit_step, uchar level, ColorSums& sums) {
+void addColorSums(const cv::Mat& bgr, const cv::Mat& lit, uchar level, ColorSums& sums) {
+  const int n = bgr.cols;
+  const bool by_map = !lit.empty();
 #if CV_SIMD128
   const cv::v_uint8x16 zero = cv::v_setzero_u8(), clipped = cv::v_setall_u8(kClippedDn);
   const cv::v_uint8x16 level16 = cv::v_setall_u8(level);
 #endif
-  for (int row = 0; row < rows; ++row, bgr += bgr_step, lit = lit ? lit + lit_step : nullptr) {
+  for (int y = 0; y < bgr.rows; ++y) {
+    const uchar* row = bgr.ptr<uchar>(y);
+    const uchar* lit_row = by_map ? lit.ptr<uchar>(y) : nullptr;
     int i = 0;
 #if CV_SIMD128
     for (; i + 16 <= n; i += 16) {
       cv::v_uint8x16 b, g, r;
-      cv::v_load_deinterleave(bgr + 3 * i, b, g, r);
+      cv::v_load_deinterleave(row + 3 * i, b, g, r);
       const cv::v_uint8x16 lit_now =
-          lit ? cv::v_load(lit + i) > zero : cv::v_max(cv::v_max(b, g), r) >= level16;
+          by_map ? cv::v_load(lit_row + i) > zero : cv::v_max(cv::v_max(b, g), r) >= level16;
       // 5 lo >= 4 hi is 4 (hi - lo) <= lo; the sum saturates at 255 only where lo < 255 (lo is
       // 255 only where hi - lo is 0), so the test stays exact.
       const cv::v_uint8x16 hi = cv::v_max(b, r), lo = cv::v_min(b, r);
@@ -290,8 +296,8 @@ void addColorSums(const uchar* bgr, size_t bgr_step, int n, int rows, const ucha
     }
 #endif
     for (; i < n; ++i) {
-      const uchar* p = bgr + 3 * i;
-      const bool lit_now = lit ? lit[i] != 0 : std::max({p[0], p[1], p[2]}) >= level;
+      const uchar* p = row + 3 * i;
+      const bool lit_now = by_map ? lit_row[i] != 0 : std::max({p[0], p[1], p[2]}) >= level;
       if (!lit_now || isWhiteCore(p)) continue;
       sums.b += p[0];
       sums.r += p[2];

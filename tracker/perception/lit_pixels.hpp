@@ -98,11 +98,9 @@ struct ColorSums {
   uint64_t b = 0, r = 0;
 };
 
-// Adds to `sums` the B and R of those of n BGR pixels that are no white core and are lit:
-// lit[i] nonzero where `lit` is given, else max(B, G, R) at least `level`; for `rows` rows,
-// `bgr_step` bytes apart in `bgr` and `lit_step` in `lit`. Vectorised; the same sums as
-// isWhiteCore and the scalar test give.
-void addColorSums(const uchar* bgr, size_t bgr_step, int n, int rows, const uchar* lit,
-                  size_t lit_step, uchar level, ColorSums& sums);
+// Adds to `sums` the B and R of the pixels of `bgr` (CV_8UC3) that are no white core and are
+// lit: nonzero in `lit` (CV_8U, its size), or where `lit` is empty, at least `level` in
+// max(B, G, R). Vectorised; the same sums as isWhiteCore and the scalar test give.
+void addColorSums(const cv::Mat& bgr, const cv::Mat& lit, uchar level, ColorSums& sums);
 
 }  // namespace tracker
