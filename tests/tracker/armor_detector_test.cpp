@@ -285,6 +285,36 @@ TEST(ArmorDetector, AColoredObjectOnABrightWallIsNoLight) {
   }
 }
 
+// A white bar, 4 px wide and 40 px long, in the lens's color fringes (a pink rim on its left,
+// a bluish one on its right) and a glow of `glow` (BGR) 3 px around, as koala's small
+// bloomed bars look (docs/detector.md).
+void drawWhiteBarInFringes(cv::Mat& img, double x, const cv::Scalar& glow) {
+  const auto rect = [](double x0, double x1, double grow) {
+    return std::vector<cv::Point2d>{
+        {x0, 480 - grow}, {x0, 520 + grow}, {x1, 520 + grow}, {x1, 480 - grow}};
+  };
+  synthetic::fillSupersampled(img, {{rect(x - 5, x + 5, 3), glow},
+                                    {rect(x - 2, x, 0), cv::Scalar(150, 140, 200)},
+                                    {rect(x, x + 2, 0), cv::Scalar(170, 115, 115)},
+                                    {rect(x - 1, x + 1, 0), cv::Scalar(255, 245, 255)}});
+}
+
+TEST(ArmorDetector, AWhiteBarInPinkAndBluishFringesHasTheColorOfItsGlow) {
+  // Its lit pixels sum to as much blue as red; a red glow makes it red, a grey one no light.
+  for (const bool red_glow : {true, false}) {
+    cv::Mat img = darkTestFrame();
+    for (double x : {560.0, 640.0})
+      drawWhiteBarInFringes(img, x, red_glow ? cv::Scalar(0, 0, 50) : cv::Scalar::all(50));
+    ArmorDetector detector;
+    const auto armors = detector.detect(img);
+    ASSERT_EQ(armors.size(), red_glow ? 1u : 0u) << red_glow;
+    ASSERT_EQ(detector.lightBars().size(), red_glow ? 2u : 0u) << red_glow;
+    if (!red_glow) continue;
+    EXPECT_EQ(armors[0].color, Color::Red);
+    for (const auto& bar : detector.lightBars()) EXPECT_LT(bar.color_contrast, -0.5f);
+  }
+}
+
 TEST(ArmorDetector, PairWithAnotherBarBetweenIsRejected) {
   // Three same-color bars in a row: the outer pair encloses the middle bar. The two inner
   // pairs are legal, and each bar may serve one armor only.

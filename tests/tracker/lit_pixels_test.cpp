@@ -173,6 +173,45 @@ TEST(LitPixels, ColorSumsAreThoseOfThePerPixelTest) {
   EXPECT_GT(counted, pixels / 5);
 }
 
+TEST(LitPixels, GlowSumsAreThoseOfThePerPixelTest) {
+  std::mt19937 rng(2025);
+  int counted = 0, below = 0, above = 0, pixels = 0;
+  for (int run = 0; run < 3000; ++run) {
+    const int n = 1 + run % 70, rows = 1 + run % 3;
+    const size_t step = 3 * static_cast<size_t>(n) + 6;
+    std::vector<uchar> bgr(step * static_cast<size_t>(rows));
+    for (uchar& c : bgr) c = static_cast<uchar>(rng() % 256);
+    const uchar low = static_cast<uchar>(rng() % 200), high = static_cast<uchar>(low + rng() % 56);
+    for (size_t k = 0; k < bgr.size(); k += 3)
+      if (rng() % 3 == 0) {  // the brightest channel on a bound, or one below
+        const uchar edges[] = {low, static_cast<uchar>(high - 1), high};
+        for (int c = 0; c < 3; ++c) bgr[k + c] = static_cast<uchar>(rng() % (low + 1));
+        bgr[k + rng() % 3] = std::max(low, edges[rng() % 3]);
+      }
+    tracker::ColorSums sums;
+    tracker::addGlowSums(cv::Mat(rows, n, CV_8UC3, bgr.data(), step), low, high, sums);
+    uint64_t b = 0, r = 0;
+    for (int row = 0; row < rows; ++row)
+      for (int i = 0; i < n; ++i) {
+        const uchar* p = bgr.data() + static_cast<size_t>(row) * step + 3 * i;
+        const uchar brightest = std::max({p[0], p[1], p[2]});
+        below += brightest < low;
+        above += brightest >= high;
+        if (brightest < low || brightest >= high) continue;
+        b += p[0];
+        r += p[2];
+        ++counted;
+      }
+    ASSERT_EQ(sums.b, b) << "run " << run;
+    ASSERT_EQ(sums.r, r) << "run " << run;
+    pixels += n * rows;
+  }
+  // Both bounds cut pixels out, and many pixels count.
+  EXPECT_GT(below, pixels / 20);
+  EXPECT_GT(above, pixels / 5);
+  EXPECT_GT(counted, pixels / 20);
+}
+
 TEST(LitPixels, BrightestAndMiddleChannelsAreThePerPixelOnes) {
   std::mt19937 rng(77);
   for (int run = 0; run < 2000; ++run) {

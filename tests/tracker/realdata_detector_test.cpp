@@ -1,9 +1,7 @@
 // The detector on real camera frames (AIMLOOP_SHARED_DIR/realdata, see its README.md), scored
 // by tracker_eval's library with the one default config for every camera: each labelled
 // real set must reach the target, recall >= 0.9 and precision >= 0.95, with
-// label-level keypoints. Where the detector does not (koala, docs/detector.md), the set's
-// bound is the recall it reaches now, so that it cannot get worse unnoticed; it must still
-// show no false plate.
+// label-level keypoints and the right colour.
 // Labels: the sets' own (pylabel_outpost) or this project's hand labels
 // (tests/data/realdata_labels/README.md says how they were made).
 #include <gtest/gtest.h>
@@ -37,8 +35,6 @@ struct RealSet {
   // large bloomed bars of rm_auto_aim_docs (20 px wide) leave more room between the
   // labelled glow tips and the bar's lit core.
   double keypoint_median_max_px;
-  // The target; lower only where the detector falls short (the figure it reaches).
-  double min_recall = kTargetRecall;
 };
 
 const RealSet kSets[] = {
@@ -51,8 +47,7 @@ const RealSet kSets[] = {
     {"neurons_rgb", kRealData + "neurons_rgb/JPEGImages", kLabels + "neurons_rgb",
      LabelFormat::Sjtu4pt, 3.0},
     {"koala", kRealData + "koala_ai_challenge/src/images/training/200each", kLabels + "koala",
-     LabelFormat::Sjtu4pt, 2.5, 0.75},  // short of the target: 3 of 4 (the 12 px red "1" is
-                                        // white with a one-pixel red rim: no color is read)
+     LabelFormat::Sjtu4pt, 2.5},
 };
 
 tracker::TrackerConfig defaultConfig() {
@@ -88,7 +83,7 @@ void expectDefaultConfigFindsThePlatesAndNothingElse(const RealSet& set) {
       fmtOr(r.keypoint_p90_px).c_str(), r.color_correct, r.color_checked);
   ASSERT_GT(r.labels, 0);
   ASSERT_TRUE(r.recall.has_value());
-  EXPECT_GE(*r.recall, set.min_recall) << set.name;
+  EXPECT_GE(*r.recall, kTargetRecall) << set.name;
   EXPECT_TRUE(r.false_alarms == 0 || *r.precision >= kTargetPrecision) << set.name;
   if (r.matched == 0) return;  // nothing found: no keypoints or colours to check
   ASSERT_TRUE(r.keypoint_median_px.has_value());

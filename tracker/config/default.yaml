@@ -32,7 +32,8 @@ detector:
   min_aspect_ratio: 1.6            # bar length / width
   max_aspect_ratio: 25.0
   max_tilt_deg: 40.0               # bar axis from the image vertical
-  min_color_contrast: 0.15
+  min_color_contrast: 0.15         # |B - R| / (B + R) of a bar's lit pixels, else of its glow
+  glow_margin_dn: 8                # DN: the glow is dimmer than lit, this far above the background
   color_pixel_fraction: 0.5
   saturated_core_ratio: 0.4        # ends on the middle channel once it reaches 0.4 of the brightest
   refine_subpixel: true

@@ -47,18 +47,57 @@ double tiltDegOf(cv::Point2f axis_down) {
   return std::atan2(-axis_down.x, axis_down.y) * kRadToDeg;
 }
 
-// The color contrast (B - R) / (B + R) of the lit pixels of a box around a bar (its rim and
-// halo included), but not of its clipped whitish ones (isWhiteCore): a white core carries
-// no color.
+// (B - R) / (B + R) of color sums: > 0 blue, < 0 red, 0 for none.
+float contrastOf(const ColorSums& sums) {
+  const double sum_b = static_cast<double>(sums.b), sum_r = static_cast<double>(sums.r);
+  const double total = sum_b + sum_r;
+  return total > 0.0 ? static_cast<float>((sum_b - sum_r) / total) : 0.f;
+}
+
+// The color contrast of the lit pixels of a box around a bar (its rim and halo included),
+// but not of its clipped whitish ones (isWhiteCore): a white core carries no color.
 float colorContrastOf(const cv::Mat& bgr, const cv::Rect& box, int lit_level) {
   const cv::Rect roi = box & cv::Rect(0, 0, bgr.cols, bgr.rows);
   if (lit_level > 255) return 0.f;  // no pixel is lit
   const uchar level = static_cast<uchar>(std::max(0, lit_level));
   ColorSums sums;
   addColorSums(bgr(roi), cv::Mat(), level, sums);
-  const double sum_b = static_cast<double>(sums.b), sum_r = static_cast<double>(sums.r);
-  const double total = sum_b + sum_r;
-  return total > 0.0 ? static_cast<float>((sum_b - sum_r) / total) : 0.f;
+  return contrastOf(sums);
+}
+
+// A light's glow: the pixels around it whose max(B, G, R) is at least `low` (the local
+// background's and glow_margin_dn) and below `high` (lit, or clipped).
+struct GlowLevels {
+  int low, high;
+};
+
+GlowLevels glowLevelsOf(const LightBarParams& params, int background_brightness, int lit) {
+  return {background_brightness + params.glow_margin_dn, std::min(lit, int{kClippedDn})};
+}
+
+// The color contrast of the glow in a box grown by `grow` px each side.
+float glowContrastOf(const cv::Mat& bgr, const cv::Rect& box, int grow, GlowLevels glow) {
+  if (glow.low >= glow.high) return 0.f;  // no pixel is in the glow
+  const cv::Rect roi = (box + cv::Size(2 * grow, 2 * grow) - cv::Point(grow, grow)) &
+                       cv::Rect(0, 0, bgr.cols, bgr.rows);
+  ColorSums sums;
+  addGlowSums(bgr(roi), static_cast<uchar>(glow.low), static_cast<uchar>(glow.high), sums);
+  return contrastOf(sums);
+}
+
+// The contrast a box's color is decided by: its lit pixels' when that reaches
+// min_color_contrast; else, if the box holds a white core, its glow's (`grow` px around
+// it), when that does; else 0. A white core in a pink or bluish rim (the lens's color
+// fringes are both) has the color of its glow, which only the light's own color reaches.
+float decidedContrast(float lit_contrast, const cv::Mat& bgr, const cv::Rect& box, int grow,
+                      GlowLevels glow, const LightBarParams& params) {
+  const auto passes = [&](float contrast) {
+    return std::abs(contrast) >= params.min_color_contrast;
+  };
+  if (passes(lit_contrast)) return lit_contrast;
+  if (!anyWhiteCore(bgr(box))) return 0.f;
+  const float glow_contrast = glowContrastOf(bgr, box, grow, glow);
+  return passes(glow_contrast) ? glow_contrast : 0.f;
 }
 
 // Bilinear sample of a CV_8U patch; points outside read as the nearest border pixel.
@@ -420,13 +459,15 @@ bool hasBarShape(const Region& core, const LightBarParams& params, CoarseBar& co
 
 // Color test of a bar-shaped core; fills `bar` (refined) when it passes. The color is
 // summed over the core and a rim half its width around it, which carries the color when
-// the core is white.
+// the core is white; else over its glow, one bar width around the core.
 bool acceptBar(const cv::Mat& bgr, const Region& core, const CoarseBar& coarse, int color_level,
-               const LightBarParams& params, LightBar& bar) {
+               GlowLevels glow, const LightBarParams& params, LightBar& bar) {
   const int rim = std::max(2, static_cast<int>(std::lround(0.5 * coarse.width_px)));
   const cv::Rect color_box = core.box + cv::Size(2 * rim, 2 * rim) - cv::Point(rim, rim);
-  const float contrast = colorContrastOf(bgr, color_box, color_level);
-  if (std::abs(contrast) < params.min_color_contrast) return false;
+  const int glow_px = std::max(2, static_cast<int>(std::lround(coarse.width_px)));
+  const float contrast = decidedContrast(colorContrastOf(bgr, color_box, color_level), bgr,
+                                         core.box, glow_px, glow, params);
+  if (contrast == 0.f) return false;
 
   bar.width_px = coarse.width_px;
   bar.color = contrast > 0.f ? Color::Blue : Color::Red;
@@ -438,6 +479,11 @@ bool acceptBar(const cv::Mat& bgr, const Region& core, const CoarseBar& coarse, 
   bar.length_px = std::hypot(bar.bottom.x - bar.top.x, bar.bottom.y - bar.top.y);
   bar.tilt_deg = static_cast<float>(tiltDegOf(barAxis(bar)));
   return true;
+}
+
+// The level a pixel's lit measure exceeds to be lit, over a local lit background.
+int litLevel(const LightBarParams& params, int background) {
+  return std::max(params.brightness_threshold, background + params.lit_margin_dn);
 }
 
 // The level a light's peak reaches at least: 1.5 margins above the local brightness
@@ -515,14 +561,15 @@ void barsOfBlob(const cv::Mat& bgr, const cv::Mat& core_measure, const Region& b
   if (peak < seedLevel(params, backgroundAt(local.brightness, middle))) return;
   const int background = backgroundAt(local.lit, middle);
   const int mid_background = backgroundAt(local.middle, middle);
-  const int lit = std::max(params.brightness_threshold, background + params.lit_margin_dn);
+  const int lit = litLevel(params, background);
   const int color_level =
       background + static_cast<int>(params.color_pixel_fraction * (lit - background));
+  const GlowLevels glow = glowLevelsOf(params, backgroundAt(local.brightness, middle), lit);
   const auto try_bar = [&](const Region& core) {
     CoarseBar coarse;
     LightBar bar;
     if (!hasBarShape(core, params, coarse)) return false;
-    if (!acceptBar(bgr, core, coarse, color_level, params, bar)) return true;
+    if (!acceptBar(bgr, core, coarse, color_level, glow, params, bar)) return true;
     bar.peak_dn = peak;
     bars.push_back(bar);
     return true;
@@ -656,8 +703,7 @@ cv::Rect LightBarFinder::binarise(const cv::Mat& bgr) {
     for (int b = 0; b < bw; ++b) {
       const cv::Rect block = blockRect(b, by, bgr.size());
       const int background = background_.lit.at<uchar>(by, b);
-      const int thr =
-          std::min(254, std::max(params_.brightness_threshold, background + params_.lit_margin_dn));
+      const int thr = std::min(254, litLevel(params_, background));
       if (block_max_.at<uchar>(by, b) <= thr) continue;
       has_lit.at<uchar>(by, b) = 1;
       const uchar seed_level =
@@ -698,18 +744,22 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
   if (lit.empty()) return bars;
   // A blob with no seed in its box (lit_pixels.hpp) is the edge or glint of something
   // merely bright, never a light: it is not traced.
-  // Nor is a blob whose lit pixels are not, on the whole, red or blue (the colored fringes
-  // of white things are both).
+  // Nor is a blob whose lit pixels (or, around a white core, its glow: half its box's smaller
+  // side around it, 2 to 4 px) are not on the whole red or blue (the colored fringes of
+  // white things are both).
   const auto may_be_light = [&](const cv::Rect& box) {
-    const int brightness = backgroundAt(background_.brightness, 0.5 * (box.tl() + box.br()));
+    const cv::Point middle = 0.5 * (box.tl() + box.br());
+    const int brightness = backgroundAt(background_.brightness, middle);
     const uchar level = static_cast<uchar>(seedLevel(params_, brightness));
     // The lit map holds each lit pixel's seed measure: one vectorised pass finds a seed.
     const cv::Mat lit_box = binary_(box);
     if (!anyAtLeast(lit_box, level)) return false;
     ColorSums sums;
     addColorSums(bgr(box), lit_box, 0, sums);
-    const double sum_b = static_cast<double>(sums.b), sum_r = static_cast<double>(sums.r);
-    return std::abs(sum_b - sum_r) >= params_.min_color_contrast * (sum_b + sum_r);
+    const int grow = std::clamp(std::min(box.width, box.height) / 2, 2, 4);
+    const int lit_level = litLevel(params_, backgroundAt(background_.lit, middle));
+    const GlowLevels glow = glowLevelsOf(params_, brightness, lit_level);
+    return decidedContrast(contrastOf(sums), bgr, box, grow, glow, params_) != 0.f;
   };
   blobs_.find(binary_, lit);
   for (const Region& blob : regionsOf(blobs_, params_.min_area_px, {0, 0}, may_be_light, true))

@@ -34,7 +34,12 @@ struct LightBarParams {
   double max_aspect_ratio = 25.0;  // rejects long thin reflections and cables
   double max_tilt_deg = 40.0;      // bar axis from the image vertical: rejects wide lights
   // |sum B - sum R| / (sum B + sum R) over the bar and its rim: white lights stay below.
+  // A white-cored bar or blob whose lit pixels stay below (a pink or bluish rim: the lens's
+  // color fringes are both) is judged by its glow instead, with the same bound.
   double min_color_contrast = 0.15;
+  // DN: the glow around a light is its pixels dimmer than lit but this far above the local
+  // background's max(B, G, R).
+  int glow_margin_dn = 8;
   // Pixels that count for the color sum: max channel above background + this fraction of
   // (lit threshold - background), so the colored halo around a white core counts too.
   double color_pixel_fraction = 0.5;

@@ -38,6 +38,15 @@ Measures16 measures16(const cv::v_uint8x16& b, const cv::v_uint8x16& g, const cv
 cv::v_uint8x16 middle16(const cv::v_uint8x16& b, const cv::v_uint8x16& g, const cv::v_uint8x16& r) {
   return cv::v_max(cv::v_min(b, g), cv::v_min(cv::v_max(b, g), r));
 }
+
+// isWhiteCore of 16 pixels' B and R: 5 lo >= 4 hi is 4 (hi - lo) <= lo; the sum saturates at
+// 255 only where lo < 255 (lo is 255 only where hi - lo is 0), so the test stays exact.
+cv::v_uint8x16 whiteCores(const cv::v_uint8x16& b, const cv::v_uint8x16& r,
+                          const cv::v_uint8x16& clipped) {
+  const cv::v_uint8x16 hi = cv::v_max(b, r), lo = cv::v_min(b, r);
+  const cv::v_uint8x16 twice = (hi - lo) + (hi - lo);
+  return (hi >= clipped) & ((twice + twice) <= lo);
+}
 #endif
 
 }  // namespace
@@ -285,12 +294,7 @@ void addColorSums(const cv::Mat& bgr, const cv::Mat& lit, uchar level, ColorSums
       cv::v_load_deinterleave(row + 3 * i, b, g, r);
       const cv::v_uint8x16 lit_now =
           by_map ? cv::v_load(lit_row + i) > zero : cv::v_max(cv::v_max(b, g), r) >= level16;
-      // 5 lo >= 4 hi is 4 (hi - lo) <= lo; the sum saturates at 255 only where lo < 255 (lo is
-      // 255 only where hi - lo is 0), so the test stays exact.
-      const cv::v_uint8x16 hi = cv::v_max(b, r), lo = cv::v_min(b, r);
-      const cv::v_uint8x16 twice = (hi - lo) + (hi - lo);
-      const cv::v_uint8x16 white = (hi >= clipped) & ((twice + twice) <= lo);
-      const cv::v_uint8x16 counts = lit_now & ~white;
+      const cv::v_uint8x16 counts = lit_now & ~whiteCores(b, r, clipped);
       sums.b += cv::v_reduce_sum(b & counts);
       sums.r += cv::v_reduce_sum(r & counts);
     }
@@ -299,6 +303,55 @@ void addColorSums(const cv::Mat& bgr, const cv::Mat& lit, uchar level, ColorSums
       const uchar* p = row + 3 * i;
       const bool lit_now = by_map ? lit_row[i] != 0 : std::max({p[0], p[1], p[2]}) >= level;
       if (!lit_now || isWhiteCore(p)) continue;
+      sums.b += p[0];
+      sums.r += p[2];
+    }
+  }
+}
+
+bool anyWhiteCore(const cv::Mat& bgr) {
+  const int n = bgr.cols;
+#if CV_SIMD128
+  const cv::v_uint8x16 clipped = cv::v_setall_u8(kClippedDn);
+#endif
+  for (int y = 0; y < bgr.rows; ++y) {
+    const uchar* row = bgr.ptr<uchar>(y);
+    int i = 0;
+#if CV_SIMD128
+    for (; i + 16 <= n; i += 16) {
+      cv::v_uint8x16 b, g, r;
+      cv::v_load_deinterleave(row + 3 * i, b, g, r);
+      if (cv::v_check_any(whiteCores(b, r, clipped))) return true;
+    }
+#endif
+    for (; i < n; ++i)
+      if (isWhiteCore(row + 3 * i)) return true;
+  }
+  return false;
+}
+
+void addGlowSums(const cv::Mat& bgr, uchar low, uchar high, ColorSums& sums) {
+  const int n = bgr.cols;
+#if CV_SIMD128
+  const cv::v_uint8x16 low16 = cv::v_setall_u8(low), high16 = cv::v_setall_u8(high);
+#endif
+  for (int y = 0; y < bgr.rows; ++y) {
+    const uchar* row = bgr.ptr<uchar>(y);
+    int i = 0;
+#if CV_SIMD128
+    for (; i + 16 <= n; i += 16) {
+      cv::v_uint8x16 b, g, r;
+      cv::v_load_deinterleave(row + 3 * i, b, g, r);
+      const cv::v_uint8x16 brightest = cv::v_max(cv::v_max(b, g), r);
+      const cv::v_uint8x16 counts = (brightest >= low16) & (brightest < high16);
+      sums.b += cv::v_reduce_sum(b & counts);
+      sums.r += cv::v_reduce_sum(r & counts);
+    }
+#endif
+    for (; i < n; ++i) {
+      const uchar* p = row + 3 * i;
+      const uchar brightest = std::max({p[0], p[1], p[2]});
+      if (brightest < low || brightest >= high) continue;
       sums.b += p[0];
       sums.r += p[2];
     }

@@ -103,4 +103,12 @@ struct ColorSums {
 // max(B, G, R). Vectorised; the same sums as isWhiteCore and the scalar test give.
 void addColorSums(const cv::Mat& bgr, const cv::Mat& lit, uchar level, ColorSums& sums);
 
+// Whether a pixel of `bgr` (CV_8UC3) is a white core (isWhiteCore). Vectorised.
+bool anyWhiteCore(const cv::Mat& bgr);
+
+// Adds to `sums` the B and R of the pixels of `bgr` (CV_8UC3) whose max(B, G, R) is at least
+// `low` and below `high`: a light's glow, dimmer than lit but brighter than the background.
+// Vectorised; the same sums as the scalar test gives.
+void addGlowSums(const cv::Mat& bgr, uchar low, uchar high, ColorSums& sums);
+
 }  // namespace tracker

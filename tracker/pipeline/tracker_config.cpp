@@ -51,6 +51,7 @@ void readDetector(StrictReader& r, DetectorParams& d) {
   r.read("max_aspect_ratio", b.max_aspect_ratio, Range::closed(1.0, 1000.0));
   r.read("max_tilt_deg", b.max_tilt_deg, Range::closed(0.0, 90.0), "deg");
   r.read("min_color_contrast", b.min_color_contrast, Range::closed(0.0, 1.0));
+  r.read("glow_margin_dn", b.glow_margin_dn, 0, 254);
   r.read("color_pixel_fraction", b.color_pixel_fraction, Range::closed(0.0, 1.0));
   r.read("saturated_core_ratio", b.saturated_core_ratio, Range::closed(0.0, 1.0));
   r.read("refine_subpixel", b.refine_subpixel);
