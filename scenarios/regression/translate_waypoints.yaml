@@ -11,16 +11,17 @@ enemy:
     speed: 1.5             # m/s
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
-# Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.73 0.73 0.74 0.75 0.73 of 22/22/23/24/22 shots
-#   aim_error_rms 56.9 55.3 55.1 53.8 54.5 mrad; track_pos_rms 8.9 7.3 12.8 9.3 10.4 mm
-#   detect_recall 0.566 0.566 0.566 0.566 0.566; detect_precision 1.000-1.000
+# Measured 2026-12-18 with every waypoint a stop (braking and speeding up at the 4 m/s^2 grip
+# limit), seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.58 0.58 0.62 0.62 0.65 of 26 shots each (oracle 130/130 = 1.00, oracle_causal 93/135 = 0.69)
+#   aim_error_rms 52.4 52.4 53.3 54.2 51.8 mrad; track_pos_rms 45.0 42.8 44.8 43.8 43.9 mm
+#   detect_recall 0.561-0.562; detect_precision 1.000-1.000
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.62"
-  aim_error_rms_mrad: "<= 71.2"
-  track_pos_rms_mm: "<= 16.1"
+  hit_rate: ">= 0.48"
+  aim_error_rms_mrad: "<= 67.8"
+  track_pos_rms_mm: "<= 56.2"
   detect_recall: ">= 0.51"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

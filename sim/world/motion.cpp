@@ -3,6 +3,7 @@
 // velocity the exact derivative of position), so results do not depend on step size.
 #include "sim/world/motion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -46,7 +47,9 @@ void validateTranslation(const TranslationProfile& tr) {
     require(tr.axis.allFinite() && tr.axis.norm() > 0.0, "strafe axis must be non-zero");
   }
   if (tr.kind == K::Waypoints)
-    require(std::isfinite(tr.speed) && tr.speed > 0.0, "waypoint speed must be > 0");
+    require(std::isfinite(tr.speed) && tr.speed > 0.0 && std::isfinite(tr.max_accel) &&
+                tr.max_accel > 0.0,
+            "waypoint speed and max_accel must be > 0");
   if (tr.kind == K::ConstantVelocity) require(tr.velocity.allFinite(), "velocity must be finite");
   if (tr.kind == K::Evasive)
     require(tr.speed > 0.0 && tr.amplitude > 0.0 && tr.hold > 0.0 && tr.max_accel > 0.0 &&
@@ -54,22 +57,62 @@ void validateTranslation(const TranslationProfile& tr) {
             "evasive translation needs speed, amplitude, hold, max_accel, max_jerk > 0");
 }
 
-// Position and velocity at arc length `s` along a polyline (s clamped to its length).
-void alongPolyline(const std::vector<Eigen::Vector2d>& pts, double s, double speed,
-                   Eigen::Vector2d& position, Eigen::Vector2d& velocity) {
+// Distance covered and speed at time t (0 <= t <= legDuration) on a straight leg of `length`
+// that starts and ends at rest: accelerating at `accel` to at most `speed`, cruising, then
+// braking at `accel` (a trapezoidal speed profile, a triangle on a short leg).
+struct LegProgress {
+  double distance, speed;
+};
+
+double peakSpeedOf(double length, double speed, double accel) {
+  return std::min(speed, std::sqrt(length * accel));
+}
+
+double legDuration(double length, double speed, double accel) {
+  const double peak = peakSpeedOf(length, speed, accel);
+  return 2.0 * peak / accel + (length - peak * peak / accel) / peak;
+}
+
+LegProgress alongLeg(double length, double speed, double accel, double t) {
+  const double peak = peakSpeedOf(length, speed, accel);
+  const double ramp_s = peak / accel, ramp_m = 0.5 * peak * ramp_s;
+  const double cruise_s = (length - 2.0 * ramp_m) / peak;
+  if (t < ramp_s) return {0.5 * accel * t * t, accel * t};
+  if (t < ramp_s + cruise_s) return {ramp_m + peak * (t - ramp_s), peak};
+  const double braking = std::min(t - ramp_s - cruise_s, ramp_s);
+  return {length - ramp_m + peak * braking - 0.5 * accel * braking * braking,
+          peak - accel * braking};
+}
+
+// Position and velocity at time t along a polyline whose every point is a stop: a robot
+// reverses or turns sharply by braking to rest, at the wheels' grip limit `accel`.
+void alongStops(const std::vector<Eigen::Vector2d>& pts, double t, double speed, double accel,
+                Eigen::Vector2d& position, Eigen::Vector2d& velocity) {
   for (size_t i = 0; i + 1 < pts.size(); ++i) {
-    const Eigen::Vector2d seg = pts[i + 1] - pts[i];
-    const double len = seg.norm();
-    if (len <= 0.0) continue;  // repeated point: nothing to travel
-    if (s < len) {
-      position = pts[i] + seg * (s / len);
-      velocity = seg * (speed / len);
+    const Eigen::Vector2d leg = pts[i + 1] - pts[i];
+    const double length = leg.norm();
+    if (length <= 0.0) continue;  // repeated point: nothing to travel
+    const double duration = legDuration(length, speed, accel);
+    if (t < duration) {
+      const LegProgress at = alongLeg(length, speed, accel, t);
+      position = pts[i] + leg * (at.distance / length);
+      velocity = leg * (at.speed / length);
       return;
     }
-    s -= len;
+    t -= duration;
   }
   position = pts.back();  // reached the end: stand still
   velocity.setZero();
+}
+
+// The time one pass along a polyline of stops takes.
+double stopsDuration(const std::vector<Eigen::Vector2d>& pts, double speed, double accel) {
+  double total = 0.0;
+  for (size_t i = 0; i + 1 < pts.size(); ++i) {
+    const double length = (pts[i + 1] - pts[i]).norm();
+    if (length > 0.0) total += legDuration(length, speed, accel);
+  }
+  return total;
 }
 
 }  // namespace
@@ -179,11 +222,9 @@ PlanarState ScriptedMotion::at(double t) const {
       pts.push_back(start_);
       pts.insert(pts.end(), tr.waypoints.begin(), tr.waypoints.end());
       if (tr.loop) pts.push_back(start_);
-      double length = 0.0;
-      for (size_t i = 0; i + 1 < pts.size(); ++i) length += (pts[i + 1] - pts[i]).norm();
-      double travelled = tr.speed * t;
-      if (tr.loop && length > 0.0) travelled = std::fmod(travelled, length);
-      alongPolyline(pts, travelled, tr.speed, s.position, s.velocity);
+      const double lap = stopsDuration(pts, tr.speed, tr.max_accel);
+      const double time = tr.loop && lap > 0.0 ? std::fmod(t, lap) : t;
+      alongStops(pts, time, tr.speed, tr.max_accel, s.position, s.velocity);
       break;
     }
     case TranslationProfile::Kind::Evasive:

@@ -43,11 +43,12 @@ struct TranslationProfile {
   Eigen::Vector2d axis{0.0, 1.0};                      // strafe direction (normalised on load)
   double amplitude = 0.0;                  // m: strafe half-range; evasive, radius around the start
   double period = 2.0;                     // s: strafe period
-  std::vector<Eigen::Vector2d> waypoints;  // m: visited in order after the start
-  double speed = 1.0;      // m/s: along waypoints; evasive, the top speed (dashes 0.3-1 x)
+  std::vector<Eigen::Vector2d> waypoints;  // m: visited in order after the start, each a stop
+  double speed =
+      1.0;  // m/s: waypoints, the top speed between stops; evasive, the top speed (dashes 0.3-1 x)
   bool loop = false;       // waypoints: return to start and repeat
   double hold = 0.8;       // s: evasive, mean time a dash holds its velocity
-  double max_accel = 4.0;  // m/s^2: evasive, the wheels' grip limit
+  double max_accel = 4.0;  // m/s^2: evasive and waypoints, the wheels' grip limit
   double max_jerk = 40.0;  // m/s^3: evasive
 };
 

@@ -151,32 +151,60 @@ TEST(MotionTranslation, StrafeIsSinusoidAlongNormalisedAxis) {
   for (double t : {0.1, 0.7, 1.3}) expectVelocityIsDerivative(m, t, 1e-6);
 }
 
-TEST(MotionTranslation, WaypointsAtConstantSpeedThenStop) {
+// Start (4, 1), then 3 m east and 4 m north, at 2 m/s and 4 m/s^2: each leg ramps up in
+// 0.5 s over 0.5 m, cruises, and brakes to rest at its waypoint (2.0 s and 2.5 s legs).
+TEST(MotionTranslation, WaypointsAreStopsReachedAtTheGripLimit) {
   TranslationProfile tr;
   tr.kind = TranslationProfile::Kind::Waypoints;
-  tr.waypoints = {Eigen::Vector2d(7, 1), Eigen::Vector2d(7, 5)};  // 3 m then 4 m
+  tr.waypoints = {Eigen::Vector2d(7, 1), Eigen::Vector2d(7, 5)};
   tr.speed = 2.0;
+  tr.max_accel = 4.0;
   const auto m = moving(tr);
-  EXPECT_NEAR((m.at(1.0).position - Eigen::Vector2d(6, 1)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((m.at(1.0).velocity - Eigen::Vector2d(2, 0)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((m.at(2.5).position - Eigen::Vector2d(7, 3)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((m.at(2.5).velocity - Eigen::Vector2d(0, 2)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((m.at(10.0).position - Eigen::Vector2d(7, 5)).norm(), 0.0, 1e-12);
-  EXPECT_EQ(m.at(10.0).velocity, Eigen::Vector2d::Zero());
-  for (double t : {0.4, 2.0, 3.2}) expectVelocityIsDerivative(m, t, 1e-6);
+  const auto expectAt = [&](double t, Eigen::Vector2d position, Eigen::Vector2d velocity) {
+    EXPECT_NEAR((m.at(t).position - position).norm(), 0.0, 1e-12) << "t=" << t;
+    EXPECT_NEAR((m.at(t).velocity - velocity).norm(), 0.0, 1e-12) << "t=" << t;
+  };
+  expectAt(0.0, {4, 1}, {0, 0});
+  expectAt(0.25, {4.125, 1}, {1, 0});  // accelerating
+  expectAt(1.0, {5.5, 1}, {2, 0});     // cruising
+  expectAt(1.75, {6.875, 1}, {1, 0});  // braking
+  expectAt(2.0, {7, 1}, {0, 0});       // at rest on the corner
+  expectAt(3.25, {7, 3}, {0, 2});
+  expectAt(10.0, {7, 5}, {0, 0});
+  for (double t : {0.1, 0.4, 1.2, 1.9, 2.3, 4.2}) expectVelocityIsDerivative(m, t, 1e-6);
+  // Never faster than the speed, never harder than the grip limit.
+  for (double t = 0.0; t < 5.0; t += 0.01) {
+    EXPECT_LE(m.at(t).velocity.norm(), 2.0 + 1e-12) << "t=" << t;
+    EXPECT_LE((m.at(t + 0.01).velocity - m.at(t).velocity).norm() / 0.01, 4.0 + 1e-9) << "t=" << t;
+  }
+}
+
+TEST(MotionTranslation, AShortLegPeaksBelowTheSpeed) {
+  TranslationProfile tr;
+  tr.kind = TranslationProfile::Kind::Waypoints;
+  tr.waypoints = {Eigen::Vector2d(4.25, 1)};  // 0.25 m: peaks at sqrt(0.25 x 4) = 1 m/s
+  tr.speed = 2.0;
+  tr.max_accel = 4.0;
+  const auto m = moving(tr);
+  EXPECT_NEAR(m.at(0.25).velocity.x(), 1.0, 1e-12);
+  EXPECT_NEAR(m.at(0.25).position.x(), 4.125, 1e-12);
+  EXPECT_NEAR(m.at(0.5).position.x(), 4.25, 1e-12);
+  EXPECT_EQ(m.at(0.6).velocity, Eigen::Vector2d::Zero());
 }
 
 TEST(MotionTranslation, WaypointsLoopReturnsToStart) {
   TranslationProfile tr;
   tr.kind = TranslationProfile::Kind::Waypoints;
-  tr.waypoints = {Eigen::Vector2d(7, 1), Eigen::Vector2d(7, 5)};  // loop length 3 + 4 + 5
+  tr.waypoints = {Eigen::Vector2d(7, 1), Eigen::Vector2d(7, 5)};  // loop legs 3, 4 and 5 m
   tr.speed = 2.0;
+  tr.max_accel = 4.0;
   tr.loop = true;
   const auto m = moving(tr);
-  // 4.5 s = 9 m: 2 m along the closing 5 m leg from (7,5) back to (4,1).
-  EXPECT_NEAR((m.at(4.5).position - Eigen::Vector2d(7 - 1.2, 5 - 1.6)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((m.at(4.5).velocity - Eigen::Vector2d(-1.2, -1.6)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((m.at(6.0 + 1.0).position - m.at(1.0).position).norm(), 0.0, 1e-9);
+  // The lap takes 2.0 + 2.5 + 3.0 s; 1.5 s into the closing 5 m leg from (7, 5) to (4, 1) is
+  // 2.5 m along it, at full speed.
+  EXPECT_NEAR((m.at(6.0).position - Eigen::Vector2d(7 - 1.5, 5 - 2.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((m.at(6.0).velocity - Eigen::Vector2d(-1.2, -1.6)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((m.at(7.5 + 1.0).position - m.at(1.0).position).norm(), 0.0, 1e-9);
 }
 
 TEST(MotionErrors, BadProfilesAndTimesAreRejected) {
@@ -186,6 +214,9 @@ TEST(MotionErrors, BadProfilesAndTimesAreRejected) {
   TranslationProfile tr;
   tr.kind = TranslationProfile::Kind::Waypoints;
   tr.speed = 0.0;
+  EXPECT_THROW(moving(tr), std::invalid_argument);
+  tr.speed = 1.0;
+  tr.max_accel = 0.0;
   EXPECT_THROW(moving(tr), std::invalid_argument);
   const auto m = moving(TranslationProfile{});
   EXPECT_THROW(m.at(-0.1), std::invalid_argument);

@@ -29,7 +29,7 @@ TEST(OracleTarget, KnowsThePlatesAtAnyTime) {
   path.speed = 2.0;
   World w(enemyWith(path, 5.0));
   const OracleTarget oracle(w);
-  stepTo(w, 0.8);  // past the corner at 0.5 s
+  stepTo(w, 1.3);  // past the stop at the corner at 1.0 s
   const std::vector<tracker::PredictedArmor> predicted = oracle.armorsAt(w.time());
   ASSERT_EQ(predicted.size(), w.armorPlates().size());
   for (std::size_t i = 0; i < predicted.size(); ++i) {
@@ -58,18 +58,21 @@ TEST(OracleTarget, FromThePresentExtrapolatesAtConstantVelocityAndSpin) {
 TEST(OracleTarget, FromThePresentDoesNotSeeTheCorner) {
   TranslationProfile path;
   path.kind = TranslationProfile::Kind::Waypoints;
-  path.waypoints = {{4.0, 1.0}, {3.0, 1.0}};  // north at 2 m/s for 0.5 s, then west
+  // 1 m north at up to 2 m/s and 4 m/s^2: speeding up for 0.5 s, braking to the corner at
+  // 1.0 s; then west.
+  path.waypoints = {{4.0, 1.0}, {3.0, 1.0}};
   path.speed = 2.0;
+  path.max_accel = 4.0;
   World w(enemyWith(path, 0.0));
   OracleTarget exact(w);
   OracleTarget causal(w);
-  causal.predictFrom(0.4);
-  // At 0.7 s the robot is 0.4 m west of the corner; from 0.4 s it seems 0.4 m north of it.
-  const Eigen::Vector3d truth = exact.centerAt(0.7), guess = causal.centerAt(0.7);
-  EXPECT_NEAR(truth.x(), 3.6, 1e-6);
+  causal.predictFrom(0.9);  // 0.02 m short of the corner, braking through 0.4 m/s
+  // At 1.3 s the robot is 0.18 m west of the corner; from 0.9 s it seems 0.14 m north of it.
+  const Eigen::Vector3d truth = exact.centerAt(1.3), guess = causal.centerAt(1.3);
+  EXPECT_NEAR(truth.x(), 3.82, 1e-6);
   EXPECT_NEAR(truth.y(), 1.0, 1e-6);
   EXPECT_NEAR(guess.x(), 4.0, 1e-6);
-  EXPECT_NEAR(guess.y(), 1.4, 1e-6);
+  EXPECT_NEAR(guess.y(), 1.14, 1e-6);
 }
 
 }  // namespace
