@@ -44,8 +44,7 @@ struct TranslationProfile {
   double amplitude = 0.0;                  // m: strafe half-range; evasive, radius around the start
   double period = 2.0;                     // s: strafe period
   std::vector<Eigen::Vector2d> waypoints;  // m: visited in order after the start, each a stop
-  double speed =
-      1.0;  // m/s: waypoints, the top speed between stops; evasive, the top speed (dashes 0.3-1 x)
+  double speed = 1.0;      // m/s: top speed (waypoints: between stops; evasive: dashes 0.3-1 x)
   bool loop = false;       // waypoints: return to start and repeat
   double hold = 0.8;       // s: evasive, mean time a dash holds its velocity
   double max_accel = 4.0;  // m/s^2: evasive and waypoints, the wheels' grip limit

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <stdexcept>
 
 #include "tracker/core/angles.hpp"
@@ -87,17 +88,18 @@ float glowContrastOf(const cv::Mat& bgr, const cv::Rect& box, int grow, GlowLeve
 
 // The contrast a box's color is decided by: its lit pixels' when that reaches
 // min_color_contrast; else, if the box holds a white core, its glow's (`grow` px around
-// it), when that does; else 0. A white core in a pink or bluish rim (the lens's color
+// it), when that does; else none. A white core in a pink or bluish rim (the lens's color
 // fringes are both) has the color of its glow, which only the light's own color reaches.
-float decidedContrast(float lit_contrast, const cv::Mat& bgr, const cv::Rect& box, int grow,
-                      GlowLevels glow, const LightBarParams& params) {
+std::optional<float> decidedContrast(float lit_contrast, const cv::Mat& bgr, const cv::Rect& box,
+                                     int grow, GlowLevels glow, const LightBarParams& params) {
   const auto passes = [&](float contrast) {
     return std::abs(contrast) >= params.min_color_contrast;
   };
   if (passes(lit_contrast)) return lit_contrast;
-  if (!anyWhiteCore(bgr(box))) return 0.f;
+  if (!anyWhiteCore(bgr(box))) return std::nullopt;
   const float glow_contrast = glowContrastOf(bgr, box, grow, glow);
-  return passes(glow_contrast) ? glow_contrast : 0.f;
+  if (passes(glow_contrast)) return glow_contrast;
+  return std::nullopt;
 }
 
 // Bilinear sample of a CV_8U patch; points outside read as the nearest border pixel.
@@ -465,13 +467,13 @@ bool acceptBar(const cv::Mat& bgr, const Region& core, const CoarseBar& coarse, 
   const int rim = std::max(2, static_cast<int>(std::lround(0.5 * coarse.width_px)));
   const cv::Rect color_box = core.box + cv::Size(2 * rim, 2 * rim) - cv::Point(rim, rim);
   const int glow_px = std::max(2, static_cast<int>(std::lround(coarse.width_px)));
-  const float contrast = decidedContrast(colorContrastOf(bgr, color_box, color_level), bgr,
-                                         core.box, glow_px, glow, params);
-  if (contrast == 0.f) return false;
+  const std::optional<float> contrast = decidedContrast(
+      colorContrastOf(bgr, color_box, color_level), bgr, core.box, glow_px, glow, params);
+  if (!contrast) return false;
 
   bar.width_px = coarse.width_px;
-  bar.color = contrast > 0.f ? Color::Blue : Color::Red;
-  bar.color_contrast = contrast;
+  bar.color = *contrast > 0.f ? Color::Blue : Color::Red;
+  bar.color_contrast = *contrast;
   bar.top = coarse.center - 0.5f * coarse.length_px * coarse.axis;
   bar.bottom = coarse.center + 0.5f * coarse.length_px * coarse.axis;
   if (params.refine_subpixel) refineBar(bgr, coarse, params, bar);
@@ -759,7 +761,7 @@ std::vector<LightBar> LightBarFinder::find(const cv::Mat& bgr) {
     const int grow = std::clamp(std::min(box.width, box.height) / 2, 2, 4);
     const int lit_level = litLevel(params_, backgroundAt(background_.lit, middle));
     const GlowLevels glow = glowLevelsOf(params_, brightness, lit_level);
-    return decidedContrast(contrastOf(sums), bgr, box, grow, glow, params_) != 0.f;
+    return decidedContrast(contrastOf(sums), bgr, box, grow, glow, params_).has_value();
   };
   blobs_.find(binary_, lit);
   for (const Region& blob : regionsOf(blobs_, params_.min_area_px, {0, 0}, may_be_light, true))
