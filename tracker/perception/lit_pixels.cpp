@@ -277,36 +277,59 @@ uchar maxInMask(const cv::Mat& values, const cv::Mat& mask) {
   return peak;
 }
 
-void addColorSums(const cv::Mat& bgr, const cv::Mat& lit, uchar level, ColorSums& sums) {
+namespace {
+
+// Adds to `sums` the B and R of the pixels of `bgr` (CV_8UC3) that are selected: of 16 pixels
+// of row y from i on by the mask select16(b, g, r, y, i), of one pixel p by select1(p, y, i).
+template <class Select16, class Select1>
+void addSelectedSums(const cv::Mat& bgr, const Select16& select16, const Select1& select1,
+                     ColorSums& sums) {
   const int n = bgr.cols;
-  const bool by_map = !lit.empty();
-#if CV_SIMD128
-  const cv::v_uint8x16 zero = cv::v_setzero_u8(), clipped = cv::v_setall_u8(kClippedDn);
-  const cv::v_uint8x16 level16 = cv::v_setall_u8(level);
-#endif
+  uint64_t sum_b = 0, sum_r = 0;  // locals: no store to `sums` can alias the Mats' fields
   for (int y = 0; y < bgr.rows; ++y) {
     const uchar* row = bgr.ptr<uchar>(y);
-    const uchar* lit_row = by_map ? lit.ptr<uchar>(y) : nullptr;
     int i = 0;
 #if CV_SIMD128
     for (; i + 16 <= n; i += 16) {
       cv::v_uint8x16 b, g, r;
       cv::v_load_deinterleave(row + 3 * i, b, g, r);
-      const cv::v_uint8x16 lit_now =
-          by_map ? cv::v_load(lit_row + i) > zero : cv::v_max(cv::v_max(b, g), r) >= level16;
-      const cv::v_uint8x16 counts = lit_now & ~whiteCores(b, r, clipped);
-      sums.b += cv::v_reduce_sum(b & counts);
-      sums.r += cv::v_reduce_sum(r & counts);
+      const cv::v_uint8x16 counts = select16(b, g, r, y, i);
+      sum_b += cv::v_reduce_sum(b & counts);
+      sum_r += cv::v_reduce_sum(r & counts);
     }
 #endif
     for (; i < n; ++i) {
       const uchar* p = row + 3 * i;
-      const bool lit_now = by_map ? lit_row[i] != 0 : std::max({p[0], p[1], p[2]}) >= level;
-      if (!lit_now || isWhiteCore(p)) continue;
-      sums.b += p[0];
-      sums.r += p[2];
+      if (!select1(p, y, i)) continue;
+      sum_b += p[0];
+      sum_r += p[2];
     }
   }
+  sums.b += sum_b;
+  sums.r += sum_r;
+}
+
+}  // namespace
+
+void addColorSums(const cv::Mat& bgr, const cv::Mat& lit, uchar level, ColorSums& sums) {
+  const bool by_map = !lit.empty();
+#if CV_SIMD128
+  const cv::v_uint8x16 zero = cv::v_setzero_u8(), clipped = cv::v_setall_u8(kClippedDn);
+  const cv::v_uint8x16 level16 = cv::v_setall_u8(level);
+  const auto select16 = [&](const cv::v_uint8x16& b, const cv::v_uint8x16& g,
+                            const cv::v_uint8x16& r, int y, int i) {
+    const cv::v_uint8x16 lit_now = by_map ? cv::v_load(lit.ptr<uchar>(y) + i) > zero
+                                          : cv::v_max(cv::v_max(b, g), r) >= level16;
+    return lit_now & ~whiteCores(b, r, clipped);
+  };
+#else
+  const auto select16 = [](int, int, int, int, int) { return 0; };  // no vector body to call
+#endif
+  const auto select1 = [&](const uchar* p, int y, int i) {
+    const bool lit_now = by_map ? lit.ptr<uchar>(y)[i] != 0 : std::max({p[0], p[1], p[2]}) >= level;
+    return lit_now && !isWhiteCore(p);
+  };
+  addSelectedSums(bgr, select16, select1, sums);
 }
 
 bool anyWhiteCore(const cv::Mat& bgr) {
@@ -331,31 +354,21 @@ bool anyWhiteCore(const cv::Mat& bgr) {
 }
 
 void addGlowSums(const cv::Mat& bgr, uchar low, uchar high, ColorSums& sums) {
-  const int n = bgr.cols;
 #if CV_SIMD128
   const cv::v_uint8x16 low16 = cv::v_setall_u8(low), high16 = cv::v_setall_u8(high);
+  const auto select16 = [&](const cv::v_uint8x16& b, const cv::v_uint8x16& g,
+                            const cv::v_uint8x16& r, int, int) {
+    const cv::v_uint8x16 brightest = cv::v_max(cv::v_max(b, g), r);
+    return (brightest >= low16) & (brightest < high16);
+  };
+#else
+  const auto select16 = [](int, int, int, int, int) { return 0; };  // no vector body to call
 #endif
-  for (int y = 0; y < bgr.rows; ++y) {
-    const uchar* row = bgr.ptr<uchar>(y);
-    int i = 0;
-#if CV_SIMD128
-    for (; i + 16 <= n; i += 16) {
-      cv::v_uint8x16 b, g, r;
-      cv::v_load_deinterleave(row + 3 * i, b, g, r);
-      const cv::v_uint8x16 brightest = cv::v_max(cv::v_max(b, g), r);
-      const cv::v_uint8x16 counts = (brightest >= low16) & (brightest < high16);
-      sums.b += cv::v_reduce_sum(b & counts);
-      sums.r += cv::v_reduce_sum(r & counts);
-    }
-#endif
-    for (; i < n; ++i) {
-      const uchar* p = row + 3 * i;
-      const uchar brightest = std::max({p[0], p[1], p[2]});
-      if (brightest < low || brightest >= high) continue;
-      sums.b += p[0];
-      sums.r += p[2];
-    }
-  }
+  const auto select1 = [&](const uchar* p, int, int) {
+    const uchar brightest = std::max({p[0], p[1], p[2]});
+    return brightest >= low && brightest < high;
+  };
+  addSelectedSums(bgr, select16, select1, sums);
 }
 
 }  // namespace tracker
