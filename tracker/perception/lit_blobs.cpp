@@ -1,6 +1,7 @@
 #include "tracker/perception/lit_blobs.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
@@ -17,25 +18,46 @@ void LitBlobs::find(const cv::Mat& lit, const cv::Rect& roi) {
   outlines_.assign(boxes_.size(), {});
 }
 
+namespace {
+
+// Bit i: whether bytes[i] is nonzero, for the n <= 64 bytes.
+uint64_t nonzeroMask(const uchar* bytes, int n) {
+  uint64_t mask = 0;
+  int i = 0;
+#if CV_SIMD128
+  const cv::v_uint8x16 zero = cv::v_setzero_u8();
+  for (; i + 16 <= n; i += 16) {
+    const auto bits = static_cast<uint16_t>(cv::v_signmask(cv::v_load(bytes + i) > zero));
+    mask |= static_cast<uint64_t>(bits) << i;
+  }
+#endif
+  for (; i < n; ++i) mask |= static_cast<uint64_t>(bytes[i] != 0) << i;
+  return mask;
+}
+
+}  // namespace
+
+// Each row 64 pixels at a time: the bits where a pixel differs from the one before are the
+// runs' starts and ends (a branch per run, not per pixel).
 void LitBlobs::findRuns(const cv::Mat& lit, const cv::Rect& roi) {
   runs_.clear();
   row_start_.assign(1, 0);
-  const int end = roi.x + roi.width;
   for (int y = roi.y; y < roi.y + roi.height; ++y) {
-    const uchar* row = lit.ptr<uchar>(y);
-    int x = roi.x;
-    while (x < end) {
-#if CV_SIMD128
-      // Most of a lit map is 0: skip it 16 pixels at a time.
-      const cv::v_uint8x16 zero = cv::v_setzero_u8();
-      while (x + 16 <= end && !cv::v_check_any(cv::v_load(row + x) > zero)) x += 16;
-#endif
-      while (x < end && !row[x]) ++x;
-      if (x == end) break;
-      const int x0 = x;
-      while (x < end && row[x]) ++x;
-      runs_.push_back({y, x0, x});
+    const uchar* row = lit.ptr<uchar>(y) + roi.x;
+    bool in_run = false;
+    int start = 0;
+    for (int c = 0; c < roi.width; c += 64) {
+      const uint64_t mask = nonzeroMask(row + c, std::min(64, roi.width - c));
+      uint64_t edges = mask ^ ((mask << 1) | static_cast<uint64_t>(in_run));
+      for (; edges != 0; edges &= edges - 1, in_run = !in_run) {
+        const int x = c + __builtin_ctzll(edges);
+        if (in_run)
+          runs_.push_back({y, roi.x + start, roi.x + x});
+        else
+          start = x;
+      }
     }
+    if (in_run) runs_.push_back({y, roi.x + start, roi.x + roi.width});
     row_start_.push_back(static_cast<int>(runs_.size()));
   }
 }
@@ -51,6 +73,7 @@ int LitBlobs::rootOf(int run) {
 
 // A run touches a run of the row above when their pixels are 8-neighbours: the upper run
 // starts at most one pixel after the lower ends, and ends at most one pixel before it starts.
+// A root is always the earlier run, so every parent comes before its child.
 void LitBlobs::joinTouchingRuns() {
   parent_.resize(runs_.size());
   for (size_t i = 0; i < runs_.size(); ++i) parent_[i] = static_cast<int>(i);
@@ -60,10 +83,12 @@ void LitBlobs::joinTouchingRuns() {
     for (int i = row_start_[r]; i < row_start_[r + 1]; ++i) {
       const Run& lower = run(i);
       while (above < above_end && run(above).x1 < lower.x0) ++above;
+      int root = i;  // of run i, kept as it joins
       for (int j = above; j < above_end && run(j).x0 <= lower.x1; ++j) {
-        const int a = rootOf(i), b = rootOf(j);
-        // The earlier run stays the root: a blob's root is its first run in raster order.
-        if (a != b) parent_[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+        const int other = rootOf(j);
+        if (other == root) continue;
+        parent_[static_cast<size_t>(std::max(root, other))] = std::min(root, other);
+        root = std::min(root, other);
       }
     }
   }
@@ -75,7 +100,8 @@ void LitBlobs::collectBlobs() {
   std::vector<int> blob_x1, blob_y1;  // one past each box's right and bottom edge
   for (size_t i = 0; i < runs_.size(); ++i) {
     const Run& r = runs_[i];
-    const int root = rootOf(static_cast<int>(i));
+    // Parents come first: the parent's own parent is already its root.
+    const int root = parent_[i] = parent_[static_cast<size_t>(parent_[i])];
     if (root == static_cast<int>(i)) {
       blob_of_run_[i] = count();
       boxes_.emplace_back(r.x0, r.y, 0, 0);
