@@ -13,15 +13,15 @@ arena:
   bumps:                               # a rough-road strip it dodges across (3 cm, estimate)
     - {position: [5.5, -0.3], yaw: 1.5708, length: 3.0, width: 0.3, height: 0.03}
 
-# Expectations (inproc, spinning_robot), measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.57 0.41 0.71 0.45 0.75 of 28/22/14/20/20 shots (heat refuses 0-3 slots)
-#   aim_error_rms 31.0 36.0 27.4 37.3 30.6 mrad; track_pos_rms 66.3 90.1 54.6 75.2 111.6 mm
-#   detect_recall 0.700-0.739; attitude_rms max 0.208 deg; clock_map_error max 86.6 us
+# Expectations (inproc, spinning_robot), measured 2026-12-18, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.64 0.33 0.59 0.44 0.64 of 22/24/27/18/22 shots (heat refuses 0-3 slots)
+#   aim_error_rms 35.5 39.3 25.7 41.2 37.4 mrad; track_pos_rms 76.3 84.2 64.8 85.4 128.5 mm
+#   detect_recall 0.691-0.734; attitude_rms max 0.208 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.30"
-  aim_error_rms_mrad: "<= 46.6"
-  track_pos_rms_mm: "<= 139.5"
-  detect_recall: ">= 0.65"
+  hit_rate: ">= 0.23"
+  aim_error_rms_mrad: "<= 51.6"
+  track_pos_rms_mm: "<= 160.7"
+  detect_recall: ">= 0.64"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

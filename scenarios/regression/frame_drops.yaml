@@ -9,16 +9,16 @@ camera:
   drop_rate: 0.1
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
-# Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 15/17/17/15/17 shots
-#   aim_error_rms 43.2 42.9 42.1 42.3 44.4 mrad; track_pos_rms 13.4 13.1 13.0 14.0 12.8 mm
-#   detect_recall 0.726 0.723 0.730 0.728 0.733; detect_precision 1.000-1.000
+# Measured 2026-12-18, seeds 1-5 (seed 1 is the test):
+#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 17/17/16/16/17 shots
+#   aim_error_rms 42.6 43.6 42.1 44.9 43.4 mrad; track_pos_rms 13.3 12.3 13.4 14.3 13.4 mm
+#   detect_recall 0.723 0.723 0.730 0.725 0.737; detect_precision 1.000-1.000
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 55.6"
-  track_pos_rms_mm: "<= 17.6"
+  aim_error_rms_mrad: "<= 56.2"
+  track_pos_rms_mm: "<= 17.9"
   detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -10,16 +10,16 @@ enemy:
     velocity: [0.0, 0.8]   # m/s
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
-# Measured 2026-12-17, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 26 shots each
-#   aim_error_rms 35.3 34.7 34.7 38.2 34.9 mrad; track_pos_rms 11.6 8.6 16.5 14.0 17.0 mm
+# Measured 2026-12-18, seeds 1-5 (seed 1 is the test):
+#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 26/25/26/25/25 shots
+#   aim_error_rms 35.5 35.1 35.2 37.0 35.5 mrad; track_pos_rms 8.7 8.8 9.4 12.7 12.4 mm
 #   detect_recall 0.530 0.530 0.530 0.530 0.530; detect_precision 1.000-1.000
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 47.8"
-  track_pos_rms_mm: "<= 21.2"
+  aim_error_rms_mrad: "<= 46.3"
+  track_pos_rms_mm: "<= 16.0"
   detect_recall: ">= 0.48"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -32,13 +32,20 @@ struct TruthRobot {
   double swing_speed = 0.0;  // m/s: extra dodging velocity swing_speed * cos(pi t) along y
   double turn_time = 1e9;    // s: from then on the centre moves at velocity_after
   Eigen::Vector3d velocity_after = Eigen::Vector3d::Zero();
-  std::function<double(double)> yaw;       // rad, armor 0's heading at t
+  double brake_time = 1e9;            // s: from then on the centre brakes at brake_accel to a stop
+  double brake_accel = 0.0;           // m/s^2
+  std::function<double(double)> yaw;  // rad, armor 0's heading at t
   std::function<double(double)> yaw_rate;  // rad/s
 
   Eigen::Vector3d center(double t) const {
-    const Eigen::Vector3d path = t < turn_time
-                                     ? Eigen::Vector3d(velocity * t)
-                                     : velocity * turn_time + velocity_after * (t - turn_time);
+    Eigen::Vector3d path = t < turn_time ? Eigen::Vector3d(velocity * t)
+                                         : velocity * turn_time + velocity_after * (t - turn_time);
+    if (t > brake_time) {
+      const double speed = velocity.norm();
+      const double s = std::min(t - brake_time, speed / brake_accel);
+      path =
+          velocity * brake_time + velocity.normalized() * (speed * s - 0.5 * brake_accel * s * s);
+    }
     return start_center + path + Eigen::Vector3d(0, swing_speed * std::sin(kPi * t) / kPi, 0);
   }
   Eigen::Vector3d meanCenter(double t) const {
@@ -162,9 +169,10 @@ void print(const char* what, const RunStats& s) {
 
 // The spin-acceleration state is what lets the filter follow a spin rate that swings; its price
 // is a noisier rate on a steady spin: 0.26-0.30 rad/s RMS here at any rate, against 0.04-0.06 rad/s
-// with yaw_jerk_noise 0 (FollowsASpinRateThatSwings shows the gain). In the closed loop the
-// trade pays (docs/estimation.md, "A spin rate that swings").
-constexpr double kSteadyRateRms = 0.35;  // rad/s
+// with yaw_jerk_noise 0 (FollowsASpinRateThatSwings shows the gain). The centre's acceleration
+// state adds to it (0.33-0.41 rad/s): part of the centre's jumps at plate switches goes into the
+// spin. In the closed loop both trades pay (docs/estimation.md).
+constexpr double kSteadyRateRms = 0.45;  // rad/s
 
 class SpinRate : public ::testing::TestWithParam<double> {};
 
@@ -199,7 +207,7 @@ TEST(SpinningRobotFilter, SpinDirectionReversalDoesNotBlowUp) {
   const RunStats s = run(robot, 4.0, 1.0, 7);
   print("reversal +6 -> -6 rad/s", s);
   EXPECT_TRUE(s.finite);
-  EXPECT_LT(s.yaw_rate_rel_rms, 0.05);
+  EXPECT_LT(s.yaw_rate_rel_rms, 0.07);  // measured 0.059
   EXPECT_LT(s.center_rms, 0.02);
   EXPECT_LT(s.armor_rms, 0.03);
 }
@@ -258,6 +266,55 @@ TEST(SpinningRobotFilter, KeepsTheSpinThroughATurnAtAWaypoint) {
   EXPECT_LT(reopened.yaw_rate_rms, 0.5 * restarted.yaw_rate_rms);
 }
 
+// RMS (m) of the centre predicted `lead` s ahead against the truth then, over the frames from
+// t0 to t1, and the farthest the prediction passed the truth's stop along the path (m).
+struct LeadStats {
+  double rms = 0.0, overshoot = 0.0;
+};
+
+LeadStats predictAhead(const TruthRobot& robot, double lead, double t0, double t1,
+                       const SpinningRobotFilterParams& params, uint64_t seed) {
+  SpinningRobotFilter filter(params);
+  std::mt19937_64 rng(seed);
+  const Eigen::Vector3d stop = robot.meanCenter(1e6), along = robot.velocity.normalized();
+  LeadStats stats;
+  double sq = 0.0;
+  int samples = 0;
+  for (int k = 0; k * kFramePeriod <= t1 + 1e-9; ++k) {
+    const double t = k * kFramePeriod;
+    filter.update(t, observe(robot, t, PnpNoise{}, rng));
+    if (t < t0 - 1e-9) continue;
+    const Eigen::Vector3d predicted = filter.centerAt(t + lead);
+    sq += (predicted - robot.meanCenter(t + lead)).head<2>().squaredNorm();
+    ++samples;
+    stats.overshoot = std::max(stats.overshoot, (predicted - stop).head<2>().dot(along.head<2>()));
+  }
+  stats.rms = std::sqrt(sq / samples);
+  return stats;
+}
+
+TEST(SpinningRobotFilter, TheLeadOfABrakingRobotEndsAtRest) {
+  // A robot spinning 5 rad/s at 4 m brakes from 1.5 m/s at the 4 m/s^2 grip limit, as at a
+  // waypoint (scenarios/regression/translate_waypoints): its centre predicted a shot's flight
+  // (0.25 s) ahead, from the start of braking to 0.25 s after it stopped.
+  TruthRobot robot = constantSpin(5.0);
+  robot.velocity = Eigen::Vector3d(0.0, 1.5, 0.0);
+  robot.brake_time = 1.0;
+  robot.brake_accel = 4.0;
+  SpinningRobotFilterParams constant_velocity;  // no acceleration state
+  constant_velocity.accel_jerk_noise_xy = 0.0;
+  constant_velocity.initial_accel_std_xy = 0.0;
+  const LeadStats constant = predictAhead(robot, 0.25, 1.0, 1.625, constant_velocity, 31);
+  const LeadStats braking = predictAhead(robot, 0.25, 1.0, 1.625, {}, 31);
+  std::cout << "0.25 s ahead while braking: constant velocity " << constant.rms * 100 << " cm RMS, "
+            << constant.overshoot * 100 << " cm past the stop; with the acceleration "
+            << braking.rms * 100 << " cm RMS, " << braking.overshoot * 100 << " cm past the stop\n";
+  // Measured: 10.4 cm RMS and 18.2 cm past the stop (the velocity still lags when the robot has
+  // stopped), against 16.4 and 27.7 cm at constant velocity.
+  EXPECT_LT(braking.rms, 0.75 * constant.rms);
+  EXPECT_LT(braking.overshoot, 0.75 * constant.overshoot);
+}
+
 TEST(SpinningRobotFilter, OutpostWithThreeArmors) {
   TruthRobot outpost = constantSpin(0.8 * kPi);
   outpost.armor_count = 3;
@@ -273,6 +330,14 @@ TEST(SpinningRobotFilter, OutpostWithThreeArmors) {
   EXPECT_LT(s.yaw_rate_rms, kSteadyRateRms);
   EXPECT_LT(s.center_rms, 0.02);
   EXPECT_LT(s.radius_error_max, 0.03);
+
+  // It stands on the ground: the same run without the centre-acceleration state is the same run.
+  SpinningRobotFilterParams still = p;
+  still.accel_jerk_noise_xy = 0.0;
+  still.initial_accel_std_xy = 0.0;
+  const RunStats without = run(outpost, 4.0, 1.0, 3, still);
+  EXPECT_EQ(s.center_rms, without.center_rms);
+  EXPECT_EQ(s.yaw_rate_rms, without.yaw_rate_rms);
 }
 
 TEST(SpinningRobotFilter, ArmorPredictionCarriesVelocityAndFacing) {
@@ -296,7 +361,7 @@ TEST(SpinningRobotFilter, ArmorPredictionCarriesVelocityAndFacing) {
     const double h = 1e-4;
     const Eigen::Vector3d v_true =
         (robot.armorPosition(nearest, t + h) - robot.armorPosition(nearest, t - h)) / (2 * h);
-    EXPECT_LT((a.velocity - v_true).norm(), 0.35);  // measured 0.24-0.27 m/s
+    EXPECT_LT((a.velocity - v_true).norm(), 0.45);  // measured 0.24-0.36 m/s
   }
 }
 
@@ -318,10 +383,10 @@ TEST(SpinningRobotFilter, IsDeterministic) {
   const auto near = [](double actual, double golden) {
     return std::abs(actual - golden) <= 1e-9 * std::abs(golden);
   };
-  EXPECT_TRUE(near(a.center_rms, 0.0083987100530166295)) << std::setprecision(17) << a.center_rms;
-  EXPECT_TRUE(near(a.yaw_rate_rel_rms, 0.059363057807004377))
+  EXPECT_TRUE(near(a.center_rms, 0.010318199932459885)) << std::setprecision(17) << a.center_rms;
+  EXPECT_TRUE(near(a.yaw_rate_rel_rms, 0.072346085525036311))
       << std::setprecision(17) << a.yaw_rate_rel_rms;
-  EXPECT_TRUE(near(a.armor_rms, 0.010610765416467159)) << std::setprecision(17) << a.armor_rms;
+  EXPECT_TRUE(near(a.armor_rms, 0.012730479360641254)) << std::setprecision(17) << a.armor_rms;
   EXPECT_EQ(a.resets, 0);
 
   // Another seed gives other noise and other errors: the comparisons above are not vacuous.

@@ -121,6 +121,11 @@ spinning_robot:                    # whole-robot model: centre, velocity, yaw, y
   yaw_accel_time_constant: 0.5     # s, the spin acceleration decays towards zero (Singer model)
   max_yaw_accel: 60.0              # rad/s^2
   initial_yaw_accel_std: 10.0      # rad/s^2
+  accel_jerk_noise_xy: 5.0         # m/s^3/sqrt(Hz): drives the centre-acceleration state (0: off)
+  accel_time_constant: 0.5         # s, the centre's acceleration decays towards zero
+  initial_accel_std_xy: 2.0        # m/s^2
+  max_accel_xy: 8.0                # m/s^2
+  lead_min_speed: 0.3              # m/s: the aim leads with the acceleration along the path above it
   radius_noise: 1.0e-3
   dz_noise: 1.0e-3
   yaw_measurement_std: 0.15        # rad: PnP plate yaw is noisy

@@ -13,7 +13,7 @@ namespace tracker {
 namespace {
 
 // State slots.
-enum Slot { CX = 0, CY, CZ, VX, VY, VZ, YAW, YAW_RATE, R1, R2, DZ, YAW_ACCEL };
+enum Slot { CX = 0, CY, CZ, VX, VY, VZ, YAW, YAW_RATE, R1, R2, DZ, YAW_ACCEL, AX, AY };
 
 void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("SpinningRobotFilterParams: ") + what);
@@ -51,6 +51,28 @@ void addJerkNoise(SpinningRobotFilter::StateMatrix& Q, int pos, int vel, int acc
     for (int j = 0; j < 3; ++j) Q(slot[i], slot[j]) += q * block[i][j];
 }
 
+// What a Singer acceleration (decaying with time constant tau) does over dt, per unit of it:
+// the position and velocity it adds, and what is left of it.
+struct SingerStep {
+  double position, velocity, decay;
+};
+
+SingerStep singerStep(double dt, double tau) {
+  const double decay = std::exp(-dt / tau);
+  const double velocity = tau * (1.0 - decay);
+  return {tau * (dt - velocity), velocity, decay};
+}
+
+// How long the centre keeps moving within dt: a robot braking comes to rest where its velocity
+// along its present direction reaches zero (it stops; it does not reverse).
+double movingTime(const Eigen::Vector2d& v, const Eigen::Vector2d& a, double dt, double tau) {
+  const double along = a.dot(v);
+  if (!(along < 0.0)) return dt;
+  // v(s).v = |v|^2 + (a.v) tau (1 - exp(-s / tau)) is zero where 1 - exp(-s / tau) = stop.
+  const double stop = -v.squaredNorm() / (along * tau);
+  return stop < 1.0 ? std::min(dt, -tau * std::log1p(-stop)) : dt;
+}
+
 }  // namespace
 
 SpinningRobotFilter::SpinningRobotFilter(const SpinningRobotFilterParams& p) : params_(p) {
@@ -71,6 +93,11 @@ SpinningRobotFilter::SpinningRobotFilter(const SpinningRobotFilterParams& p) : p
           "yaw_jerk_noise and initial_yaw_accel_std must be >= 0");
   require(p.yaw_accel_time_constant > 0.0 && p.max_yaw_accel > 0.0,
           "yaw_accel_time_constant and max_yaw_accel must be > 0");
+  require(p.accel_jerk_noise_xy >= 0.0 && p.initial_accel_std_xy >= 0.0,
+          "accel_jerk_noise_xy and initial_accel_std_xy must be >= 0");
+  require(p.accel_time_constant > 0.0 && p.max_accel_xy > 0.0,
+          "accel_time_constant and max_accel_xy must be > 0");
+  require(p.lead_min_speed >= 0.0, "lead_min_speed must be >= 0 m/s");
   require(p.reopen_frames >= 1, "reopen_frames must be >= 1");
   require(p.reopen_velocity_std >= 0.0, "reopen_velocity_std must be >= 0 m/s");
   require(p.radius_noise >= 0.0 && p.dz_noise >= 0.0, "radius_noise and dz_noise must be >= 0");
@@ -165,7 +192,7 @@ void SpinningRobotFilter::initialize(double t, const std::vector<ArmorMeasuremen
   x_[R2] = r;
 
   // P0 = J U J^T: the centre inherits the plate's, the yaw's and the radius' uncertainty.
-  constexpr int kInputs = 12;  // p(3), yaw, r1, r2, dz, v(3), yaw_rate, yaw_accel
+  constexpr int kInputs = 14;  // p(3), yaw, r1, r2, dz, v(3), yaw_rate, yaw_accel, a(2)
   Eigen::Matrix<double, kInputs, kInputs> U = Eigen::Matrix<double, kInputs, kInputs>::Zero();
   U.topLeftCorner<4, 4>() = measurementCovariance(m);
   U(4, 4) = U(5, 5) = params_.initial_radius_std * params_.initial_radius_std;
@@ -174,6 +201,8 @@ void SpinningRobotFilter::initialize(double t, const std::vector<ArmorMeasuremen
     U(i, i) = params_.initial_velocity_std * params_.initial_velocity_std;
   U(10, 10) = params_.initial_yaw_rate_std * params_.initial_yaw_rate_std;
   U(11, 11) = params_.initial_yaw_accel_std * params_.initial_yaw_accel_std;
+  U(12, 12) = U(13, 13) =
+      accelJerkNoise() > 0.0 ? params_.initial_accel_std_xy * params_.initial_accel_std_xy : 0.0;
   Eigen::Matrix<double, kStateSize, kInputs> J = Eigen::Matrix<double, kStateSize, kInputs>::Zero();
   J(CX, 0) = 1.0;
   J(CX, 3) = r * s;
@@ -191,6 +220,8 @@ void SpinningRobotFilter::initialize(double t, const std::vector<ArmorMeasuremen
   J(VZ, 9) = 1.0;
   J(YAW_RATE, 10) = 1.0;
   J(YAW_ACCEL, 11) = 1.0;
+  J(AX, 12) = 1.0;
+  J(AY, 13) = 1.0;
   P_ = J * U * J.transpose();
 
   t_ = t;
@@ -221,12 +252,18 @@ void SpinningRobotFilter::predict(double t) {
   F(YAW, YAW_RATE) = F(YAW_RATE, YAW_ACCEL) = dt;
   F(YAW, YAW_ACCEL) = 0.5 * dt * dt;
   F(YAW_ACCEL, YAW_ACCEL) = std::exp(-dt / params_.yaw_accel_time_constant);
+  const SingerStep centre = singerStep(dt, params_.accel_time_constant);
+  F(CX, AX) = F(CY, AY) = centre.position;
+  F(VX, AX) = F(VY, AY) = centre.velocity;
+  F(AX, AX) = F(AY, AY) = centre.decay;
   StateMatrix Q = StateMatrix::Zero();
   addKinematicNoise(Q, CX, VX, params_.accel_noise_xy, dt);
   addKinematicNoise(Q, CY, VY, params_.accel_noise_xy, dt);
   addKinematicNoise(Q, CZ, VZ, params_.accel_noise_z, dt);
   addKinematicNoise(Q, YAW, YAW_RATE, yawAccelNoise(), dt);
   addJerkNoise(Q, YAW, YAW_RATE, YAW_ACCEL, params_.yaw_jerk_noise, dt);
+  addJerkNoise(Q, CX, VX, AX, accelJerkNoise(), dt);
+  addJerkNoise(Q, CY, VY, AY, accelJerkNoise(), dt);
   Q(R1, R1) = params_.radius_noise * params_.radius_noise * dt;
   if (params_.armor_count == 4) {  // r2 and dz are unobserved (and frozen) otherwise
     Q(R2, R2) = Q(R1, R1);
@@ -356,6 +393,12 @@ void SpinningRobotFilter::trackNis(double nis) {
   nis_ratio_ += params_.nis_smoothing * (capped / kDof - nis_ratio_);
 }
 
+// The jerk driving the centre's acceleration state; with none the state stays at zero (its
+// initial std too). An outpost (three armors) stands on the ground: it has none.
+double SpinningRobotFilter::accelJerkNoise() const {
+  return params_.armor_count == 3 ? 0.0 : params_.accel_jerk_noise_xy;
+}
+
 double SpinningRobotFilter::yawAccelNoise() const {
   const double calm = params_.nis_ratio_calm, full = params_.nis_ratio_full;
   const double blend = std::clamp((nis_ratio_ - calm) / (full - calm), 0.0, 1.0);
@@ -370,13 +413,31 @@ void SpinningRobotFilter::applyBounds() {
   x_[DZ] = std::clamp(x_[DZ], -params_.max_dz, params_.max_dz);
   x_[YAW_RATE] = std::clamp(x_[YAW_RATE], -params_.max_yaw_rate, params_.max_yaw_rate);
   x_[YAW_ACCEL] = std::clamp(x_[YAW_ACCEL], -params_.max_yaw_accel, params_.max_yaw_accel);
+  for (int i : {AX, AY}) x_[i] = std::clamp(x_[i], -params_.max_accel_xy, params_.max_accel_xy);
+}
+
+// The part of the centre's acceleration the aim leads with: along the path (speeding up or
+// braking), and none below lead_min_speed, where the path's direction is noise. The rest is
+// mostly the centre's jumps at plate switches, which a lead would multiply.
+Eigen::Vector2d SpinningRobotFilter::leadAcceleration(const Eigen::Vector2d& v,
+                                                      const Eigen::Vector2d& a) const {
+  const double speed = v.norm();
+  if (!(speed > params_.lead_min_speed)) return Eigen::Vector2d::Zero();
+  return v * (a.dot(v) / (speed * speed));
 }
 
 SpinningRobotFilter::StateVector SpinningRobotFilter::extrapolated(double t) const {
   StateVector x = x_;
   const double dt = t - t_;
-  x[CX] += x[VX] * dt;
-  x[CY] += x[VY] * dt;
+  const double tau = params_.accel_time_constant;
+  const Eigen::Vector2d v(x[VX], x[VY]);
+  const Eigen::Vector2d a = leadAcceleration(v, Eigen::Vector2d(x[AX], x[AY]));
+  const double moving = movingTime(v, a, dt, tau);
+  const SingerStep step = singerStep(moving, tau);
+  x.segment<2>(CX) += v * moving + a * step.position;
+  // At rest once stopped; else the velocity and acceleration of the moment.
+  x.segment<2>(VX) = moving < dt ? Eigen::Vector2d::Zero() : Eigen::Vector2d(v + a * step.velocity);
+  x.segment<2>(AX) = moving < dt ? Eigen::Vector2d::Zero() : Eigen::Vector2d(a * step.decay);
   x[CZ] += x[VZ] * dt;
   x[YAW] = wrapToPi(x[YAW] + x[YAW_RATE] * dt);
   return x;
@@ -418,6 +479,7 @@ SpinningRobotState SpinningRobotFilter::state() const {
   s.yaw = x_[YAW];
   s.yaw_rate = x_[YAW_RATE];
   s.yaw_accel = x_[YAW_ACCEL];
+  s.accel = x_.segment<2>(AX);
   s.r1 = x_[R1];
   s.r2 = x_[R2];
   s.dz = x_[DZ];

@@ -1,11 +1,12 @@
 // Whole-robot EKF for a spinning ("top") target: one state for the robot, every armor
 // plate predicted from it, so switching between plates does not disturb the estimate.
 //
-// State (12): x = [cx, cy, cz, vx, vy, vz, yaw, yaw_rate, r1, r2, dz, yaw_accel], n-frame.
+// State (14): x = [cx, cy, cz, vx, vy, vz, yaw, yaw_rate, r1, r2, dz, yaw_accel, ax, ay],
+//   n-frame.
 //   (cx, cy) robot centre; cz height of the even armors (0, 2); v the centre's velocity;
 //   yaw the heading of armor 0's outward normal; r1 radius of the even armors, r2 of the
 //   odd ones; dz height of the odd armors above the even ones; yaw_accel the spin's angular
-//   acceleration.
+//   acceleration; (ax, ay) the centre's horizontal acceleration.
 // Armor i (0..N-1): heading  a_i = yaw + 2*pi*i/N,
 //   position  (cx, cy, cz) + r_i * (cos a_i, sin a_i, 0) + (0, 0, dz_i),
 //   with r_i = r1, dz_i = 0 for even i and r_i = r2, dz_i = dz for odd i when N = 4;
@@ -13,7 +14,9 @@
 // Motion: constant velocity driven by white acceleration noise; the spin's acceleration decays
 // (Singer model) and is driven by white jerk, so a spin rate that swings is followed without the
 // lag of a constant-rate model. Predictions (armorsAt) extrapolate at the current rate: leading
-// the aim with the acceleration gained nothing in the loop (docs/estimation.md).
+// the aim with the spin's acceleration gained nothing in the loop (docs/estimation.md). The
+// centre's horizontal acceleration is a Singer state too, and the aim leads with it (see
+// SpinningRobotFilterParams::accel_jerk_noise_xy).
 // Measurement per plate: its position (PnP covariance) and its yaw (large variance, wrapped).
 // Each plate is associated with the predicted armor of least Mahalanobis distance; the
 // yaw state is continuous across plate switches because the armor index absorbs 2*pi/N.
@@ -50,14 +53,24 @@ struct SpinningRobotFilterParams {
   double yaw_accel_time_constant = 0.5;  // s
   double max_yaw_accel = 60.0;           // rad/s^2, |yaw_accel| bound
   double initial_yaw_accel_std = 10.0;   // rad/s^2
-  double radius_noise = 1e-3;            // m/sqrt(s), random walk of r1, r2 (nearly constant)
-  double dz_noise = 1e-3;                // m/sqrt(s)
-  double yaw_measurement_std = 0.15;     // rad, plate yaw std when the measurement has none
-  double initial_velocity_std = 2.0;     // m/s
-  double initial_yaw_rate_std = 10.0;    // rad/s
-  double initial_radius_std = 0.08;      // m
-  double initial_dz_std = 0.05;          // m
-  double gate_chi2 = 18.47;              // 4 dof, 99.9 %: plates beyond it are not fused
+  // The centre's horizontal acceleration state, a Singer model like the spin's: it decays with
+  // accel_time_constant and is driven by white jerk of accel_jerk_noise_xy. The aim leads with
+  // its part along the path, above lead_min_speed, and a braking robot comes to rest rather
+  // than reversing. Zero noise keeps it at zero (constant velocity), and so does an outpost
+  // (three armors), which stands still.
+  double accel_jerk_noise_xy = 5.0;    // m/s^3/sqrt(Hz)
+  double accel_time_constant = 0.5;    // s
+  double initial_accel_std_xy = 2.0;   // m/s^2
+  double max_accel_xy = 8.0;           // m/s^2, |a| bound per axis
+  double lead_min_speed = 0.3;         // m/s
+  double radius_noise = 1e-3;          // m/sqrt(s), random walk of r1, r2 (nearly constant)
+  double dz_noise = 1e-3;              // m/sqrt(s)
+  double yaw_measurement_std = 0.15;   // rad, plate yaw std when the measurement has none
+  double initial_velocity_std = 2.0;   // m/s
+  double initial_yaw_rate_std = 10.0;  // rad/s
+  double initial_radius_std = 0.08;    // m
+  double initial_dz_std = 0.05;        // m
+  double gate_chi2 = 18.47;            // 4 dof, 99.9 %: plates beyond it are not fused
   // Frames in a row with no plate inside the gate: after reopen_frames the yaw, spin and
   // velocity uncertainty is widened (a sudden spin change, a turn or a stop: the radii and the
   // spin are worth keeping), after max_inconsistent_frames re-init.
@@ -72,16 +85,17 @@ struct SpinningRobotState {
   double t = 0.0;                                      // s, time of the state
   Eigen::Vector3d center = Eigen::Vector3d::Zero();    // m: (cx, cy, cz), cz of armors 0, 2
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s
-  double yaw = 0.0;           // rad, armor 0's outward normal, wrapped to (-pi, pi]
-  double yaw_rate = 0.0;      // rad/s
-  double yaw_accel = 0.0;     // rad/s^2
-  double r1 = 0.0, r2 = 0.0;  // m
-  double dz = 0.0;            // m
+  double yaw = 0.0;        // rad, armor 0's outward normal, wrapped to (-pi, pi]
+  double yaw_rate = 0.0;   // rad/s
+  double yaw_accel = 0.0;  // rad/s^2
+  Eigen::Vector2d accel = Eigen::Vector2d::Zero();  // m/s^2, the centre's (ax, ay)
+  double r1 = 0.0, r2 = 0.0;                        // m
+  double dz = 0.0;                                  // m
 };
 
 class SpinningRobotFilter : public TargetEstimator {
  public:
-  static constexpr int kStateSize = 12;
+  static constexpr int kStateSize = 14;
   using StateVector = Eigen::Matrix<double, kStateSize, 1>;
   using StateMatrix = Eigen::Matrix<double, kStateSize, kStateSize>;
 
@@ -128,6 +142,8 @@ class SpinningRobotFilter : public TargetEstimator {
   void trackNis(double nis);
   void reopenMotion();
   StateVector extrapolated(double t) const;
+  Eigen::Vector2d leadAcceleration(const Eigen::Vector2d& v, const Eigen::Vector2d& a) const;
+  double accelJerkNoise() const;
   double radiusOf(const StateVector& x, int armor_id) const;
   double heightOffsetOf(const StateVector& x, int armor_id) const;
 

@@ -118,6 +118,11 @@ void readSpinningRobot(StrictReader& r, SpinningRobotFilterParams& p) {
   r.read("yaw_accel_time_constant", p.yaw_accel_time_constant, kPositive, "s");
   r.read("max_yaw_accel", p.max_yaw_accel, kPositive, "rad/s^2");
   r.read("initial_yaw_accel_std", p.initial_yaw_accel_std, kNonNegative, "rad/s^2");
+  r.read("accel_jerk_noise_xy", p.accel_jerk_noise_xy, kNonNegative, "m/s^3");
+  r.read("accel_time_constant", p.accel_time_constant, kPositive, "s");
+  r.read("initial_accel_std_xy", p.initial_accel_std_xy, kNonNegative, "m/s^2");
+  r.read("max_accel_xy", p.max_accel_xy, kPositive, "m/s^2");
+  r.read("lead_min_speed", p.lead_min_speed, kNonNegative, "m/s");
   r.read("radius_noise", p.radius_noise, kNonNegative, "m/sqrt(s)");
   r.read("dz_noise", p.dz_noise, kNonNegative, "m/sqrt(s)");
   r.read("yaw_measurement_std", p.yaw_measurement_std, kPositive, "rad");
