@@ -309,7 +309,7 @@ TEST(SpinningRobotFilter, TheLeadOfABrakingRobotEndsAtRest) {
   std::cout << "0.25 s ahead while braking: constant velocity " << constant.rms * 100 << " cm RMS, "
             << constant.overshoot * 100 << " cm past the stop; with the acceleration "
             << braking.rms * 100 << " cm RMS, " << braking.overshoot * 100 << " cm past the stop\n";
-  // Measured: 10.4 cm RMS and 18.2 cm past the stop (the velocity still lags when the robot has
+  // Measured: 9.3 cm RMS and 18.4 cm past the stop (the velocity still lags when the robot has
   // stopped), against 16.4 and 27.7 cm at constant velocity.
   EXPECT_LT(braking.rms, 0.75 * constant.rms);
   EXPECT_LT(braking.overshoot, 0.75 * constant.overshoot);
