@@ -78,10 +78,12 @@ def font_digits(per_class, rng, height, width):
     return images, np.array(labels, dtype=np.int64)
 
 
-def augment(image, rng):
-    """A small random change of the cut: keypoint error, blur, noise, brightness."""
+def augment(image, rng, max_zoom):
+    """A small random change of the cut: keypoint error, zoom, blur, noise, brightness. Zoom
+    up to max_zoom covers bars found shorter than the plate's (the patch, twice the bar length
+    tall, then holds only the middle of the sticker)."""
     h, w = image.shape
-    scale = rng.uniform(0.9, 1.1)
+    scale = rng.uniform(0.9, max_zoom)
     angle = rng.uniform(-6.0, 6.0)
     m = cv2.getRotationMatrix2D(((w - 1) / 2, (h - 1) / 2), angle, scale)
     m[0, 2] += rng.uniform(-1.5, 1.5)
@@ -95,17 +97,18 @@ def augment(image, rng):
 
 
 class NumberNet(nn.Module):
-    """Three small convolutions and two dense layers: ~80k weights."""
+    """Three small convolutions (c, 2c, 4c channels) and two dense layers (8c units): ~20k
+    weights at c = 4, ~80k at c = 8."""
 
-    def __init__(self, height, width):
+    def __init__(self, height, width, c):
         super().__init__()
         self.features = nn.Sequential(
-            nn.Conv2d(1, 8, 3, padding=1), nn.BatchNorm2d(8), nn.ReLU(), nn.MaxPool2d(2),
-            nn.Conv2d(8, 16, 3, padding=1), nn.BatchNorm2d(16), nn.ReLU(), nn.MaxPool2d(2),
-            nn.Conv2d(16, 32, 3, padding=1), nn.BatchNorm2d(32), nn.ReLU())
-        flat = 32 * (height // 4) * (width // 4)
-        self.head = nn.Sequential(nn.Flatten(), nn.Linear(flat, 64), nn.ReLU(), nn.Dropout(0.2),
-                                  nn.Linear(64, len(CLASS_NAMES)))
+            nn.Conv2d(1, c, 3, padding=1), nn.BatchNorm2d(c), nn.ReLU(), nn.MaxPool2d(2),
+            nn.Conv2d(c, 2 * c, 3, padding=1), nn.BatchNorm2d(2 * c), nn.ReLU(), nn.MaxPool2d(2),
+            nn.Conv2d(2 * c, 4 * c, 3, padding=1), nn.BatchNorm2d(4 * c), nn.ReLU())
+        flat = 4 * c * (height // 4) * (width // 4)
+        self.head = nn.Sequential(nn.Flatten(), nn.Linear(flat, 8 * c), nn.ReLU(), nn.Dropout(0.2),
+                                  nn.Linear(8 * c, len(CLASS_NAMES)))
 
     def forward(self, x):
         return self.head(self.features(x))
@@ -155,6 +158,10 @@ def main():
     ap.add_argument("--batch", type=int, default=128)
     ap.add_argument("--font-digits", type=int, default=0,
                     help="per digit 1-5, this many bold font-drawn patches join the training set")
+    ap.add_argument("--channels", type=int, default=4,
+                    help="channels of the first convolution (the others 2x and 4x this)")
+    ap.add_argument("--max-zoom", type=float, default=1.35,
+                    help="largest zoom of the training augmentation (smallest 0.9)")
     args = ap.parse_args()
 
     random.seed(args.seed)
@@ -179,7 +186,7 @@ def main():
     print("training crops per class:", dict(zip(CLASS_NAMES, counts.tolist())))
     held_images, held_labels, held_sources = load_crops(args.heldout)
 
-    net = NumberNet(height, width)
+    net = NumberNet(height, width, args.channels)
     # Rare classes weigh more, so the negatives' numbers do not swamp the stickers.
     weights = torch.tensor(np.where(counts > 0, counts.sum() / np.maximum(counts, 1), 0.0) /
                            len(CLASS_NAMES), dtype=torch.float32).clamp(max=20.0)
@@ -190,7 +197,7 @@ def main():
     for epoch in range(args.epochs):
         net.train()
         order = rng.permutation(len(images))
-        x = torch.from_numpy(np.stack([normalise(augment(images[k], rng)) for k in order])[:, None])
+        x = torch.from_numpy(np.stack([normalise(augment(images[k], rng, args.max_zoom)) for k in order])[:, None])
         yo = y[order]
         total = 0.0
         for b in range(0, len(order), args.batch):
@@ -219,6 +226,7 @@ def main():
     report = {"classes": CLASS_NAMES, "confusion": m.tolist(), "accuracy": float(np.trace(m) / m.sum()),
               "by_source": by_source, "train_crops_per_class": counts.tolist(),
               "seed": args.seed, "epochs": args.epochs, "font_digits": args.font_digits,
+              "channels": args.channels, "max_zoom": args.max_zoom,
               "patch": [width, height]}
     with open(os.path.join(args.report, "confusion.json"), "w") as f:
         json.dump(report, f, indent=2)

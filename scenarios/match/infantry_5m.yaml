@@ -13,15 +13,15 @@ arena:
   bumps:                               # a rough-road strip it dodges across (3 cm, estimate)
     - {position: [5.5, -0.3], yaw: 1.5708, length: 3.0, width: 0.3, height: 0.03}
 
-# Expectations (inproc, spinning_robot), measured 2026-12-18, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.64 0.33 0.59 0.44 0.64 of 22/24/27/18/22 shots (heat refuses 0-3 slots)
-#   aim_error_rms 35.5 39.3 25.7 41.2 37.4 mrad; track_pos_rms 76.3 84.2 64.8 85.4 128.5 mm
-#   detect_recall 0.691-0.734; attitude_rms max 0.208 deg; clock_map_error max 86.6 us
+# Expectations (inproc, spinning_robot), measured 2026-12-23, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.64 0.40 0.60 0.53 0.64 of 22/20/20/17/22 shots (heat refuses 0-0 slots)
+#   aim_error_rms 34.4 35.5 27.4 43.4 35.6 mrad; track_pos_rms 80.0 75.8 67.3 80.1 98.5 mm
+#   detect_recall 0.697-0.747; attitude_rms max 0.208 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.23"
-  aim_error_rms_mrad: "<= 51.6"
-  track_pos_rms_mm: "<= 160.7"
+  hit_rate: ">= 0.30"
+  aim_error_rms_mrad: "<= 54.3"
+  track_pos_rms_mm: "<= 123.2"
   detect_recall: ">= 0.64"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -15,16 +15,16 @@ link:
   serial_jitter_ms: 0.5
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
-# Measured 2026-12-18, seeds 1-5 (seed 1 is the test):
-#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 37/37/35/37/37 shots
-#   aim_error_rms 40.9 43.6 39.9 42.3 43.6 mrad; track_pos_rms 11.7 11.5 10.6 10.2 9.1 mm
-#   detect_recall 0.723 0.723 0.723 0.723 0.723; detect_precision 1.000-1.000
+# Measured 2026-12-23, seeds 1-5 (seed 1 is the test):
+#   hit_rate 1.00 1.00 1.00 1.00 1.00 of 37/36/37/37/37 shots
+#   aim_error_rms 40.9 43.6 40.6 42.4 43.8 mrad; track_pos_rms 11.7 11.2 10.6 10.2 8.9 mm
+#   detect_recall 0.723 0.723 0.722 0.723 0.723; detect_precision 1.000-1.000
 #   attitude_rms max 0.208 deg; clock_map_error max 422.5 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 54.6"
-  track_pos_rms_mm: "<= 14.7"
+  aim_error_rms_mrad: "<= 54.8"
+  track_pos_rms_mm: "<= 14.6"
   detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 634"

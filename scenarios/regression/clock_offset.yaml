@@ -12,16 +12,16 @@ camera:
   clock_offset_ms: -3.0
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
-# Measured 2026-12-18, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.80 0.75 0.85 0.69 0.73 of 15/16/13/16/15 shots
-#   aim_error_rms 46.2 45.3 45.6 45.2 44.6 mrad; track_pos_rms 15.3 13.6 12.8 15.0 15.2 mm
-#   detect_recall 0.723 0.726 0.721 0.721 0.725; detect_precision 1.000-1.000
+# Measured 2026-12-23, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.80 0.75 0.80 0.69 0.73 of 15/16/15/16/15 shots
+#   aim_error_rms 46.4 44.9 45.8 45.4 44.8 mrad; track_pos_rms 15.2 13.4 13.2 14.9 15.4 mm
+#   detect_recall 0.725 0.725 0.726 0.723 0.723; detect_precision 1.000-1.000
 #   attitude_rms max 0.211 deg; clock_map_error max 86.5 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.58"
-  aim_error_rms_mrad: "<= 57.7"
-  track_pos_rms_mm: "<= 19.2"
+  aim_error_rms_mrad: "<= 58.1"
+  track_pos_rms_mm: "<= 19.3"
   detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

@@ -15,10 +15,10 @@ tracker:
   pose_history: {camera_clock_offset_ms: 4.0}
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
-# Measured 2026-12-18, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.80 0.88 0.71 0.81 0.80 of 15/16/17/16/15 shots
-#   aim_error_rms 49.9 50.9 50.0 49.9 50.4 mrad; track_pos_rms 11.0 10.7 10.6 10.5 11.2 mm
-#   detect_recall 0.730 0.725 0.721 0.726 0.725; detect_precision 1.000-1.000
+# Measured 2026-12-23, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.80 0.88 0.72 0.79 0.79 of 15/16/18/14/14 shots
+#   aim_error_rms 49.9 50.9 49.8 50.0 50.3 mrad; track_pos_rms 11.0 10.7 10.6 10.6 10.3 mm
+#   detect_recall 0.730 0.725 0.725 0.725 0.723; detect_precision 1.000-1.000
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # With the MCU's chassis velocity (0.02 m/s odometry noise on a still chassis, 2026-12-16):
 #   hit_rate 0.65 0.61 0.56 0.65 0.59 of 17/18/18/17/17 shots; aim_error_rms 55.5 58.3 72.0
@@ -26,9 +26,9 @@ tracker:
 #   0.51: the loop's seed-to-seed chaos; without the noise seed 1 is bit-identical to before)
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
-  hit_rate: ">= 0.60"
+  hit_rate: ">= 0.62"
   aim_error_rms_mrad: "<= 63.7"
-  track_pos_rms_mm: "<= 14.0"
+  track_pos_rms_mm: "<= 13.8"
   detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

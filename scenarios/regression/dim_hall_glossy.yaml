@@ -11,10 +11,10 @@ arena:
   floor: {glossy: true, reflectance: 0.25}
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
-# Measured 2026-12-18, seeds 1-5 (seed 1 is the test):
+# Measured 2026-12-23, seeds 1-5 (seed 1 is the test):
 #   hit_rate 1.00 1.00 1.00 1.00 1.00 of 18/18/17/18/17 shots
-#   aim_error_rms 41.9 44.0 42.3 45.0 44.7 mrad; track_pos_rms 12.9 13.9 12.6 13.4 12.7 mm
-#   detect_recall 0.728 0.726 0.726 0.724 0.728; detect_precision 0.887-0.906
+#   aim_error_rms 42.0 44.6 42.5 44.8 44.8 mrad; track_pos_rms 12.8 13.9 12.9 13.8 12.6 mm
+#   detect_recall 0.726 0.726 0.728 0.726 0.726; detect_precision 0.869-0.902
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Precision 0.89-0.91 with the calibrated camera and the classifier retrained on its frames
 # (0.67-0.68 before, 0.50 with the first detector): some floor reflections still pass as
@@ -22,9 +22,9 @@ arena:
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 56.3"
+  aim_error_rms_mrad: "<= 56.1"
   track_pos_rms_mm: "<= 17.5"
   detect_recall: ">= 0.67"
-  detect_precision: ">= 0.83"
+  detect_precision: ">= 0.81"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

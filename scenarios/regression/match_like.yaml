@@ -13,16 +13,16 @@ enemy:
 chassis:
   spin: {kind: constant, rate: 3.0}
 
-# Expectations (inproc, spinning_robot), measured 2026-12-18 with every waypoint a stop
+# Expectations (inproc, spinning_robot), measured 2026-12-23 with every waypoint a stop
 # (braking and speeding up at the 4 m/s^2 grip limit), seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.71 0.85 0.58 0.60 0.68 of 21/20/19/20/19 shots (oracle 150/150 = 1.00, oracle_causal 75/130 = 0.58)
-#   aim_error_rms 38.1 38.3 37.9 38.0 38.4 mrad; track_pos_rms 16.3 18.9 17.9 14.5 16.1 mm
-#   detect_recall 0.726-0.730; attitude_rms max 0.207 deg; clock_map_error max 86.6 us
+#   hit_rate 0.71 0.76 0.60 0.63 0.63 of 21/21/20/19/19 shots (oracle 150/150 = 1.00, oracle_causal 75/130 = 0.58)
+#   aim_error_rms 38.1 38.4 37.7 38.2 38.0 mrad; track_pos_rms 16.3 19.0 17.4 14.1 15.6 mm
+#   detect_recall 0.726-0.732; attitude_rms max 0.207 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with the margins of docs/regression.md.
 expect:
-  hit_rate: ">= 0.47"
-  aim_error_rms_mrad: "<= 48.0"
-  track_pos_rms_mm: "<= 23.7"
+  hit_rate: ">= 0.50"
+  aim_error_rms_mrad: "<= 48.1"
+  track_pos_rms_mm: "<= 23.8"
   detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 0.32"
   clock_map_error_max_us: "<= 130"

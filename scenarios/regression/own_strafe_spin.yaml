@@ -12,12 +12,12 @@ chassis:
   translation: {kind: strafe, axis: [0, 1], amplitude: 0.5, period: 2.0}
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
-# Measured 2026-12-18, seeds 1-5 (seed 1 is the test), with the known-pitch plate pose, the
+# Measured 2026-12-23, seeds 1-5 (seed 1 is the test), with the known-pitch plate pose, the
 # spin-acceleration state and the calibrated gyro's bias prior (attitude.gyro_turn_on_bias_std
 # 0.001 rad/s; with the raw sensor's 0.0175: hit_rate 0.75 0.58 0.74 0.76 0.62, attitude_rms
 # 6.1-7.0 deg, track_pos_rms 314-333 mm):
 #   hit_rate 1.00 1.00 1.00 1.00 1.00 of 19/19/19/18/19 shots
-#   aim_error_rms 47.0 45.7 46.8 46.6 45.6 mrad; track_pos_rms 28.3 25.9 22.5 22.7 23.6 mm
+#   aim_error_rms 46.7 45.3 46.0 46.6 46.8 mrad; track_pos_rms 28.0 26.0 22.4 22.7 23.9 mm
 #   detect_recall 0.724-0.729; attitude_rms 1.40 1.42 1.27 1.27 1.27 deg; clock_map_error
 #   max 86.6 us
 #   on main 6b15374 without the chassis velocity (--set chassis.odometry.rate=0), seeds
@@ -33,8 +33,8 @@ chassis:
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:
   hit_rate: ">= 0.90"
-  aim_error_rms_mrad: "<= 58.7"
-  track_pos_rms_mm: "<= 35.5"
+  aim_error_rms_mrad: "<= 58.5"
+  track_pos_rms_mm: "<= 35.1"
   detect_recall: ">= 0.67"
   attitude_rms_deg: "<= 2.14"
   clock_map_error_max_us: "<= 130"

@@ -7,10 +7,10 @@ enemy:
   spin: {kind: sinusoidal, rate: 6.0, amplitude: 3.0, period: 1.5}
 
 # Expectations (default variant: inproc, spinning_robot; realistic camera, the new detector).
-# Measured 2026-12-18, seeds 1-5 (seed 1 is the test):
-#   hit_rate 0.94 0.89 0.89 0.83 0.94 of 18/18/18/18/17 shots
-#   aim_error_rms 34.5 33.0 32.2 31.7 33.6 mrad; track_pos_rms 11.6 11.5 11.8 11.0 12.1 mm
-#   detect_recall 0.723 0.731 0.723 0.727 0.726; detect_precision 1.000-1.000
+# Measured 2026-12-23, seeds 1-5 (seed 1 is the test):
+#   hit_rate 0.94 0.89 0.89 0.83 0.94 of 18/19/18/18/17 shots
+#   aim_error_rms 34.5 33.2 31.8 31.7 33.6 mrad; track_pos_rms 11.6 11.4 11.6 11.0 12.1 mm
+#   detect_recall 0.723 0.729 0.723 0.727 0.726; detect_precision 1.000-1.000
 #   attitude_rms max 0.210 deg; clock_map_error max 86.6 us
 # Bounds: the worst seed with margins (docs/regression.md).
 expect:

@@ -40,7 +40,7 @@ detector:
   min_length_ratio: 0.6            # shorter / longer bar of a pair
   min_peak_ratio: 0.6              # dimmer / brighter bar's peak of a pair
   max_angle_diff_deg: 12.0
-  max_center_line_deviation_deg: 35.0
+  max_center_line_deviation_deg: 30.0  # true plates < 26 (p99); a bar and a floor glow: 35
   min_small_center_ratio: 1.0      # bar-centre distance / bar length: small armor range
   max_small_center_ratio: 3.2
   max_large_center_ratio: 5.5      # large armor up to this
