@@ -197,7 +197,8 @@ def main():
     for epoch in range(args.epochs):
         net.train()
         order = rng.permutation(len(images))
-        x = torch.from_numpy(np.stack([normalise(augment(images[k], rng, args.max_zoom)) for k in order])[:, None])
+        x = torch.from_numpy(np.stack([normalise(augment(images[k], rng, args.max_zoom))
+                                       for k in order])[:, None])
         yo = y[order]
         total = 0.0
         for b in range(0, len(order), args.batch):

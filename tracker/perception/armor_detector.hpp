@@ -18,7 +18,7 @@ struct ArmorPairParams {
   double max_angle_diff_deg = 12.0;  // between the two bar axes
   // Angle of the line joining the bar centres from the perpendicular of the mean bar axis.
   // True plates: p99 26 deg on simulated labels (nearly edge-on plates), at most 8.5 deg on the
-  // real ones; a bar paired with a glow on the floor below the next bar reads 35.
+  // real ones; a plate's bar paired with a glow on the floor below the robot reads 35.
   double max_center_line_deviation_deg = 30.0;
   // Centre distance / mean bar length. Nominal (plate facing the camera): small 135/55 = 2.45,
   // large 230/55 = 4.18; yaw shortens it by cos(yaw), so small spans down to the minimum.
