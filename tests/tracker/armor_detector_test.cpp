@@ -373,6 +373,24 @@ TEST(ArmorDetector, ABarFarDimmerThanItsPartnerIsNotPaired) {
   }
 }
 
+TEST(ArmorDetector, APairWhoseCentreLineSlantsPast30DegIsNotAPlate) {
+  // Two alike red bars 80 px apart, the right one lower by dy: the line joining their centres
+  // is atan(dy / 80) off the bars' perpendicular. True plates stay under 26 deg (p99 of the
+  // simulated labels); a bar and a floor glow below the robot read 35 (docs/detector.md).
+  for (const double slant_deg : {25.0, 33.0}) {
+    cv::Mat img = darkTestFrame();
+    const float dy = static_cast<float>(80.0 * std::tan(slant_deg * kDegToRad));
+    synthetic::drawBar2d(img, {560, 480}, {560, 520}, 6, Color::Red);
+    synthetic::drawBar2d(img, {640, 480 + dy}, {640, 520 + dy}, 6, Color::Red);
+    ArmorDetector detector;
+    ASSERT_EQ(detector.detect(img).size(), slant_deg < 30.0 ? 1u : 0u) << slant_deg;
+    ASSERT_EQ(detector.lightBars().size(), 2u) << slant_deg;
+    tracker::DetectorParams old_limit;
+    old_limit.pair.max_center_line_deviation_deg = 35.0;
+    EXPECT_EQ(ArmorDetector(old_limit).detect(img).size(), 1u) << slant_deg;
+  }
+}
+
 TEST(ArmorDetector, RejectsBadInputWithClearErrors) {
   ArmorDetector detector;
   EXPECT_THROW(detector.detect(cv::Mat()), std::invalid_argument);
